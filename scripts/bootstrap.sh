@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Create or refresh the project venv (.venv) with the pinned requirements and the packages in
+# src/ installed editable. Idempotent: a stamp of the inputs' hash skips work when nothing changed.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+py="${PYTHON:-}"
+if [ -z "$py" ]; then
+  for cand in python3.11 python3; do command -v "$cand" >/dev/null 2>&1 && { py="$cand"; break; }; done
+fi
+[ -n "$py" ] || { echo "bootstrap: no python3 found" >&2; exit 1; }
+[ -x .venv/bin/python ] || "$py" -m venv .venv
+want="$(cat requirements.txt src/*/setup.py src/*/package.xml | sha256sum | cut -d' ' -f1)"
+stamp=.venv/.f16_stamp
+if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
+  echo "bootstrap: installing pinned requirements into .venv ..." >&2
+  .venv/bin/python -m pip install -q --disable-pip-version-check -r requirements.txt
+  for pkg in src/*/; do
+    [ -f "$pkg/setup.py" ] && .venv/bin/python -m pip install -q --disable-pip-version-check --no-deps -e "$pkg"
+  done
+  echo "$want" > "$stamp"
+fi
