@@ -12,8 +12,14 @@ steady law). The command then drives a 0..25 deg, 25 deg/s, tau = 0.136 s actuat
 
 from numba import njit
 
-from f16_plant.params import (P_LEF_ALPHA_GAIN, P_LEF_BIAS_RAD, P_LEF_BREAK, P_LEF_MAX,
-                              P_LEF_MIN, P_LEF_QBAR_PS_GAIN_RAD)
+from f16_plant.params import (
+    P_LEF_ALPHA_GAIN,
+    P_LEF_BIAS_RAD,
+    P_LEF_BREAK,
+    P_LEF_MAX,
+    P_LEF_MIN,
+    P_LEF_QBAR_PS_GAIN_RAD,
+)
 
 
 @njit(cache=True)

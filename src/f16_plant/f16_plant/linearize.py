@@ -30,7 +30,14 @@ import numpy as np
 from f16_plant import status
 from f16_plant.params import AircraftParams, nominal
 from f16_plant.plant import OUTPUT_NAMES, evaluate
-from f16_plant.state import CONTROL_NAMES, FLIGHT_NAMES, IF, flight_derivative, state_from_flight
+from f16_plant.state import (
+    CONTROL_NAMES,
+    FLIGHT_NAMES,
+    IF,
+    flight_derivative,
+    flight_from_state,
+    state_from_flight,
+)
 from f16_plant.trim import TrimResult
 from f16_plant.units import G0_MPS2
 
@@ -113,7 +120,6 @@ def linearize(trim_result: TrimResult, params: AircraftParams | None = None) -> 
     u0 = np.append(trim_result.u, 0.0 if trim_result.engine else trim_result.thrust_n)
     input_names = CONTROL_NAMES + (() if trim_result.engine else ("thrust_n",))
     u0 = u0[:len(input_names)]
-    from f16_plant.state import flight_from_state
     xf0 = flight_from_state(x0)
 
     def f(xf: np.ndarray, u: np.ndarray):

@@ -26,11 +26,36 @@ from f16_plant.atmosphere import atmosphere, gravity
 from f16_plant.engine import power_rate, tgear, thrust
 from f16_plant.eom import rigid_body_derivative
 from f16_plant.frames import euler_from_quat, wind_angles
-from f16_plant.params import (P_ACC_X, P_ACC_Y, P_ACC_Z, P_ATMOS, P_CBAR_M, P_DA_K, P_DA_MAX,
-                              P_DA_MIN, P_DA_RATE, P_DE_K, P_DE_MAX, P_DE_MIN, P_DE_RATE,
-                              P_DR_K, P_DR_MAX, P_DR_MIN, P_DR_RATE, P_G_CONST, P_GRAVITY,
-                              P_LEF_K, P_LEF_MAX, P_LEF_MIN, P_LEF_RATE, P_MASS_KG, P_S_M2,
-                              P_SPAN_M, AircraftParams, nominal)
+from f16_plant.params import (
+    P_ACC_X,
+    P_ACC_Y,
+    P_ACC_Z,
+    P_ATMOS,
+    P_CBAR_M,
+    P_DA_K,
+    P_DA_MAX,
+    P_DA_MIN,
+    P_DA_RATE,
+    P_DE_K,
+    P_DE_MAX,
+    P_DE_MIN,
+    P_DE_RATE,
+    P_DR_K,
+    P_DR_MAX,
+    P_DR_MIN,
+    P_DR_RATE,
+    P_G_CONST,
+    P_GRAVITY,
+    P_LEF_K,
+    P_LEF_MAX,
+    P_LEF_MIN,
+    P_LEF_RATE,
+    P_MASS_KG,
+    P_S_M2,
+    P_SPAN_M,
+    AircraftParams,
+    nominal,
+)
 from f16_plant.state import N_CONTROL, N_STATE, STATE_NAMES
 from f16_plant.units import G0_MPS2
 

@@ -115,6 +115,8 @@ def _variables(params: AircraftParams, kind: str, engine: bool) -> list[tuple[st
     return v
 
 
+_RESIDUAL_NAMES = ("V_dot", "alpha_dot", "beta_dot", "p_dot", "q_dot", "r_dot", "flight path",
+                   "Nz")
 _LIMIT_TEXT = {
     "alpha_rad": "angle of attack at its {:.1f} deg limit",
     "theta_rad": "pitch attitude at its {:.1f} deg limit",
@@ -234,7 +236,11 @@ def trim(params: AircraftParams | None = None, *, altitude_m: float, airspeed_mp
         where = (f"{kind} trim at h={altitude_m:.0f} m, V={airspeed_mps:.1f} m/s, "
                  f"gamma={math.degrees(gamma_rad):.1f} deg")
         reason = "; ".join(text) if text else "solver did not converge inside the limits"
-        raise TrimError(f"no trim for {where}: {reason} (residual {norm:.2e})", bound, norm)
+        res = residual(z)
+        worst = _RESIDUAL_NAMES[int(np.argmax(np.abs(res)))]
+        raise TrimError(f"no trim for {where}: {reason} (residual {norm:.2e}, largest {worst}; "
+                        f"best attempt alpha={math.degrees(z[0]):.1f} deg, "
+                        f"elevator={math.degrees(z[3]):.1f} deg)", bound, norm)
     x, u, thr, psid = assemble(z)
     xdot, flags, y = evaluate(x, u, prm, thr)
     d = dict(zip(names, z))

@@ -35,8 +35,10 @@ def plot(th: TimeHistory, path: Path, title: str) -> None:
     import matplotlib.pyplot as plt
 
     d = np.degrees
-    panels = [("elevator (deg)", [("command", d(th.u[:, U_DE])), ("position", d(th.state("elevator_rad")))]),
-              ("alpha, theta (deg)", [("alpha", d(th.output("alpha_rad"))), ("theta", d(th.output("theta_rad")))]),
+    panels = [("elevator (deg)", [("command", d(th.u[:, U_DE])),
+                                  ("position", d(th.state("elevator_rad")))]),
+              ("alpha, theta (deg)", [("alpha", d(th.output("alpha_rad"))),
+                                      ("theta", d(th.output("theta_rad")))]),
               ("pitch rate (deg/s)", [("q", d(th.output("q_rps")))]),
               ("Nz at accelerometer (g)", [("nz", th.output("nz_g"))]),
               ("true airspeed (m/s)", [("V", th.output("vt_mps"))]),
