@@ -4,10 +4,11 @@ Formulation (Stevens, Lewis & Johnson 3rd ed. sec. 3.6, solved as a square nonli
 least-squares problem with bounds, scipy ``least_squares``):
 
 * given: altitude h (m), true airspeed V (m/s), flight-path angle gamma (rad), heading psi,
-  weight and CG (``AircraftParams``); sideslip beta = 0 (zero-sideslip coordination);
+  weight and CG (``AircraftParams``); sideslip beta = 0 (zero-sideslip coordination) except in
+  the pull-up, which holds the wings level (phi = 0) and frees beta;
 * free: alpha, theta, throttle (or thrust in N when the engine is bypassed), elevator, aileron,
   rudder, and by manoeuvre: bank phi (straight / turn at a given rate), turn rate psi_dot
-  (turn at a given bank), pitch rate q (pull-up);
+  (turn at a given bank), sideslip beta and pitch rate q (pull-up);
 * constraints: V_dot = alpha_dot = beta_dot = p_dot = q_dot = r_dot = 0, the flight path
   h_dot / V = sin(gamma), and for the pull-up nz = requested Nz (wings level, instantaneous);
 * kinematics: turn body rates (p, q, r) = psi_dot (-sin theta, sin phi cos theta,
@@ -108,10 +109,10 @@ def _variables(params: AircraftParams, kind: str, engine: bool) -> list[tuple[st
          ("rudder_rad", params.rudder.min_rad, params.rudder.max_rad)]
     if kind == "turn_bank":
         v.append(("turn_rate_rps", -1.0, 1.0))
+    elif kind == "pull_up":  # symmetric: wings level, sideslip balances the lateral terms
+        v += [("beta_rad", -30.0 * DEG, 30.0 * DEG), ("q_rps", -2.0, 2.0)]
     else:
         v.append(("phi_rad", -_ANGLE_LIMIT, _ANGLE_LIMIT))
-    if kind == "pull_up":
-        v.append(("q_rps", -2.0, 2.0))
     return v
 
 
@@ -176,6 +177,7 @@ def trim(params: AircraftParams | None = None, *, altitude_m: float, airspeed_mp
         theta, alpha = d["theta_rad"], d["alpha_rad"]
         xf = np.zeros(N_FLIGHT)
         xf[IF["vt_mps"]], xf[IF["alpha_rad"]] = airspeed_mps, alpha
+        xf[IF["beta_rad"]] = d.get("beta_rad", 0.0)
         xf[IF["phi_rad"]], xf[IF["theta_rad"]], xf[IF["psi_rad"]] = phi, theta, heading_rad
         xf[IF["p_rps"]] = -psid * math.sin(theta)
         xf[IF["q_rps"]] = psid * math.sin(phi) * math.cos(theta) + d.get("q_rps", 0.0)
@@ -246,7 +248,7 @@ def trim(params: AircraftParams | None = None, *, altitude_m: float, airspeed_mp
     d = dict(zip(names, z))
     return TrimResult(
         kind=kind, altitude_m=altitude_m, airspeed_mps=airspeed_mps, gamma_rad=gamma_rad,
-        alpha_rad=d["alpha_rad"], beta_rad=0.0, phi_rad=float(y[IY["phi_rad"]]),
+        alpha_rad=d["alpha_rad"], beta_rad=d.get("beta_rad", 0.0), phi_rad=float(y[IY["phi_rad"]]),
         theta_rad=d["theta_rad"], turn_rate_rps=psid, p_rps=float(x[10]), q_rps=float(x[11]),
         r_rps=float(x[12]), throttle=float(u[0]), power_pct=float(x[13]),
         thrust_n=float(y[IY["thrust_n"]]), elevator_rad=d["elevator_rad"],
