@@ -1,9 +1,9 @@
 """Shared fixtures: the nominal parameters and the Russell 2003 validation trims."""
 
 import pytest
+from f16_plant.units import FT
 
 from f16_plant import nominal, russell_2003, trim
-from f16_plant.units import FT
 
 RUSSELL_H_M = 15000 * FT
 RUSSELL_V_MPS = 500 * FT

@@ -4,10 +4,10 @@ import math
 
 import numpy as np
 import pytest
-
-from f16_plant import F16Plant
 from f16_plant.actuators import first_order
 from f16_plant.state import U_DE, X_DE
+
+from f16_plant import F16Plant
 
 
 def test_first_order_linear_rate_and_position_limits():

@@ -4,11 +4,11 @@ import math
 
 import numpy as np
 import pytest
+from f16_plant.aero import coefficients, coefficients_checked
+from f16_plant.params import nominal
 
 from f16_plant import aero_tables as t
 from f16_plant import status
-from f16_plant.aero import coefficients, coefficients_checked
-from f16_plant.params import nominal
 
 P_REF = nominal().with_xcg(0.35)  # xcg = xcg_ref: no CG-shift terms
 V = 150.0

@@ -1,7 +1,6 @@
 """ISA 1976 against the U.S. Standard Atmosphere 1976 tables (geometric altitude), and gravity."""
 
 import pytest
-
 from f16_plant.atmosphere import gravity, isa1976, stevens_lewis_air
 
 # (h m, T K, p Pa, rho kg/m^3, a m/s): NOAA-S/T 76-1562 Table I, printed to 5-6 digits,

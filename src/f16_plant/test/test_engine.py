@@ -1,11 +1,10 @@
 """Stevens & Lewis engine: table values at grid points, gearing, power lag, envelope."""
 
 import pytest
+from f16_plant.engine import THRUST_IDLE_LBF, THRUST_MAX_LBF, THRUST_MIL_LBF, power_rate, rtau, tgear, thrust
+from f16_plant.units import FT, LBF
 
 from f16_plant import status
-from f16_plant.engine import (THRUST_IDLE_LBF, THRUST_MAX_LBF, THRUST_MIL_LBF, power_rate, rtau,
-                              tgear, thrust)
-from f16_plant.units import FT, LBF
 
 MACHS = [0.0, 0.2, 0.4, 0.6, 0.8, 1.0]
 ALTS_FT = [0, 10000, 20000, 30000, 40000, 50000]

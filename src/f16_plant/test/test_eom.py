@@ -2,7 +2,6 @@
 
 import numpy as np
 import pytest
-
 from f16_plant.eom import rigid_body_derivative
 from f16_plant.frames import dcm_b_from_ned, quat_from_euler
 

@@ -4,11 +4,11 @@ import math
 
 import numpy as np
 import pytest
-
-from f16_plant import EnvelopeError, F16Plant, status
 from f16_plant.aero import coefficients_checked
 from f16_plant.frames import body_velocity
 from f16_plant.state import U_THROTTLE
+
+from f16_plant import EnvelopeError, F16Plant, status
 
 
 @pytest.fixture(scope="module")

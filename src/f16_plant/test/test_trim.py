@@ -4,9 +4,9 @@ import math
 
 import numpy as np
 import pytest
+from f16_plant.units import DEG, LBF
 
 from f16_plant import F16Plant, TrimError, nominal, trim
-from f16_plant.units import DEG, LBF
 
 # Russell 2003 hi-fi trim at 15 000 ft, 500 ft/s, xcg 0.30, LEF from the alpha law
 # (f16-validation-numbers.md, recomputed from the distributed C model).
