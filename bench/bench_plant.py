@@ -2,7 +2,7 @@
 
 Run from the repository root::
 
-    PYTHONPATH=src/f16_plant python bench/bench_plant.py [--quick] [--repeats N] [--batch N]
+    .venv/bin/python bench/bench_plant.py [--quick] [--repeats N] [--batch N]
 
 Every figure is timed with ``time.perf_counter_ns`` after a warm-up; the first call of each
 compiled kernel (numba compile, or load from its on-disk cache) is reported separately.

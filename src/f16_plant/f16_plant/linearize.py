@@ -33,7 +33,6 @@ from f16_plant.plant import OUTPUT_NAMES, evaluate
 from f16_plant.state import (
     CONTROL_NAMES,
     FLIGHT_NAMES,
-    IF,
     flight_derivative,
     flight_from_state,
     state_from_flight,
@@ -149,6 +148,4 @@ def linearize(trim_result: TrimResult, params: AircraftParams | None = None) -> 
         fm, ym = f(xf0, u0 - e)
         b[:, j] = (fp - fm) / (2 * su[j])
         d[:, j] = (yp - ym) / (2 * su[j])
-    # Euler-angle wrap: psi is only defined modulo 2 pi; nothing depends on it except north/east
-    a[:, IF["psi_rad"]] = np.where(np.isfinite(a[:, IF["psi_rad"]]), a[:, IF["psi_rad"]], 0.0)
     return Linearization(a, b, c, d, FLIGHT_NAMES, input_names, OUTPUT_NAMES, trim_result)
