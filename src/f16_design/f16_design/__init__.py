@@ -1,0 +1,6 @@
+"""Offline longitudinal design of the F-16 (ROS-free). Work in progress: LQRy so far."""
+
+from f16_design.lqry import LqryResult, lqry
+
+__version__ = "0.1.0"
+__all__ = ["LqryResult", "lqry"]
