@@ -1,4 +1,4 @@
-"""Offline longitudinal design of the F-16 (ROS-free). Work in progress: LQRy so far."""
+"""Offline longitudinal design of the F-16 (ROS-free). Work in progress: LQRy and the design grid."""
 
 from f16_design.lqry import LqryResult, lqry
 
