@@ -20,5 +20,5 @@ setup(
     description="Offline F-16 longitudinal design: EMF synthesis model, LQRy, margins, schedule",
     license="Apache-2.0",
     tests_require=["pytest"],
-    entry_points={"console_scripts": []},
+    entry_points={"console_scripts": ["f16-design = f16_design.cli.design_cli:main"]},
 )

@@ -107,7 +107,7 @@ class PointAnalysis:
     short_period: ModeInfo
     cap: float
     slow_modes: tuple[ModeInfo, ...]
-    step: StepMetrics
+    step: StepMetrics | None
     stick_force_per_g_n: float
     stick_force_per_knot_n: float
 
@@ -143,11 +143,16 @@ def plant_side(plant: PlantModel, st: AnalysisSettings) -> tuple[np.ndarray, ...
     return a, b, c, np.hstack([c_true, np.zeros((6, ns))])
 
 
-def _freq(a, b, c, d, w: np.ndarray) -> np.ndarray:
-    """Frequency response (len(w), p, m) of (A, B, C, D)."""
+def frequency_response(a, b, c, d, w: np.ndarray) -> np.ndarray:
+    """Frequency response (len(w), p, m) of (A, B, C, D): modal form C V (jw - L)^-1 V^-1 B + D
+    when the eigenvectors are well conditioned (cond < 1e8), a batched solve otherwise."""
     n = a.shape[0]
     if n == 0:
         return np.broadcast_to(d, (len(w),) + d.shape).astype(complex)
+    lam, v = np.linalg.eig(a)
+    if np.linalg.cond(v) < 1e8:
+        cv, vb = c @ v, np.linalg.solve(v, b)
+        return np.einsum("pk,wk,km->wpm", cv, 1.0 / (1j * w[:, None] - lam[None]), vb) + d[None]
     s = 1j * w[:, None, None] * np.eye(n)[None] - a[None]
     return c[None] @ np.linalg.solve(s, np.broadcast_to(b, (len(w),) + b.shape)) + d[None]
 
@@ -223,23 +228,25 @@ def _mode_from_pair(lams) -> ModeInfo:
     return ModeInfo(lams, abs(lam.real), 1.0 if lam.real < 0 else -1.0)
 
 
-def identify_modes(a: np.ndarray, b_dist: np.ndarray, c_q: np.ndarray,
+def identify_modes(a: np.ndarray, b_dist: np.ndarray, c_alpha: np.ndarray,
                    slow_limit_rad_s: float = 0.3) -> tuple[ModeInfo, tuple[ModeInfo, ...], np.ndarray]:
-    """Short-period-like pair: the complex pair in 0.5..20 rad/s with the largest residue in the
-    pitch-rate response to an elevator disturbance (two real roots if there is none); slow
-    modes: every eigenvalue below ``slow_limit_rad_s``."""
+    """Short-period-like pair: of the complex pairs between 0.5 and 12 rad/s, the one that
+    contributes most to the angle-of-attack step response to an elevator disturbance,
+    |residue / lambda| (two real roots, equivalent zeta > 1, if there is no complex pair);
+    slow modes: every eigenvalue below ``slow_limit_rad_s``."""
     lam, vl, vr = scipy.linalg.eig(a, left=True, right=True)
-    res = np.abs((c_q @ vr).ravel() * (vl.conj().T @ b_dist).ravel()
-                 / np.einsum("ij,ij->j", vl.conj(), vr))
-    band = (np.abs(lam) > 0.5) & (np.abs(lam) < 20.0)
+    res = np.abs((c_alpha @ vr).ravel() * (vl.conj().T @ b_dist).ravel()
+                 / np.einsum("ij,ij->j", vl.conj(), vr)) / np.maximum(np.abs(lam), 1e-12)
+    band = (np.abs(lam) > 0.5) & (np.abs(lam) < 12.0)
     cplx = [i for i in range(len(lam)) if band[i] and lam[i].imag > 1e-9]
-    if cplx:
-        i = max(cplx, key=lambda j: res[j])
-        sp = _mode_from_pair((lam[i], lam[i].conjugate()))
-    else:
-        reals = sorted([i for i in range(len(lam)) if band[i] and abs(lam[i].imag) <= 1e-9],
-                       key=lambda j: -res[j])[:2]
-        sp = _mode_from_pair(lam[reals]) if len(reals) == 2 else ModeInfo((), math.nan, math.nan)
+    reals = sorted([i for i in range(len(lam)) if band[i] and abs(lam[i].imag) <= 1e-9],
+                   key=lambda j: -res[j])[:2]
+    sp = ModeInfo((), math.nan, math.nan)
+    best_c = max(cplx, key=lambda j: res[j], default=None)
+    if best_c is not None and (len(reals) < 2 or 2 * res[best_c] >= res[reals[0]] + res[reals[1]]):
+        sp = _mode_from_pair((lam[best_c], lam[best_c].conjugate()))
+    elif len(reals) == 2:
+        sp = _mode_from_pair(lam[reals])
     slow = []
     for i in np.argsort(np.abs(lam)):
         if abs(lam[i]) >= slow_limit_rad_s or lam[i].imag < -1e-9:
@@ -276,12 +283,14 @@ def step_metrics(a, b_r, c_out, st: AnalysisSettings) -> StepMetrics:
 
 
 def analyse(plant: PlantModel, k: Controller, st: AnalysisSettings, *, n_alpha: float,
-            speed_term_g_per_mps: float) -> PointAnalysis:
-    """Every check of the analysis model at one design point."""
+            speed_term_g_per_mps: float, full: bool = True) -> PointAnalysis:
+    """Every check of the analysis model at one design point; ``full=False`` skips the disk
+    margin and the step response (NaN there), for the tuning search."""
     w = st.omega_rad_s
     ag, bg, cg, _ = plant_side(plant, st)
-    g = _freq(ag, bg, cg, np.zeros((cg.shape[0], 1)), w)[:, :, 0] * np.exp(-1j * w * st.delay_s)[:, None]
-    kc = _freq(k.a, k.b_y, k.c, k.d_y, w)[:, 0, :]
+    g = frequency_response(ag, bg, cg, np.zeros((cg.shape[0], 1)), w)[:, :, 0] * np.exp(-1j * w * st.delay_s)[:, None]
+    fb = k.feedback_part()
+    kc = frequency_response(fb.a, fb.b_y, fb.c, fb.d_y, w)[:, 0, :]
     kg = kc * g                                   # (nw, 5): K_j G_j
     l_u = -kg.sum(axis=1)
     margins = {"actuator": loop_margins(l_u, w)}
@@ -291,18 +300,21 @@ def analyse(plant: PlantModel, k: Controller, st: AnalysisSettings, *, n_alpha: 
         margins[name] = loop_margins(-kg[:, j] / (1.0 + l_u + kg[:, j]), w)
     a, b_r, c_out, b_dist, _ = closed_loop(plant, k, st)
     b_dist_full = np.vstack([b_dist, np.zeros((a.shape[0] - b_dist.shape[0], 1))])
-    sp, slow, lam = identify_modes(a, b_dist_full, c_out[2:3])
+    sp, slow, lam = identify_modes(a, b_dist_full, c_out[1:2])
     stable = bool(np.max(lam.real) < 0.0)
+    knot = 0.514444                              # m/s per knot
+    per_knot = st.stick_force_per_g_n * speed_term_g_per_mps * knot
+    cap_cl = cap(sp.wn_rad_s, n_alpha) if math.isfinite(sp.wn_rad_s) else math.nan
+    if not full:
+        return PointAnalysis(margins, math.nan, math.nan, lam, stable, sp, cap_cl, slow, None,
+                             math.nan, per_knot)
     # disk margin at the actuator input with the Pade delay (python-control, SISO)
     ap, bp, cp, dp = _pade_ss(st.delay_s, st.pade_order)
     npd, ng = ap.shape[0], ag.shape[0]
     g_pade = ct.ss(np.block([[ap, np.zeros((npd, ng))], [bg @ cp, ag]]), np.vstack([bp, bg @ dp]),
                    np.hstack([np.zeros((cg.shape[0], npd)), cg]), np.zeros((cg.shape[0], 1)))
-    loop = -(ct.ss(k.a, k.b_y, k.c, k.d_y) * g_pade)
+    loop = -(ct.ss(fb.a, fb.b_y, fb.c, fb.d_y) * g_pade)
     _, dgm, dpm = ct.disk_margins(loop, w[w > 1e-2][::4])
-    step = step_metrics(a, b_r, c_out[[0, 1, 2, 3, 4, 5, 6]], st)
-    knot = 0.514444
-    return PointAnalysis(margins, float(dgm), float(dpm), lam, stable, sp,
-                         cap(sp.wn_rad_s, n_alpha) if math.isfinite(sp.wn_rad_s) else math.nan,
-                         slow, step, st.stick_force_per_g_n / (1.0 + step.error_at_5s_g),
-                         st.stick_force_per_g_n * speed_term_g_per_mps * knot)
+    step = step_metrics(a, b_r, c_out, st)
+    return PointAnalysis(margins, float(dgm), float(dpm), lam, stable, sp, cap_cl, slow, step,
+                         st.stick_force_per_g_n / (1.0 + step.error_at_5s_g), per_knot)

@@ -27,12 +27,14 @@ sec. 0 lesson 2, sec. 2.7, sec. 3.4).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import control as ct
 import numpy as np
 import scipy.linalg
 
+from f16_design.handling import TargetZeros
 from f16_design.synthesis import (
     SL_ACT,
     SL_I,
@@ -83,9 +85,14 @@ def _plant_with_actuator(plant: PlantModel, wa: float):
 
 
 def command_generator(plant: PlantModel, *, omega: float, zeta: float, speed_term_g_per_mps: float,
-                      delay_s: float, actuator_bandwidth_rad_s: float
+                      delay_s: float, actuator_bandwidth_rad_s: float, slow_zeta_min: float = 0.08
                       ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(num (6 x n), den (n,), reflected zeros) of the command generator of the module docstring."""
+    """(num (6 x n), den (n,), moved zeros) of the command generator of the module docstring.
+
+    Zeros of G_e in the right half-plane are reflected; slow ones (|z| < 0.3 rad/s, the
+    speed / flight-path pair an Nz-plus-speed law leaves, zeta ~ 0.01-0.1) with damping below
+    ``slow_zeta_min`` get that damping at the same frequency, so the desired response has no
+    lightly damped phugoid; the feedback integral absorbs the slow mismatch."""
     a, b = _plant_with_actuator(plant, actuator_bandwidth_rad_s)
     c = np.zeros((5, 5))
     c[:4, :4] = np.eye(4)
@@ -99,8 +106,11 @@ def command_generator(plant: PlantModel, *, omega: float, zeta: float, speed_ter
     nums[np.abs(nums) < 1e-12 * np.abs(nums).max(axis=1, keepdims=True)] = 0.0   # round-off
     n_e = np.trim_zeros(nums[4], "f")
     z = np.roots(n_e)
-    bad = z[z.real > 0]
     z_mp = np.where(z.real > 0, -z.real + 0j + 1j * z.imag, z)
+    slow = (np.abs(z_mp) < 0.3) & (np.abs(z_mp.imag) > 1e-12) & (-z_mp.real < slow_zeta_min * np.abs(z_mp))
+    wz = np.abs(z_mp[slow])
+    z_mp[slow] = -slow_zeta_min * wz + 1j * np.sign(z_mp[slow].imag) * wz * math.sqrt(1 - slow_zeta_min ** 2)
+    bad = z[(z.real > 0) | slow]
     n_e_mp = np.real(np.poly(z_mp)) * n_e[0]
     n_e_mp *= np.polyval(n_e, 0.0) / np.polyval(n_e_mp, 0.0)      # same static gain and sign
     w2 = omega * omega
@@ -115,18 +125,23 @@ def command_generator(plant: PlantModel, *, omega: float, zeta: float, speed_ter
     return num / g_den[0], g_den / g_den[0], bad
 
 
-def law_point(model: SynthesisModel, k: np.ndarray, plant: PlantModel, *, speed_term_g_per_mps: float,
-              delay_s: float, actuator_bandwidth_rad_s: float, filter_pole_ratio: float) -> LawPoint:
-    """Collect the law's numbers from the synthesis model, its LQRy gain and the plant."""
+def law_point(model: SynthesisModel, k: np.ndarray, plant: PlantModel, *, command_model: TargetZeros,
+              speed_term_g_per_mps: float,
+              delay_s: float, actuator_bandwidth_rad_s: float, filter_pole_ratio: float,
+              generator_slow_zeta_min: float = 0.08) -> LawPoint:
+    """Collect the law's numbers from the synthesis model, its LQRy gain and the plant; the
+    command model M takes (omega, zeta) of ``command_model`` (the handling-quality target), the
+    shaping filter the synthesis model's target zeros (the tuning knob)."""
     k = np.asarray(k, dtype=float).ravel()
-    zs = model.zeros
-    w_num, w_den = shaping_filter_tf(zs, filter_pole_ratio)
-    g_num, g_den, _ = command_generator(plant, omega=zs.omega_rad_s, zeta=zs.zeta,
+    w_num, w_den = shaping_filter_tf(model.zeros, filter_pole_ratio)
+    cm = command_model
+    g_num, g_den, _ = command_generator(plant, omega=cm.omega_rad_s, zeta=cm.zeta,
                                         speed_term_g_per_mps=speed_term_g_per_mps, delay_s=delay_s,
-                                        actuator_bandwidth_rad_s=actuator_bandwidth_rad_s)
+                                        actuator_bandwidth_rad_s=actuator_bandwidth_rad_s,
+                                        slow_zeta_min=generator_slow_zeta_min)
     return LawPoint(k[SL_PLANT].copy(), float(k[SL_ACT][0]), float(k[SL_PADE][0]), k[SL_W].copy(),
                     float(k[SL_I][0]), w_num, w_den, g_num, g_den, speed_term_g_per_mps, delay_s,
-                    actuator_bandwidth_rad_s, zs.omega_rad_s, zs.zeta)
+                    actuator_bandwidth_rad_s, cm.omega_rad_s, cm.zeta)
 
 
 @dataclass(frozen=True)
@@ -140,6 +155,14 @@ class Controller:
     d_y: np.ndarray
     d_r: np.ndarray
     state_names: tuple[str, ...]
+
+    def feedback_part(self) -> Controller:
+        """The states reachable from the measurements (the command generator removed): the
+        same transfer from y to u, better conditioned for frequency responses."""
+        keep = [i for i, n in enumerate(self.state_names) if not n.startswith("generator")]
+        ix = np.ix_(keep, keep)
+        return Controller(self.a[ix], self.b_y[keep], self.b_r[keep], self.c[:, keep], self.d_y,
+                          self.d_r, tuple(self.state_names[i] for i in keep))
 
     def ss(self, *, with_command: bool = False) -> ct.StateSpace:
         b = np.hstack([self.b_y, self.b_r]) if with_command else self.b_y

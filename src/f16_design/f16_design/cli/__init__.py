@@ -1,0 +1,1 @@
+"""Command-line tools of f16_design."""

@@ -1,0 +1,234 @@
+"""The gain-schedule contract between ``f16_design`` (writes) and the control law (flies).
+
+File: YAML, ``schema: f16_gain_schedule``, ``schema_version: 1``. Scheduling variables, on a
+rectilinear grid, in this order: static pressure (Pa), Mach, xcg (fraction of c-bar), weight
+factor (relative to the nominal weight). Static pressure and Mach are what the air-data system
+measures, and with them qbar = 0.7 p M^2, so the grid spans the (qbar, Mach) envelope while
+staying rectilinear. Each field in ``POINT_FIELDS`` is stored with its unit, its full shape
+(grid shape + per-point shape) and its values flattened row-major. Loading checks every key,
+shape, unit and value and raises ``ScheduleError`` naming the bad field. ``GainSchedule.at``
+interpolates every field multilinearly (``scipy.interpolate.RegularGridInterpolator``) and holds
+the edge value outside the grid (reported by ``clamped``).
+
+Filters are stored as transfer-function coefficients, highest power first; the gains on their
+states refer to the controllable-canonical realisation of ``scipy.signal.tf2ss``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import yaml
+from scipy.interpolate import RegularGridInterpolator
+
+SCHEMA = "f16_gain_schedule"
+SCHEMA_VERSION = 1
+DEFAULT_SCHEDULE = Path(__file__).resolve().parent / "config" / "gain_schedule.yaml"
+
+VARIABLES: tuple[tuple[str, str], ...] = (
+    ("static_pressure_pa", "Pa"), ("mach", "1"), ("xcg", "c-bar"), ("weight_factor", "1"))
+
+# name -> (unit, per-point shape; -1 = the same length at every point, fixed by the file)
+POINT_FIELDS: dict[str, tuple[str, tuple[int, ...]]] = {
+    "k_plant": ("rad per (m/s, rad, rad/s, rad)", (4,)),
+    "k_elevator_dev": ("rad/rad", ()),
+    "k_delay_dev": ("rad per unit state", ()),
+    "k_shaping": ("rad per unit state", (3,)),
+    "k_integral": ("rad/(g s)", ()),
+    "shaping_num": ("1, coefficients of s^k", (4,)),
+    "shaping_den": ("1, coefficients of s^k", (4,)),
+    "generator_num": ("per g, coefficients of s^k", (6, -1)),
+    "generator_den": ("1, coefficients of s^k", (-1,)),
+    "model_omega_rad_s": ("rad/s", ()),
+    "model_zeta": ("1", ()),
+    "alpha_trim_rad": ("rad", ()),
+    "elevator_trim_rad": ("rad", ()),
+    "throttle_trim": ("1", ()),
+    "qbar_pa": ("Pa", ()),
+}
+CONSTANTS: dict[str, str] = {"speed_term_g_per_mps": "g/(m/s)", "delay_s": "s",
+                             "actuator_bandwidth_rad_s": "rad/s"}
+MEASUREMENTS = ("vt_mps", "alpha_rad", "q_rps", "theta_rad", "nz_g")
+GENERATOR_OUTPUTS = ("elevator_ff_rad", "vt_ref_mps", "alpha_ref_rad", "q_ref_rps", "theta_ref_rad",
+                     "nz_target_g")
+
+
+class ScheduleError(ValueError):
+    """The schedule file is malformed; the message names the field."""
+
+
+@dataclass
+class GainSchedule:
+    """Breakpoints per variable, per-point field arrays (grid shape + point shape), constants,
+    per-point records (design status, targets, achieved margins) and free metadata."""
+
+    breakpoints: dict[str, np.ndarray]
+    fields: dict[str, np.ndarray]
+    constants: dict[str, float]
+    points: list[dict] = field(default_factory=list)
+    metadata: dict = field(default_factory=dict)
+    _interp: RegularGridInterpolator | None = field(default=None, repr=False, compare=False)
+
+    @property
+    def grid_shape(self) -> tuple[int, ...]:
+        return tuple(len(self.breakpoints[v]) for v, _ in VARIABLES)
+
+    def validate(self) -> None:
+        for name, _ in VARIABLES:
+            b = self.breakpoints.get(name)
+            if b is None:
+                raise ScheduleError(f"scheduling variable {name!r} missing")
+            if b.ndim != 1 or b.size == 0 or not np.all(np.isfinite(b)):
+                raise ScheduleError(f"breakpoints of {name!r} must be a non-empty list of finite numbers")
+            if np.any(np.diff(b) <= 0):
+                raise ScheduleError(f"breakpoints of {name!r} must increase strictly")
+        gs = self.grid_shape
+        for name, (_, shape) in POINT_FIELDS.items():
+            a = self.fields.get(name)
+            if a is None:
+                raise ScheduleError(f"field {name!r} missing")
+            if a.shape[:4] != gs or len(a.shape) != 4 + len(shape) or any(
+                    s != -1 and s != t for s, t in zip(shape, a.shape[4:])):
+                want = gs + tuple("n" if s == -1 else s for s in shape)
+                raise ScheduleError(f"field {name!r} has shape {a.shape}, expected {want}")
+            if not np.all(np.isfinite(a)):
+                raise ScheduleError(f"field {name!r} contains NaN or Inf")
+        if self.fields["generator_num"].shape[-1] != self.fields["generator_den"].shape[-1]:
+            raise ScheduleError("field 'generator_num' must have as many coefficients as 'generator_den'")
+        for name in CONSTANTS:
+            v = self.constants.get(name)
+            if v is None or not math.isfinite(v):
+                raise ScheduleError(f"constant {name!r} missing or not finite")
+
+    # -- interpolation -------------------------------------------------------------------
+    def _build(self) -> RegularGridInterpolator:
+        dims = [i for i, n in enumerate(self.grid_shape) if n > 1]
+        gs = self.grid_shape
+        flat = np.concatenate([self.fields[n].reshape(gs + (-1,)) for n in POINT_FIELDS], axis=-1)
+        idx = tuple(slice(None) if i in dims else 0 for i in range(4))
+        pts = [self.breakpoints[VARIABLES[i][0]] for i in dims]
+        self._dims = dims
+        return RegularGridInterpolator(pts, flat[idx], method="linear", bounds_error=False,
+                                       fill_value=None) if dims else None
+
+    def at(self, static_pressure_pa: float, mach: float, xcg: float, weight_factor: float
+           ) -> dict[str, np.ndarray]:
+        """Every point field interpolated at the flight condition (edge held outside)."""
+        x = np.array([static_pressure_pa, mach, xcg, weight_factor], dtype=float)
+        if not np.all(np.isfinite(x)):
+            raise ValueError(f"scheduling variables must be finite, got {x.tolist()}")
+        if self._interp is None:
+            self._interp = self._build() or False
+        for i, (name, _) in enumerate(VARIABLES):
+            b = self.breakpoints[name]
+            x[i] = min(max(x[i], b[0]), b[-1])
+        if self._interp is False:
+            flat = np.concatenate([self.fields[n].reshape(self.grid_shape + (-1,))[0, 0, 0, 0]
+                                   for n in POINT_FIELDS])
+        else:
+            flat = self._interp(x[self._dims][None])[0]
+        out, i = {}, 0
+        for name in POINT_FIELDS:
+            shp = self.fields[name].shape[4:]
+            n = int(np.prod(shp)) if shp else 1
+            out[name] = flat[i:i + n].reshape(shp) if shp else float(flat[i])
+            i += n
+        return out
+
+    def clamped(self, static_pressure_pa: float, mach: float, xcg: float, weight_factor: float
+                ) -> list[str]:
+        """Names of the scheduling variables outside the grid (held at the edge)."""
+        x = (static_pressure_pa, mach, xcg, weight_factor)
+        return [n for (n, _), v in zip(VARIABLES, x)
+                if not self.breakpoints[n][0] <= v <= self.breakpoints[n][-1]]
+
+    # -- file I/O ------------------------------------------------------------------------
+    def to_dict(self) -> dict:
+        self.validate()
+        return {
+            "schema": SCHEMA,
+            "schema_version": SCHEMA_VERSION,
+            **({"metadata": self.metadata} if self.metadata else {}),
+            "constants": {n: {"value": float(self.constants[n]), "unit": u} for n, u in CONSTANTS.items()},
+            "scheduling": [{"name": n, "unit": u, "breakpoints": [float(v) for v in self.breakpoints[n]]}
+                           for n, u in VARIABLES],
+            "fields": {n: {"unit": POINT_FIELDS[n][0], "shape": list(self.fields[n].shape),
+                           "values": [float(v) for v in self.fields[n].ravel()]}
+                       for n in POINT_FIELDS},
+            "points": self.points,
+        }
+
+    def save(self, path: str | Path) -> None:
+        text = yaml.safe_dump(self.to_dict(), sort_keys=False, default_flow_style=None, width=100)
+        Path(path).write_text("# F-16 longitudinal gain schedule; generated by f16-design, do not edit.\n"
+                              + text)
+
+
+def _require(d: dict, key: str, where: str):
+    if not isinstance(d, dict) or key not in d:
+        raise ScheduleError(f"missing key {where + key!r}")
+    return d[key]
+
+
+def _array(v, where: str) -> np.ndarray:
+    try:
+        a = np.asarray(v, dtype=float)
+    except (TypeError, ValueError):
+        raise ScheduleError(f"{where!r} must hold numbers") from None
+    return a
+
+
+def from_dict(d: dict) -> GainSchedule:
+    """Parse and validate a schedule dictionary (as read from YAML)."""
+    if not isinstance(d, dict):
+        raise ScheduleError("the file does not hold a mapping")
+    if d.get("schema") != SCHEMA:
+        raise ScheduleError(f"'schema' must be {SCHEMA!r}, got {d.get('schema')!r}")
+    if d.get("schema_version") != SCHEMA_VERSION:
+        raise ScheduleError(f"'schema_version' must be {SCHEMA_VERSION}, got {d.get('schema_version')!r}")
+    consts = _require(d, "constants", "")
+    constants = {}
+    for name, unit in CONSTANTS.items():
+        c = _require(consts, name, "constants.")
+        if _require(c, "unit", f"constants.{name}.") != unit:
+            raise ScheduleError(f"unit mismatch in 'constants.{name}': {c['unit']!r}, expected {unit!r}")
+        constants[name] = float(_array(_require(c, "value", f"constants.{name}."), f"constants.{name}"))
+    sched = _require(d, "scheduling", "")
+    if not isinstance(sched, list) or [s.get("name") if isinstance(s, dict) else None for s in sched] != [
+            n for n, _ in VARIABLES]:
+        raise ScheduleError(f"'scheduling' must list the variables {[n for n, _ in VARIABLES]} in order")
+    breakpoints = {}
+    for s, (name, unit) in zip(sched, VARIABLES):
+        if s.get("unit") != unit:
+            raise ScheduleError(f"unit mismatch in 'scheduling.{name}': {s.get('unit')!r}, expected {unit!r}")
+        breakpoints[name] = _array(_require(s, "breakpoints", f"scheduling.{name}."), f"scheduling.{name}")
+    fields_d = _require(d, "fields", "")
+    fields = {}
+    for name, (unit, _) in POINT_FIELDS.items():
+        f = _require(fields_d, name, "fields.")
+        if _require(f, "unit", f"fields.{name}.") != unit:
+            raise ScheduleError(f"unit mismatch in 'fields.{name}': {f['unit']!r}, expected {unit!r}")
+        shape = tuple(int(x) for x in _require(f, "shape", f"fields.{name}."))
+        vals = _array(_require(f, "values", f"fields.{name}."), f"fields.{name}.values").ravel()
+        if vals.size != int(np.prod(shape)):
+            raise ScheduleError(f"field {name!r}: {vals.size} values do not fill shape {list(shape)}")
+        fields[name] = vals.reshape(shape)
+    gs = GainSchedule(breakpoints, fields, constants, list(d.get("points", [])), d.get("metadata", {}))
+    gs.validate()
+    return gs
+
+
+def load_schedule(path: str | Path = DEFAULT_SCHEDULE) -> GainSchedule:
+    """Load and validate a schedule file; errors name the file and the bad field."""
+    p = Path(path)
+    if not p.is_file():
+        raise ScheduleError(f"{p}: no such schedule file (run f16-design to generate it)")
+    try:
+        return from_dict(yaml.safe_load(p.read_text()))
+    except ScheduleError as e:
+        raise ScheduleError(f"{p}: {e}") from None
+    except yaml.YAMLError as e:
+        raise ScheduleError(f"{p}: not valid YAML ({e})") from None
