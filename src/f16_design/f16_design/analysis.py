@@ -21,6 +21,7 @@ import scipy.linalg
 from f16_design.controller import MEASUREMENTS, Controller
 from f16_design.handling import cap
 from f16_design.synthesis import PlantModel
+from f16_plant.units import KNOT
 
 LOW_BAND_RAD_S = 2 * math.pi * 0.06     # MIL-F-9490D Table III: modes below 0.06 Hz
 
@@ -230,14 +231,17 @@ def _mode_from_pair(lams) -> ModeInfo:
 
 def identify_modes(a: np.ndarray, b_dist: np.ndarray, c_alpha: np.ndarray,
                    slow_limit_rad_s: float = 0.3) -> tuple[ModeInfo, tuple[ModeInfo, ...], np.ndarray]:
-    """Short-period-like pair: of the complex pairs between 0.5 and 12 rad/s, the one that
-    contributes most to the angle-of-attack step response to an elevator disturbance,
-    |residue / lambda| (two real roots, equivalent zeta > 1, if there is no complex pair);
-    slow modes: every eigenvalue below ``slow_limit_rad_s``."""
+    """Short-period-like pair: of the complex pairs between 1 and 12 rad/s (Level 1 needs
+    omega_sp >= 1 rad/s; 0.5..12 if there is none), the one that contributes most to the
+    angle-of-attack step response to an elevator disturbance, |residue / lambda| (two real roots,
+    equivalent zeta > 1, if there is no complex pair); slow modes: every eigenvalue below
+    ``slow_limit_rad_s``."""
     lam, vl, vr = scipy.linalg.eig(a, left=True, right=True)
     res = np.abs((c_alpha @ vr).ravel() * (vl.conj().T @ b_dist).ravel()
                  / np.einsum("ij,ij->j", vl.conj(), vr)) / np.maximum(np.abs(lam), 1e-12)
-    band = (np.abs(lam) > 0.5) & (np.abs(lam) < 12.0)
+    band = (np.abs(lam) >= 1.0) & (np.abs(lam) < 12.0)
+    if not np.any(band & (lam.imag > 1e-9)):
+        band = (np.abs(lam) > 0.5) & (np.abs(lam) < 12.0)
     cplx = [i for i in range(len(lam)) if band[i] and lam[i].imag > 1e-9]
     reals = sorted([i for i in range(len(lam)) if band[i] and abs(lam[i].imag) <= 1e-9],
                    key=lambda j: -res[j])[:2]
@@ -288,7 +292,8 @@ def analyse(plant: PlantModel, k: Controller, st: AnalysisSettings, *, n_alpha: 
     margin and the step response (NaN there), for the tuning search."""
     w = st.omega_rad_s
     ag, bg, cg, _ = plant_side(plant, st)
-    g = frequency_response(ag, bg, cg, np.zeros((cg.shape[0], 1)), w)[:, :, 0] * np.exp(-1j * w * st.delay_s)[:, None]
+    g = frequency_response(ag, bg, cg, np.zeros((cg.shape[0], 1)), w)[:, :, 0]
+    g = g * np.exp(-1j * w * st.delay_s)[:, None]
     fb = k.feedback_part()
     kc = frequency_response(fb.a, fb.b_y, fb.c, fb.d_y, w)[:, 0, :]
     kg = kc * g                                   # (nw, 5): K_j G_j
@@ -302,8 +307,7 @@ def analyse(plant: PlantModel, k: Controller, st: AnalysisSettings, *, n_alpha: 
     b_dist_full = np.vstack([b_dist, np.zeros((a.shape[0] - b_dist.shape[0], 1))])
     sp, slow, lam = identify_modes(a, b_dist_full, c_out[1:2])
     stable = bool(np.max(lam.real) < 0.0)
-    knot = 0.514444                              # m/s per knot
-    per_knot = st.stick_force_per_g_n * speed_term_g_per_mps * knot
+    per_knot = st.stick_force_per_g_n * speed_term_g_per_mps * KNOT
     cap_cl = cap(sp.wn_rad_s, n_alpha) if math.isfinite(sp.wn_rad_s) else math.nan
     if not full:
         return PointAnalysis(margins, math.nan, math.nan, lam, stable, sp, cap_cl, slow, None,

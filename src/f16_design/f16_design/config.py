@@ -8,10 +8,10 @@ from pathlib import Path
 
 import numpy as np
 import yaml
+from f16_plant.units import LBF
 
 from f16_design.analysis import AnalysisSettings, SensorSpec
 from f16_design.controller import MEASUREMENTS
-from f16_plant.units import LBF
 
 DEFAULT_DESIGN = Path(__file__).resolve().parent / "config" / "design.yaml"
 

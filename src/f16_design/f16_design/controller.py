@@ -32,7 +32,7 @@ from dataclasses import dataclass
 
 import control as ct
 import numpy as np
-import scipy.linalg
+from f16_fcs.schedule import GENERATOR_OUTPUTS, MEASUREMENTS  # noqa: F401  (the contract's names)
 
 from f16_design.handling import TargetZeros
 from f16_design.synthesis import (
@@ -47,9 +47,6 @@ from f16_design.synthesis import (
     shaping_filter_tf,
 )
 
-MEASUREMENTS = ("vt_mps", "alpha_rad", "q_rps", "theta_rad", "nz_g")
-GENERATOR_OUTPUTS = ("elevator_ff_rad", "vt_ref_mps", "alpha_ref_rad", "q_ref_rps", "theta_ref_rad",
-                     "nz_target_g")
 FEEDBACK_STATES = ("elevator_dev_rad", "delay_dev", "w1", "w2", "w3", "integral")
 
 

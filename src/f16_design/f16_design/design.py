@@ -3,10 +3,12 @@
 Target-zero tuning (the thesis' knob, design-reference.md sec. 3.4): every combination of
 the tuning lists in design.yaml (CAP target -> omega_z, long-period zero factor, LQ weight
 scale, speed penalty) is designed and analysed. A candidate is *feasible* when it meets every
-requirement with the tuning buffers added to the margin limits; the choice is the feasible
-candidate whose closed-loop CAP is nearest ``cap_preferred`` (log distance), ties broken by the
-larger worst phase margin. With no feasible candidate the choice minimises the total normalised
-shortfall of the unbuffered requirements, and the report lists every one it misses.
+requirement with the tuning buffers added to the margin limits. So that the targets and the gains
+vary smoothly over the envelope, one common candidate (feasible at the most points) is used
+wherever it is feasible; elsewhere the choice is the feasible candidate whose closed-loop CAP is
+nearest ``cap_preferred`` (log distance), ties broken by the larger worst phase margin. With no
+feasible candidate the choice minimises the total normalised shortfall of the unbuffered
+requirements, and the report lists every one it misses.
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
+from f16_plant.atmosphere import isa1976
 
 from f16_design.analysis import PointAnalysis, analyse
 from f16_design.config import DesignConfig
@@ -31,7 +34,6 @@ from f16_design.synthesis import (
     synthesis_model,
 )
 from f16_plant import TrimResult, linearize, nominal, trim
-from f16_plant.atmosphere import isa1976
 
 
 @dataclass(frozen=True)
@@ -130,8 +132,8 @@ def _worst(an: PointAnalysis) -> tuple[float, float]:
     return gm, pm
 
 
-def design_point(point: GridPoint, cfg: DesignConfig) -> PointDesign:
-    """Trim, linearise and tune the design at ``point`` (module docstring)."""
+def evaluate_candidates(point: GridPoint, cfg: DesignConfig) -> list[CandidateResult]:
+    """Quick analysis (no disk margin, no step) of every tuning candidate at ``point``."""
     tr, plant, _ = plant_at(point)
     req, tun = cfg.requirements, cfg.tuning
     results: list[CandidateResult] = []
@@ -147,12 +149,40 @@ def design_point(point: GridPoint, cfg: DesignConfig) -> PointDesign:
         gm, pm = _worst(an)
         results.append(CandidateResult(cand, all(c.passed for c in buffered), total_shortfall(plain),
                                        an.cap, an.short_period.zeta, gm, pm))
+    return results
+
+
+def preference(r: CandidateResult, cap_preferred: float) -> tuple[float, float]:
+    """Sort key among feasible candidates: |log(CAP / preferred)|, then the larger worst PM."""
+    d = abs(math.log(r.cap / cap_preferred)) if r.cap > 0 and math.isfinite(r.cap) else math.inf
+    return d, -r.worst_phase_margin_deg
+
+
+def common_candidate(all_results: list[list[CandidateResult]], cap_preferred: float) -> Candidate:
+    """The candidate feasible at the most points (ties: the best mean preference), used wherever
+    it is feasible so that the targets and gains vary smoothly over the envelope."""
+    cands = [r.candidate for r in all_results[0]]
+    def score(i: int):
+        rs = [res[i] for res in all_results]
+        pref = [preference(r, cap_preferred)[0] for r in rs if r.feasible]
+        return (-sum(r.feasible for r in rs), float(np.mean(pref)) if pref else math.inf)
+    return cands[min(range(len(cands)), key=score)]
+
+
+def design_point(point: GridPoint, cfg: DesignConfig, *, results: list[CandidateResult] | None = None,
+                 preferred: Candidate | None = None) -> PointDesign:
+    """Trim, linearise and tune the design at ``point`` (module docstring); ``preferred`` is
+    taken if it is feasible here (``common_candidate``)."""
+    tr, plant, _ = plant_at(point)
+    req, tun = cfg.requirements, cfg.tuning
+    if results is None:
+        results = evaluate_candidates(point, cfg)
 
     def pref(r: CandidateResult) -> tuple[float, float]:
-        d = abs(math.log(r.cap / tun.cap_preferred)) if r.cap > 0 and math.isfinite(r.cap) else math.inf
-        return d, -r.worst_phase_margin_deg
+        return preference(r, tun.cap_preferred)
 
     feasible = sorted((r for r in results if r.feasible), key=pref)
+    feasible.sort(key=lambda r: r.candidate != preferred)          # stable: preferred first
     ranked = feasible + sorted((r for r in results if not r.feasible and math.isfinite(r.shortfall)),
                                key=lambda r: (r.shortfall, pref(r)))
     if not ranked:
@@ -167,14 +197,24 @@ def design_point(point: GridPoint, cfg: DesignConfig) -> PointDesign:
             break
     r, zs, w, law, an, checks = best
     p_s = float(isa1976(point.altitude_m)[1])
-    return PointDesign(point, tr.qbar_pa, tr.mach, p_s, tr.alpha_rad, tr.elevator_rad, tr.throttle, n_alpha_g_per_rad(plant.a, plant.airspeed_mps),
+    return PointDesign(point, tr.qbar_pa, tr.mach, p_s, tr.alpha_rad, tr.elevator_rad, tr.throttle,
+                       n_alpha_g_per_rad(plant.a, plant.airspeed_mps),
                        -float(plant.a[1, 1]), r.candidate, zs, w, law, an, checks, results)
 
 
-def design_point_safe(args: tuple[GridPoint, DesignConfig]) -> PointDesign | tuple[GridPoint, str]:
-    """``design_point`` for a process pool: a failure comes back as (point, reason)."""
+def evaluate_safe(args: tuple[GridPoint, DesignConfig]) -> list[CandidateResult] | str:
+    """``evaluate_candidates`` for a process pool: a failure comes back as its reason."""
     point, cfg = args
     try:
-        return design_point(point, cfg)
-    except (ValueError, np.linalg.LinAlgError) as e:   # TrimError, EnvelopeError, config errors
+        return evaluate_candidates(point, cfg)
+    except (ValueError, np.linalg.LinAlgError) as e:   # TrimError, EnvelopeError
+        return f"{type(e).__name__}: {e}"
+
+
+def design_point_safe(args) -> PointDesign | tuple[GridPoint, str]:
+    """``design_point`` for a process pool: a failure comes back as (point, reason)."""
+    point, cfg, results, preferred = args
+    try:
+        return design_point(point, cfg, results=results, preferred=preferred)
+    except (ValueError, np.linalg.LinAlgError) as e:
         return point, f"{type(e).__name__}: {e}"

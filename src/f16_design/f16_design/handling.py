@@ -16,7 +16,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-
 from f16_plant.units import G0_MPS2
 
 ZETA_SP_MIN, ZETA_SP_MAX = 0.35, 1.30

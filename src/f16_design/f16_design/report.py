@@ -16,8 +16,8 @@ from f16_design.analysis import AnalysisSettings, frequency_response, plant_side
 from f16_design.controller import linear_controller, model_step_response  # noqa: E402
 from f16_design.design import PointDesign, plant_at  # noqa: E402
 from f16_design.run import DesignRun  # noqa: E402
+from f16_plant.units import FT  # noqa: E402
 
-FT = 0.3048
 GROUPS = (("GM", "gain"), ("PM", "phase margin"), ("DGM", "disk"), ("zeta_sp", "short-period damping"),
           ("CAP", "CAP"), ("slow", "slow mode"), ("stable", "stable"))
 
@@ -54,7 +54,8 @@ def _fig_bode_nichols(run: DesignRun, picks: list[PointDesign], out: Path) -> st
         mag = 20 * np.log10(np.abs(lw))
         ph = np.degrees(np.unwrap(np.angle(lw)))
         m = d.analysis.margins["actuator"]
-        lab = f"{d.point.altitude_m / FT:,.0f} ft M{d.point.mach:.2f}: PM {m.phase_margin_deg:.0f} deg, GM {m.gain_increase_db:.1f} dB"
+        lab = (f"{d.point.altitude_m / FT:,.0f} ft M{d.point.mach:.2f}: PM {m.phase_margin_deg:.0f} deg, "
+               f"GM {m.gain_increase_db:.1f} dB")
         ax[0].semilogx(w, mag, label=lab)
         ax[1].semilogx(w, ph)
         ax[2].plot(ph, mag)
@@ -163,8 +164,11 @@ def _picks(run: DesignRun) -> list[PointDesign]:
 
 def reference_point(run: DesignRun) -> PointDesign:
     """The design nearest 15 000 ft / 500 ft/s, xcg 0.30, nominal weight (the published point)."""
-    return min(run.designs, key=lambda d: (abs(d.point.altitude_m - 4572) / 1000 + abs(d.point.airspeed_mps - 152.4) / 30
-                                           + abs(d.point.xcg - 0.30) * 10 + abs(d.point.weight_factor - 1.0) * 10))
+    def distance(d: PointDesign) -> float:
+        p = d.point
+        return (abs(p.altitude_m - 4572) / 1000 + abs(p.airspeed_mps - 152.4) / 30 + abs(p.xcg - 0.30) * 10
+                + abs(p.weight_factor - 1.0) * 10)
+    return min(run.designs, key=distance)
 
 
 def worst_cases(run: DesignRun) -> list[tuple[str, float, str]]:
@@ -178,13 +182,14 @@ def worst_cases(run: DesignRun) -> list[tuple[str, float, str]]:
             v, d = (min if lowest else max)(vals, key=lambda t: t[0])
             rows.append((name, v, str(d.point)))
 
+    def margin(d: PointDesign, loop: str, attr: str) -> float:
+        m = d.analysis.margins.get(loop)
+        return getattr(m, attr) if m else math.inf
+
     for loop in ("actuator", "vt_mps", "alpha_rad", "q_rps", "theta_rad", "nz_g"):
-        worst(f"gain-increase margin, {loop} (dB)", lambda d, lp=loop: d.analysis.margins[lp].gain_increase_db
-              if lp in d.analysis.margins else math.inf)
-        worst(f"gain-reduction margin, {loop} (dB)", lambda d, lp=loop: d.analysis.margins[lp].gain_reduction_db
-              if lp in d.analysis.margins else math.inf)
-        worst(f"phase margin, {loop} (deg)", lambda d, lp=loop: d.analysis.margins[lp].phase_margin_deg
-              if lp in d.analysis.margins else math.inf)
+        worst(f"gain-increase margin, {loop} (dB)", lambda d, lp=loop: margin(d, lp, "gain_increase_db"))
+        worst(f"gain-reduction margin, {loop} (dB)", lambda d, lp=loop: margin(d, lp, "gain_reduction_db"))
+        worst(f"phase margin, {loop} (deg)", lambda d, lp=loop: margin(d, lp, "phase_margin_deg"))
     worst("disk gain margin, actuator (dB)", lambda d: d.analysis.disk_gain_margin_db)
     worst("disk phase margin, actuator (deg)", lambda d: d.analysis.disk_phase_margin_deg)
     worst("zeta_sp (lowest)", lambda d: d.analysis.short_period.zeta)
@@ -211,12 +216,14 @@ def write_report(run: DesignRun, out_dir: str | Path, schedule_path: str | Path)
     filled = [p for p in run.schedule.points if p["status"] == "filled"]
     cells_ok = sum(c.passed for c in run.cells)
     cells_in = [c for c in run.cells if not c.outside]
-    L = [f"# F-16 longitudinal EMF design report (f16_design {run.schedule.metadata.get('version', '?')})", "",
+    version = run.schedule.metadata.get("version", "?")
+    L = [f"# F-16 longitudinal EMF design report (f16_design {version})", "",
          f"Schedule: `{schedule_path}`. Grid: {len(run.grid.points())} nodes; {len(run.designs)} designed, "
          f"{len(run.skipped)} skipped (listed below), {len(filled)} filled from a neighbour. "
          f"Design of the points: {run.design_time_s:.1f} s, whole run {run.wall_time_s:.1f} s.", "",
          f"**Requirements met at {n_pass} of {len(run.designs)} designed points; at {cells_ok} of "
-         f"{len(cells_in)} cell centres (inside the trim envelope) with interpolated gains.** Every shortfall is listed with its size.",
+         f"{len(cells_in)} cell centres (inside the trim envelope) with interpolated gains.** "
+         "Every shortfall is listed with its size.",
          "", "Requirements (80 ms delay in the loop): GM >= 6 dB both ways and PM >= 45 deg at the actuator "
          "input and at each sensor break; disk GM >= 6 dB at the actuator input; zeta_sp 0.35..1.30; "
          "CAP 0.28..3.6 1/(g s^2); every slow oscillatory mode zeta >= 0.04. Crossings below 0.06 Hz "
@@ -237,7 +244,8 @@ def write_report(run: DesignRun, out_dir: str | Path, schedule_path: str | Path)
           "buffers. Moving the short-period zeros up (larger CAP target) raises the closed-loop CAP and "
           "costs phase margin; the long-period zero and the weight scale move the gain margins.", "",
           "## Every designed point", "",
-          "| point | qbar kPa | chosen (CAP tgt, a_z T, scale, V_max) | worst GM dB (loop) | worst PM deg (loop) "
+          "| point | qbar kPa | chosen (CAP tgt, a_z T, scale, V_max) | worst GM dB (loop) "
+          "| worst PM deg (loop) "
           "| DGM dB | zeta_sp | CAP | rise s | OS % | F_s/n N/g | F_s/kt N | " +
           " | ".join(g for g, _ in GROUPS) + " |",
           "|" + "---|" * (12 + len(GROUPS))]
@@ -246,10 +254,12 @@ def write_report(run: DesignRun, out_dir: str | Path, schedule_path: str | Path)
         gm, gml, pm, pml = _worst_margins(d)
         c = d.candidate
         an = d.analysis
-        L.append(f"| {d.point} | {d.qbar_pa / 1e3:.1f} | {c.cap_target:g}, {c.a_over_theta2:g}, {c.weight_scale:g}, "
-                 f"{c.speed_max_mps:g} | {gm:.1f} ({gml}) | {pm:.1f} ({pml}) | {an.disk_gain_margin_db:.1f} | "
+        L.append(f"| {d.point} | {d.qbar_pa / 1e3:.1f} | {c.cap_target:g}, {c.a_over_theta2:g}, "
+                 f"{c.weight_scale:g}, {c.speed_max_mps:g} | {gm:.1f} ({gml}) | {pm:.1f} ({pml}) | "
+                 f"{an.disk_gain_margin_db:.1f} | "
                  f"{an.short_period.zeta:.2f} | {an.cap:.2f} | {an.step.rise_time_s:.2f} | "
-                 f"{an.step.overshoot_pct:.1f} | {an.stick_force_per_g_n:.1f} | {an.stick_force_per_knot_n:.4f} | "
+                 f"{an.step.overshoot_pct:.1f} | {an.stick_force_per_g_n:.1f} | "
+                 f"{an.stick_force_per_knot_n:.4f} | "
                  + " | ".join(_group_pass(d.checks, k) for _, k in GROUPS) + " |")
     L += ["", "## Shortfalls at design points", ""]
     fails = [(d, c) for d in run.designs for c in d.failures]
@@ -264,10 +274,10 @@ def write_report(run: DesignRun, out_dir: str | Path, schedule_path: str | Path)
                  "; ".join(str(x) for x in c.checks if not x.passed))
     L += ["", "## Skipped and filled grid nodes", ""]
     L += [f"- skipped {s.point}: {s.reason}" for s in run.skipped] or ["none"]
-    L += [f"- filled h={p['altitude_m']:.0f} m M={p['mach']:.2f} xcg={p['xcg']:.2f} W={p['weight_factor']:.2f} "
-          f"from node {p['filled_from']}" for p in filled]
-    L += ["", "## Model settings", "", "```", *[f"{k}: {v}" for k, v in
-                                                run.schedule.metadata.get("model_settings", {}).items()], "```", ""]
+    L += [f"- filled h={p['altitude_m']:.0f} m M={p['mach']:.2f} xcg={p['xcg']:.2f} "
+          f"W={p['weight_factor']:.2f} from node {p['filled_from']}" for p in filled]
+    settings = run.schedule.metadata.get("model_settings", {})
+    L += ["", "## Model settings", "", "```", *[f"{k}: {v}" for k, v in settings.items()], "```", ""]
     path = out / "report.md"
     path.write_text("\n".join(L))
     return path

@@ -2,19 +2,22 @@
 
 from __future__ import annotations
 
+import contextlib
+import multiprocessing
+import os
 import time
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 
+from f16_fcs.schedule import GENERATOR_OUTPUTS, MEASUREMENTS, GainSchedule
 from tqdm import tqdm
 
 import f16_design
 from f16_design.config import DEFAULT_DESIGN, DesignConfig, load_design_config
-from f16_design.design import PointDesign, design_point_safe
+from f16_design.design import PointDesign, common_candidate, design_point_safe, evaluate_safe
 from f16_design.grid import DEFAULT_GRID, DesignGrid, SkippedPoint, load_grid, trim_grid
 from f16_design.schedule_build import CellCheck, build_schedule, cell_centre_checks
-from f16_fcs.schedule import GainSchedule
 from f16_plant import nominal
 
 
@@ -37,15 +40,18 @@ def run_design(grid_path: str | Path = DEFAULT_GRID, design_path: str | Path = D
     grid = load_grid(grid_path)
     cfg = load_design_config(design_path, actuator_bandwidth_rad_s=nominal().elevator.bandwidth_rad_s)
     trimmed, skipped = trim_grid(grid, progress=progress)
-    work = [(t.point, cfg) for t in trimmed]
     t1 = time.perf_counter()
-    if jobs > 1 and len(work) > 1:
-        with ProcessPoolExecutor(max_workers=jobs) as ex:
-            results = list(tqdm(ex.map(design_point_safe, work, chunksize=1), total=len(work),
-                                desc="design points", unit="pt", disable=not progress))
-    else:
-        results = [design_point_safe(w) for w in tqdm(work, desc="design points", unit="pt",
-                                                      disable=not progress)]
+    with _pool(jobs) if jobs > 1 else contextlib.nullcontext() as ex:
+        def pmap(fn, work, desc):
+            it = ex.map(fn, work, chunksize=1) if ex else map(fn, work)
+            return list(tqdm(it, total=len(work), desc=desc, unit="pt", disable=not progress))
+
+        evals = pmap(evaluate_safe, [(t.point, cfg) for t in trimmed], "tuning candidates")
+        ok = [(t, e) for t, e in zip(trimmed, evals) if not isinstance(e, str)]
+        skipped += [SkippedPoint(t.point, f"design failed: {e}") for t, e in zip(trimmed, evals)
+                    if isinstance(e, str)]
+        common = common_candidate([e for _, e in ok], cfg.tuning.cap_preferred) if ok else None
+        results = pmap(design_point_safe, [(t.point, cfg, e, common) for t, e in ok], "design points")
     t2 = time.perf_counter()
     designs = [r for r in results if isinstance(r, PointDesign)]
     skipped += [SkippedPoint(p, f"design failed: {why}") for p, why in
@@ -53,12 +59,35 @@ def run_design(grid_path: str | Path = DEFAULT_GRID, design_path: str | Path = D
     meta = {"package": "f16_design", "version": f16_design.__version__,
             "grid_config": Path(grid_path).name, "design_config": Path(design_path).name,
             "law": "EMF longitudinal Nz command law, see f16_design.controller",
-            "measurements": ["vt_mps", "alpha_rad", "q_rps", "theta_rad", "nz_g"],
+            "measurements": list(MEASUREMENTS), "generator_outputs": list(GENERATOR_OUTPUTS),
             "filter_realisation": "scipy.signal.tf2ss (controllable canonical)",
-            "model_settings": _settings_record(cfg)}
+            "model_settings": _settings_record(cfg),
+            "common_candidate": vars(common) if common else None}
     schedule = build_schedule(grid, designs, cfg, meta)
     cells = cell_centre_checks(schedule, cfg, trim_alpha_max_deg=grid.trim_alpha_max_deg)
     return DesignRun(grid, cfg, designs, skipped, schedule, cells, time.perf_counter() - t0, t2 - t1)
+
+
+_THREAD_VARS = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
+
+
+@contextlib.contextmanager
+def _pool(jobs: int):
+    """Worker processes with single-threaded BLAS: the matrices are tiny (< 40 states), and N
+    processes each running a multi-threaded OpenBLAS on N cores run 3x slower (measured: 68 s vs
+    20 s for the default envelope on 2 cores). The variables only act in a fresh interpreter,
+    hence 'spawn', and they stay set while the pool may start workers."""
+    saved = {k: os.environ.get(k) for k in _THREAD_VARS}
+    os.environ.update({k: "1" for k in _THREAD_VARS})
+    try:
+        with ProcessPoolExecutor(max_workers=jobs, mp_context=multiprocessing.get_context("spawn")) as ex:
+            yield ex
+    finally:
+        for k, v in saved.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
 
 
 def _settings_record(cfg: DesignConfig) -> dict:

@@ -16,6 +16,8 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.optimize
+from f16_fcs.schedule import CONSTANTS, POINT_FIELDS, GainSchedule
+from f16_plant.atmosphere import isa1976
 
 from f16_design.analysis import PointAnalysis, analyse
 from f16_design.config import DesignConfig
@@ -24,8 +26,6 @@ from f16_design.design import PointDesign, plant_at
 from f16_design.grid import DesignGrid, GridPoint
 from f16_design.handling import n_alpha_g_per_rad
 from f16_design.requirements import Check, check_point
-from f16_fcs.schedule import CONSTANTS, POINT_FIELDS, GainSchedule
-from f16_plant.atmosphere import isa1976
 
 _LAW_FIELDS = [f.name for f in dataclasses.fields(LawPoint)]
 
@@ -89,7 +89,8 @@ def build_schedule(grid: DesignGrid, designs: list[PointDesign], cfg: DesignConf
     records = []
     for idx in np.ndindex(*shape):
         ip, im, ix, iw = idx
-        pt = GridPoint(grid.altitude_m[shape[0] - 1 - ip], grid.mach[im], grid.xcg[ix], grid.weight_factor[iw])
+        h = grid.altitude_m[shape[0] - 1 - ip]
+        pt = GridPoint(h, grid.mach[im], grid.xcg[ix], grid.weight_factor[iw])
         base = {"index": list(idx), "altitude_m": pt.altitude_m, "mach": pt.mach, "xcg": pt.xcg,
                 "weight_factor": pt.weight_factor}
         if idx in by_index:

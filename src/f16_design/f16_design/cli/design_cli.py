@@ -8,9 +8,10 @@ import os
 import sys
 from pathlib import Path
 
+from f16_fcs.schedule import DEFAULT_SCHEDULE
+
 from f16_design.config import DEFAULT_DESIGN, ConfigError
 from f16_design.grid import DEFAULT_GRID
-from f16_fcs.schedule import DEFAULT_SCHEDULE
 
 
 def parser() -> argparse.ArgumentParser:
@@ -19,7 +20,8 @@ def parser() -> argparse.ArgumentParser:
         epilog="Example: f16-design --jobs 2   (regenerates the shipped schedule and out/design/report.md)")
     p.add_argument("--grid", type=Path, default=DEFAULT_GRID, help="design grid YAML (default: %(default)s)")
     p.add_argument("--config", type=Path, default=DEFAULT_DESIGN,
-                   help="design settings YAML: synthesis, analysis, requirements, tuning (default: %(default)s)")
+                   help="design settings YAML: synthesis, analysis, requirements, tuning "
+                        "(default: %(default)s)")
     p.add_argument("--schedule", type=Path, default=DEFAULT_SCHEDULE,
                    help="gain schedule YAML to write (default: the one f16_fcs ships, %(default)s)")
     p.add_argument("--report-dir", type=Path, default=Path("out/design"),
@@ -35,7 +37,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
     if args.jobs < 1:
         parser().error("--jobs must be at least 1")
-    from f16_design.run import run_design   # heavy imports after --help
+    from f16_design.run import run_design  # heavy imports after --help
 
     try:
         run = run_design(args.grid, args.config, jobs=args.jobs, progress=not args.quiet)

@@ -1,0 +1,55 @@
+"""Design config validation (each error names its field) and the f16-design command line."""
+
+import subprocess
+import sys
+
+import pytest
+import yaml
+from f16_design.config import DEFAULT_DESIGN, ConfigError, load_design_config
+
+
+def write(tmp_path, edit):
+    d = yaml.safe_load(DEFAULT_DESIGN.read_text())
+    edit(d)
+    p = tmp_path / "design.yaml"
+    p.write_text(yaml.safe_dump(d))
+    return p
+
+
+def test_default_config_loads_in_si():
+    cfg = load_design_config(actuator_bandwidth_rad_s=20.2)
+    assert cfg.delay_s == 0.08
+    assert cfg.elevator_max_rad == pytest.approx(0.0872665, rel=1e-6)
+    assert cfg.analysis.stick_force_per_g_n == pytest.approx(22.2411, rel=1e-5)   # 5 lbf
+    assert cfg.analysis.sensors["q_rps"].kind == "second_order"
+
+
+@pytest.mark.parametrize(("edit", "message"), [
+    (lambda d: d["synthesis"].pop("delay_s"), "missing key 'synthesis.delay_s'"),
+    (lambda d: d["analysis"]["sensors"]["alpha_rad"].update(kind="third_order"),
+     "'analysis.sensors.alpha_rad.kind' must be"),
+    (lambda d: d["analysis"].update(pade_order=2), "'analysis.pade_order' must be at least 3"),
+    (lambda d: d["synthesis"].update(speed_term_g_per_mps=1e-3), "must be negative"),
+    (lambda d: d["synthesis"].update(error_max_g=float("nan")), "'synthesis.error_max_g' must be a finite"),
+    (lambda d: d["requirements"].update(cap=[0.28]), "'requirements.cap' must be 2 numbers"),
+    (lambda d: d["tuning"].update(weight_scale=[]), "'tuning.weight_scale' must be a non-empty list"),
+])
+def test_bad_config_names_the_field(tmp_path, edit, message):
+    with pytest.raises(ConfigError, match=message.replace("(", r"\(")):
+        load_design_config(write(tmp_path, edit), actuator_bandwidth_rad_s=20.2)
+
+
+def test_cli_help_and_bad_jobs():
+    exe = [sys.executable, "-m", "f16_design.cli.design_cli"]
+    out = subprocess.run(exe + ["--help"], capture_output=True, text=True, check=True).stdout
+    assert "--jobs" in out and "--schedule" in out and "--report-dir" in out
+    bad = subprocess.run(exe + ["--jobs", "0"], capture_output=True, text=True)
+    assert bad.returncode == 2 and "--jobs must be at least 1" in bad.stderr
+
+
+def test_cli_reports_a_bad_config_without_traceback(tmp_path):
+    p = write(tmp_path, lambda d: d["synthesis"].pop("delay_s"))
+    r = subprocess.run([sys.executable, "-m", "f16_design.cli.design_cli", "--config", str(p),
+                        "--quiet", "--schedule", str(tmp_path / "s.yaml")], capture_output=True, text=True)
+    assert r.returncode == 2
+    assert "missing key 'synthesis.delay_s'" in r.stderr and "Traceback" not in r.stderr

@@ -1,0 +1,123 @@
+"""The gain-schedule contract: round trip, every malformed case named, interpolation."""
+
+import copy
+import math
+
+import numpy as np
+import pytest
+import yaml
+from f16_fcs.schedule import POINT_FIELDS, GainSchedule, ScheduleError, from_dict
+
+from f16_fcs import DEFAULT_SCHEDULE, load_schedule
+
+BP = {"static_pressure_pa": np.array([30000.0, 60000.0]), "mach": np.array([0.3, 0.4, 0.5]),
+      "xcg": np.array([0.3]), "weight_factor": np.array([1.0, 1.2])}
+GS = (2, 3, 1, 2)
+
+
+def synthetic() -> GainSchedule:
+    """Every field = a known affine function of the scheduling variables, so multilinear
+    interpolation must reproduce it exactly."""
+    p, m, x, w = np.meshgrid(*BP.values(), indexing="ij")
+    base = 1e-5 * p + 2.0 * m + 3.0 * x - 0.5 * w
+    fields = {}
+    for i, (name, (_, shape)) in enumerate(POINT_FIELDS.items()):
+        shp = tuple(8 if s == -1 else s for s in shape)
+        fields[name] = base.reshape(GS + (1,) * len(shp)) * (i + 1) + np.arange(
+            int(np.prod(shp)) if shp else 1).reshape(shp or ())
+    consts = {"speed_term_g_per_mps": -6.6e-4, "delay_s": 0.08, "actuator_bandwidth_rad_s": 20.2}
+    return GainSchedule(dict(BP), fields, consts, [{"index": [0, 0, 0, 0], "status": "designed"}],
+                        {"package": "test"})
+
+
+@pytest.fixture()
+def doc():
+    return yaml.safe_load(yaml.safe_dump(synthetic().to_dict()))
+
+
+def test_round_trip_is_exact(tmp_path):
+    gs = synthetic()
+    path = tmp_path / "s.yaml"
+    gs.save(path)
+    back = load_schedule(path)
+    for n in POINT_FIELDS:
+        assert np.array_equal(back.fields[n], gs.fields[n]), n
+    for n in BP:
+        assert np.array_equal(back.breakpoints[n], gs.breakpoints[n])
+    assert back.constants == gs.constants and back.points == gs.points
+
+
+def test_interpolation_is_multilinear_and_exact_on_affine_data():
+    gs = synthetic()
+    q = (45000.0, 0.37, 0.3, 1.05)
+    got = gs.at(*q)
+    want = 1e-5 * q[0] + 2.0 * q[1] + 3.0 * q[2] - 0.5 * q[3]
+    assert got["k_integral"] == pytest.approx(want * (list(POINT_FIELDS).index("k_integral") + 1), rel=1e-12)
+    assert np.allclose(got["k_plant"], want * 1 + np.arange(4), rtol=1e-12)
+    # at a node: the node's values
+    node = gs.at(60000.0, 0.5, 0.3, 1.2)
+    assert np.array_equal(node["generator_num"], gs.fields["generator_num"][1, 2, 0, 1])
+
+
+def test_outside_the_grid_the_edge_is_held_and_reported():
+    gs = synthetic()
+    assert gs.clamped(20000.0, 0.45, 0.3, 1.1) == ["static_pressure_pa"]
+    edge = gs.at(30000.0, 0.45, 0.3, 1.1)["qbar_pa"]
+    assert gs.at(20000.0, 0.45, 0.3, 1.1)["qbar_pa"] == pytest.approx(edge)
+    with pytest.raises(ValueError, match="finite"):
+        gs.at(math.nan, 0.4, 0.3, 1.0)
+
+
+def _edit(doc, path, value=None, delete=False):
+    d = copy.deepcopy(doc)
+    cur = d
+    for k in path[:-1]:
+        cur = cur[k]
+    if delete:
+        del cur[path[-1]]
+    else:
+        cur[path[-1]] = value
+    return d
+
+
+@pytest.mark.parametrize(("path", "value", "delete", "message"), [
+    (("fields", "k_integral"), None, True, "missing key 'fields.k_integral'"),
+    (("fields", "k_plant", "unit"), "deg per (kt, deg, deg/s, deg)", False,
+     "unit mismatch in 'fields.k_plant'"),
+    (("fields", "k_plant", "shape"), [2, 3, 1, 2, 5], False, "do not fill shape"),
+    (("fields", "k_shaping", "shape"), [2, 3, 1, 2, 3, 1], False, "field 'k_shaping' has shape"),
+    (("constants", "delay_s", "unit"), "ms", False, "unit mismatch in 'constants.delay_s'"),
+    (("constants", "delay_s"), None, True, "missing key 'constants.delay_s'"),
+    (("schema_version",), 2, False, "'schema_version' must be 1"),
+    (("schema",), "something_else", False, "'schema' must be"),
+    (("scheduling", 1, "unit"), "kt", False, "unit mismatch in 'scheduling.mach'"),
+    (("scheduling", 1, "breakpoints"), [0.3, 0.5, 0.4], False, "breakpoints of 'mach' must increase"),
+])
+def test_each_malformed_file_names_its_field(doc, path, value, delete, message):
+    with pytest.raises(ScheduleError, match=message.replace("(", r"\(").replace(")", r"\)")):
+        from_dict(_edit(doc, path, value, delete))
+
+
+def test_nan_is_rejected_with_the_field_name(doc):
+    d = copy.deepcopy(doc)
+    d["fields"]["k_delay_dev"]["values"][3] = float("nan")
+    with pytest.raises(ScheduleError, match="field 'k_delay_dev' contains NaN"):
+        from_dict(d)
+
+
+def test_missing_and_invalid_files(tmp_path):
+    with pytest.raises(ScheduleError, match="no such schedule file"):
+        load_schedule(tmp_path / "nope.yaml")
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("schema: [unclosed\n")
+    with pytest.raises(ScheduleError, match="not valid YAML"):
+        load_schedule(bad)
+
+
+def test_the_shipped_schedule_loads_and_covers_the_envelope():
+    gs = load_schedule(DEFAULT_SCHEDULE)
+    assert gs.grid_shape == (5, 5, 4, 2)
+    assert gs.breakpoints["mach"][-1] == pytest.approx(0.6)
+    designed = [p for p in gs.points if p["status"] == "designed"]
+    assert len(designed) >= 100
+    assert gs.metadata["package"] == "f16_design"
