@@ -17,11 +17,11 @@ from dataclasses import dataclass, field
 import control as ct
 import numpy as np
 import scipy.linalg
+from f16_plant.units import KNOT
 
 from f16_design.controller import MEASUREMENTS, Controller
 from f16_design.handling import cap
 from f16_design.synthesis import PlantModel
-from f16_plant.units import KNOT
 
 LOW_BAND_RAD_S = 2 * math.pi * 0.06     # MIL-F-9490D Table III: modes below 0.06 Hz
 

@@ -11,12 +11,14 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from f16_plant.atmosphere import isa1976  # noqa: E402
+from f16_plant.units import FT  # noqa: E402
 
 from f16_design.analysis import AnalysisSettings, frequency_response, plant_side  # noqa: E402
 from f16_design.controller import linear_controller, model_step_response  # noqa: E402
-from f16_design.design import PointDesign, plant_at  # noqa: E402
+from f16_design.design import PointDesign, design_point, plant_at  # noqa: E402
+from f16_design.grid import GridPoint  # noqa: E402
 from f16_design.run import DesignRun  # noqa: E402
-from f16_plant.units import FT  # noqa: E402
 
 GROUPS = (("GM", "gain"), ("PM", "phase margin"), ("DGM", "disk"), ("zeta_sp", "short-period damping"),
           ("CAP", "CAP"), ("slow", "slow mode"), ("stable", "stable"))
@@ -162,8 +164,15 @@ def _picks(run: DesignRun) -> list[PointDesign]:
     return [nominal[i] for i in idx]
 
 
+def published_point_design(run: DesignRun) -> PointDesign:
+    """A design at the published point itself, 15 000 ft / 500 ft/s, xcg 0.30, nominal weight
+    (between grid nodes), tuned on its own as every point is."""
+    h = 15000 * FT
+    return design_point(GridPoint(h, 500 * FT / float(isa1976(h)[3]), 0.30, 1.0), run.cfg)
+
+
 def reference_point(run: DesignRun) -> PointDesign:
-    """The design nearest 15 000 ft / 500 ft/s, xcg 0.30, nominal weight (the published point)."""
+    """The grid design nearest 15 000 ft / 500 ft/s, xcg 0.30, nominal weight."""
     def distance(d: PointDesign) -> float:
         p = d.point
         return (abs(p.altitude_m - 4572) / 1000 + abs(p.airspeed_mps - 152.4) / 30 + abs(p.xcg - 0.30) * 10
@@ -210,6 +219,7 @@ def write_report(run: DesignRun, out_dir: str | Path, schedule_path: str | Path)
     out.mkdir(parents=True, exist_ok=True)
     picks = _picks(run)
     ref = reference_point(run)
+    pub = published_point_design(run)
     figs = {"bode": _fig_bode_nichols(run, picks, out), "maps": _fig_maps(run, out),
             "steps": _fig_steps(picks, out), "zeros": _fig_zeros(ref, out)}
     n_pass = sum(d.passed for d in run.designs)
@@ -217,8 +227,12 @@ def write_report(run: DesignRun, out_dir: str | Path, schedule_path: str | Path)
     cells_ok = sum(c.passed for c in run.cells)
     cells_in = [c for c in run.cells if not c.outside]
     version = run.schedule.metadata.get("version", "?")
+    try:
+        shown = Path(schedule_path).resolve().relative_to(Path.cwd())
+    except ValueError:
+        shown = Path(schedule_path)
     L = [f"# F-16 longitudinal EMF design report (f16_design {version})", "",
-         f"Schedule: `{schedule_path}`. Grid: {len(run.grid.points())} nodes; {len(run.designs)} designed, "
+         f"Schedule: `{shown}`. Grid: {len(run.grid.points())} nodes; {len(run.designs)} designed, "
          f"{len(run.skipped)} skipped (listed below), {len(filled)} filled from a neighbour. "
          f"Design of the points: {run.design_time_s:.1f} s, whole run {run.wall_time_s:.1f} s.", "",
          f"**Requirements met at {n_pass} of {len(run.designs)} designed points; at {cells_ok} of "
@@ -231,7 +245,28 @@ def write_report(run: DesignRun, out_dir: str | Path, schedule_path: str | Path)
          "the table gives each crossover so the band can be read.", "",
          "## Worst cases over the envelope", "", "| quantity | worst | where |", "|---|---|---|"]
     L += [f"| {q} | {v:.3g} | {w} |" for q, v, w in worst_cases(run)]
-    L += ["", "## Loops, responses and the target zeros", "",
+    L += ["", f"## Every loop break at the published point, {pub.point} (500 ft/s)", "",
+          f"Designed on its own (not a grid node); meets every requirement: {pub.passed}"
+          + ("" if pub.passed else " - " + "; ".join(str(c) for c in pub.failures)) + ".", "",
+          "| break | gain increase dB (at rad/s) | gain reduction dB (at rad/s) | PM deg | crossover rad/s |"
+          " band |", "|---|---|---|---|---|---|"]
+    for k, m in pub.analysis.margins.items():
+        L.append(f"| {k} | {m.gain_increase_db:.2f} ({m.gain_increase_freq_rad_s:.3g}) | "
+                 f"{m.gain_reduction_db:.2f} ({m.gain_reduction_freq_rad_s:.3g}) | "
+                 f"{m.phase_margin_deg:.1f} | "
+                 f"{m.crossover_rad_s:.3g} | {m.crossover_band} |")
+    an = pub.analysis
+    L += ["", f"Disk margins at the actuator input (Pade 5): {an.disk_gain_margin_db:.2f} dB, "
+          f"{an.disk_phase_margin_deg:.1f} deg. Closed-loop short period "
+          f"{an.short_period.wn_rad_s:.2f} rad/s, "
+          f"zeta {an.short_period.zeta:.2f}, CAP {an.cap:.2f}; slow modes " +
+          ", ".join(f"{m.wn_rad_s:.3f} rad/s zeta {m.zeta:.2f}" for m in an.slow_modes) + ". Command model "
+          f"{pub.law.model_omega_rad_s:.2f} rad/s, zeta {pub.law.model_zeta:.2f}; target zeros "
+          f"{pub.zeros.omega_rad_s:.2f} rad/s, zeta {pub.zeros.zeta:.2f}, a_z {pub.zeros.a_rad_s:.2f} rad/s; "
+          f"step: rise {an.step.rise_time_s:.2f} s, overshoot {an.step.overshoot_pct:.1f} %, settling "
+          f"{an.step.settling_time_s:.2f} s, Nz error at 5 s {an.step.error_at_5s_g:+.4f} g; stick force "
+          f"{an.stick_force_per_g_n:.1f} N/g, {an.stick_force_per_knot_n:+.4f} N/kt.",
+          "", "## Loops, responses and the target zeros", "",
           f"![Bode and Nichols]({figs['bode']})", "",
           "Loop broken at the actuator input, exact 80 ms delay, at the lowest, middle and highest "
           "dynamic pressure of the nominal-CG designs.", "",
@@ -246,9 +281,9 @@ def write_report(run: DesignRun, out_dir: str | Path, schedule_path: str | Path)
           "## Every designed point", "",
           "| point | qbar kPa | chosen (CAP tgt, a_z T, scale, V_max) | worst GM dB (loop) "
           "| worst PM deg (loop) "
-          "| DGM dB | zeta_sp | CAP | rise s | OS % | F_s/n N/g | F_s/kt N | " +
+          "| DGM dB | zeta_sp | CAP | rise s | OS % | settle s | Nz err 5 s g | F_s/n N/g | F_s/kt N | " +
           " | ".join(g for g, _ in GROUPS) + " |",
-          "|" + "---|" * (12 + len(GROUPS))]
+          "|" + "---|" * (14 + len(GROUPS))]
     for d in sorted(run.designs, key=lambda d: (d.point.weight_factor, d.point.xcg, d.point.altitude_m,
                                                  d.point.mach)):
         gm, gml, pm, pml = _worst_margins(d)
@@ -258,7 +293,9 @@ def write_report(run: DesignRun, out_dir: str | Path, schedule_path: str | Path)
                  f"{c.weight_scale:g}, {c.speed_max_mps:g} | {gm:.1f} ({gml}) | {pm:.1f} ({pml}) | "
                  f"{an.disk_gain_margin_db:.1f} | "
                  f"{an.short_period.zeta:.2f} | {an.cap:.2f} | {an.step.rise_time_s:.2f} | "
-                 f"{an.step.overshoot_pct:.1f} | {an.stick_force_per_g_n:.1f} | "
+                 f"{an.step.overshoot_pct:.1f} | {an.step.settling_time_s:.2f} | "
+                 f"{an.step.error_at_5s_g:+.3f} | "
+                 f"{an.stick_force_per_g_n:.1f} | "
                  f"{an.stick_force_per_knot_n:.4f} | "
                  + " | ".join(_group_pass(d.checks, k) for _, k in GROUPS) + " |")
     L += ["", "## Shortfalls at design points", ""]
