@@ -34,16 +34,16 @@ def main() -> None:
     args = ap.parse_args()
     cfg = load_design_config(actuator_bandwidth_rad_s=nominal().elevator.bandwidth_rad_s)
     pt = GridPoint(4572.0, 0.473, 0.30, 1.0)
-    _, plant, _ = plant_at(pt)
+    _, plant, plant_an = plant_at(pt)
     cands = candidates(cfg)
-    design_candidate(plant, cfg, cands[0], full=False)        # warm-up
+    design_candidate(plant, cfg, cands[0], full=False, analysis_plant=plant_an)   # warm-up
     t = []
     for c in cands:
         t0 = time.perf_counter()
-        design_candidate(plant, cfg, c, full=False)
+        design_candidate(plant, cfg, c, full=False, analysis_plant=plant_an)
         t.append(time.perf_counter() - t0)
     t0 = time.perf_counter()
-    design_candidate(plant, cfg, cands[0], full=True)
+    design_candidate(plant, cfg, cands[0], full=True, analysis_plant=plant_an)
     full = time.perf_counter() - t0
     t0 = time.perf_counter()
     design_point(pt, cfg)

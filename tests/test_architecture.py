@@ -22,9 +22,9 @@ def test_cores_never_import_rclpy():
 
 
 def test_dependencies_point_one_way():
-    """f16_design -> f16_fcs (schedule contract) and f16_plant; f16_fcs -> nothing of ours;
-    f16_plant -> nothing of ours."""
-    allowed = {"f16_plant": {"f16_plant"}, "f16_fcs": {"f16_fcs"},
+    """f16_design -> f16_fcs (the law and the schedule contract) and f16_plant; f16_fcs ->
+    f16_plant only for the sensor-sample contract; f16_plant -> nothing of ours."""
+    allowed = {"f16_plant": {"f16_plant"}, "f16_fcs": {"f16_fcs", "f16_plant"},
                "f16_design": {"f16_design", "f16_fcs", "f16_plant"}}
     for pkg in CORES:
         for p in sources(pkg):

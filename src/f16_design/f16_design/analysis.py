@@ -124,21 +124,23 @@ def _sensor_block(specs: dict[str, SensorSpec]):
 
 def plant_side(plant: PlantModel, st: AnalysisSettings) -> tuple[np.ndarray, ...]:
     """(A, B, C, C_true) from the delayed elevator command to the 5 sensor outputs (no delay);
-    C_true gives the true [V, alpha, q, theta, Nz, elevator]. States: plant (4), elevator,
-    sensor states."""
+    C_true gives the true [V, alpha, q, theta, Nz, elevator]. States: plant (its first four are
+    V, alpha, q, theta; the LEF states follow when the plant has them), elevator, sensor states."""
     wa = st.actuator_bandwidth_rad_s
-    a5 = np.zeros((5, 5))
-    a5[:4, :4], a5[:4, 4], a5[4, 4] = plant.a, plant.b[:, 0], -wa
-    b5 = np.zeros((5, 1))
-    b5[4, 0] = wa
-    c_true = np.zeros((6, 5))
+    n_p = plant.a.shape[0]
+    n5 = n_p + 1
+    a5 = np.zeros((n5, n5))
+    a5[:n_p, :n_p], a5[:n_p, n_p], a5[n_p, n_p] = plant.a, plant.b[:, 0], -wa
+    b5 = np.zeros((n5, 1))
+    b5[n_p, 0] = wa
+    c_true = np.zeros((6, n5))
     c_true[:4, :4] = np.eye(4)
-    c_true[4, :4], c_true[4, 4] = plant.c_nz[0], plant.d_nz
-    c_true[5, 4] = 1.0
+    c_true[4, :n_p], c_true[4, n_p] = plant.c_nz[0], plant.d_nz
+    c_true[5, n_p] = 1.0
     sa, sb, sc, sd = _sensor_block(st.sensors)
     ns = sa.shape[0]
     y5 = c_true[:5]
-    a = np.block([[a5, np.zeros((5, ns))], [sb @ y5, sa]])
+    a = np.block([[a5, np.zeros((n5, ns))], [sb @ y5, sa]])
     b = np.vstack([b5, np.zeros((ns, 1))])
     c = np.hstack([sd @ y5, sc])
     return a, b, c, np.hstack([c_true, np.zeros((6, ns))])

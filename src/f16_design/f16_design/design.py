@@ -85,11 +85,16 @@ class PointDesign:
         return [c for c in self.checks if not c.passed]
 
 
-def plant_at(point: GridPoint) -> tuple[TrimResult, PlantModel, object]:
-    """Trim and linearise at ``point`` (1-g level flight); returns (trim, plant, params)."""
+def plant_at(point: GridPoint) -> tuple[TrimResult, PlantModel, PlantModel]:
+    """Trim and linearise at ``point`` (1-g level flight). Returns (trim, design plant, analysis
+    plant): the analysis plant carries the leading-edge flap's automatic schedule as states
+    (V, alpha, q, theta, LEF, LEF lead-lag), the design plant is its (V, alpha, q, theta)
+    residualisation. (Holding the flap, as Russell's linearisation does, misses it: the flap
+    follows alpha in flight and moves the short period by 40 % in frequency.)"""
     params = nominal().with_weight_factor(point.weight_factor).with_xcg(point.xcg)
     tr = trim(params, altitude_m=point.altitude_m, airspeed_mps=point.airspeed_mps)
-    return tr, PlantModel.from_long(linearize(tr, params).longitudinal(), tr.airspeed_mps), params
+    full = PlantModel.from_long(linearize(tr, params).longitudinal(include_lef=True), tr.airspeed_mps)
+    return tr, full.residualised(), full
 
 
 def _settings(cfg: DesignConfig, speed_max_mps: float) -> SynthesisSettings:
@@ -98,9 +103,11 @@ def _settings(cfg: DesignConfig, speed_max_mps: float) -> SynthesisSettings:
                              cfg.lp_crossover_rad_s, speed_max_mps)
 
 
-def design_candidate(plant: PlantModel, cfg: DesignConfig, cand: Candidate, *, full: bool = True
+def design_candidate(plant: PlantModel, cfg: DesignConfig, cand: Candidate, *, full: bool = True,
+                     analysis_plant: PlantModel | None = None
                      ) -> tuple[TargetZeros, Weights, LawPoint, PointAnalysis]:
-    """Synthesis, LQRy, law and analysis for one tuning candidate."""
+    """Synthesis, LQRy and law on ``plant`` for one tuning candidate, analysed on
+    ``analysis_plant`` (default ``plant``)."""
     n_a = n_alpha_g_per_rad(plant.a, plant.airspeed_mps)
     zs = target_zeros(n_a, cap_target=cand.cap_target, zeta=cfg.tuning.zeta_z,
                       a_over_theta2=cand.a_over_theta2, inv_t_theta2=-float(plant.a[1, 1]))
@@ -115,7 +122,7 @@ def design_candidate(plant: PlantModel, cfg: DesignConfig, cand: Candidate, *, f
                     delay_s=cfg.delay_s, actuator_bandwidth_rad_s=st.actuator_bandwidth_rad_s,
                     filter_pole_ratio=cfg.filter_pole_ratio,
                     generator_slow_zeta_min=cfg.generator_slow_zeta_min)
-    an = analyse(plant, linear_controller(law), cfg.analysis, n_alpha=n_a,
+    an = analyse(analysis_plant or plant, linear_controller(law), cfg.analysis, n_alpha=n_a,
                  speed_term_g_per_mps=cfg.speed_term_g_per_mps, full=full)
     return zs, w, law, an
 
@@ -134,12 +141,12 @@ def _worst(an: PointAnalysis) -> tuple[float, float]:
 
 def evaluate_candidates(point: GridPoint, cfg: DesignConfig) -> list[CandidateResult]:
     """Quick analysis (no disk margin, no step) of every tuning candidate at ``point``."""
-    tr, plant, _ = plant_at(point)
+    tr, plant, plant_an = plant_at(point)
     req, tun = cfg.requirements, cfg.tuning
     results: list[CandidateResult] = []
     for cand in candidates(cfg):
         try:
-            *_, an = design_candidate(plant, cfg, cand, full=False)
+            *_, an = design_candidate(plant, cfg, cand, full=False, analysis_plant=plant_an)
         except (ValueError, np.linalg.LinAlgError):   # e.g. an ill-conditioned Riccati problem
             results.append(CandidateResult(cand, False, math.inf, math.nan, math.nan, -math.inf, -math.inf))
             continue
@@ -173,7 +180,7 @@ def design_point(point: GridPoint, cfg: DesignConfig, *, results: list[Candidate
                  preferred: Candidate | None = None) -> PointDesign:
     """Trim, linearise and tune the design at ``point`` (module docstring); ``preferred`` is
     taken if it is feasible here (``common_candidate``)."""
-    tr, plant, _ = plant_at(point)
+    tr, plant, plant_an = plant_at(point)
     req, tun = cfg.requirements, cfg.tuning
     if results is None:
         results = evaluate_candidates(point, cfg)
@@ -189,7 +196,7 @@ def design_point(point: GridPoint, cfg: DesignConfig, *, results: list[Candidate
         raise ValueError("no tuning candidate could be solved (every Riccati problem failed)")
     best = None
     for r in ranked:                               # full analysis; the disk margin decides last
-        zs, w, law, an = design_candidate(plant, cfg, r.candidate, full=True)
+        zs, w, law, an = design_candidate(plant, cfg, r.candidate, full=True, analysis_plant=plant_an)
         checks = check_point(an, req)
         best = best or (r, zs, w, law, an, checks)
         if all(c.passed for c in checks) or not r.feasible:

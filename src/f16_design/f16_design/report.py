@@ -39,7 +39,7 @@ def _group_pass(d_checks, key: str) -> str:
 
 def _loop_response(d: PointDesign, st: AnalysisSettings, w: np.ndarray) -> np.ndarray:
     """Actuator-input loop L_u(jw) with the exact delay, evaluated as in the margins."""
-    _, plant, _ = plant_at(d.point)
+    _, _, plant = plant_at(d.point)                 # the analysis plant (LEF states)
     ag, bg, cg, _ = plant_side(plant, st)
     g = frequency_response(ag, bg, cg, np.zeros((cg.shape[0], 1)), w)[:, :, 0]
     g = g * np.exp(-1j * w * st.delay_s)[:, None]

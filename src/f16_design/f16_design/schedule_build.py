@@ -26,6 +26,7 @@ from f16_design.design import PointDesign, plant_at
 from f16_design.grid import DesignGrid, GridPoint
 from f16_design.handling import n_alpha_g_per_rad
 from f16_design.requirements import Check, check_point
+from f16_plant import nominal
 
 _LAW_FIELDS = [f.name for f in dataclasses.fields(LawPoint)]
 
@@ -102,8 +103,11 @@ def build_schedule(grid: DesignGrid, designs: list[PointDesign], cfg: DesignConf
         for n in POINT_FIELDS:
             fields[n][idx] = fields[n][src]
         records.append(base | {"status": "filled", "filled_from": list(src), "passed": None})
+    el = nominal().elevator                       # the actuator limits of f16_plant's aircraft data
     consts = {"speed_term_g_per_mps": cfg.speed_term_g_per_mps, "delay_s": cfg.delay_s,
-              "actuator_bandwidth_rad_s": cfg.analysis.actuator_bandwidth_rad_s}
+              "actuator_bandwidth_rad_s": cfg.analysis.actuator_bandwidth_rad_s,
+              "elevator_min_rad": el.min_rad, "elevator_max_rad": el.max_rad,
+              "elevator_rate_rad_s": el.rate_rad_s, "stick_force_per_g_n": cfg.analysis.stick_force_per_g_n}
     assert set(consts) == set(CONSTANTS)
     bps = {"static_pressure_pa": np.array([float(isa1976(h)[1]) for h in reversed(grid.altitude_m)]),
            "mach": np.array(grid.mach), "xcg": np.array(grid.xcg),
@@ -124,13 +128,6 @@ def _nearest(idx, designed: dict, shape) -> tuple[int, ...] | None:
                 if 0 <= j[axis] < n and tuple(j) in designed:
                     return tuple(j)
     return None
-
-
-def law_from_schedule(fields: dict, constants: dict) -> LawPoint:
-    """A ``LawPoint`` from interpolated schedule fields."""
-    kw = {n: fields[n] for n in _LAW_FIELDS if n in fields}
-    kw.update({n: constants[n] for n in _LAW_FIELDS if n in constants})
-    return LawPoint(**kw)
 
 
 def altitude_from_static_pressure(p_pa: float) -> float:
@@ -170,7 +167,7 @@ def cell_centre_checks(gs: GainSchedule, cfg: DesignConfig, *, trim_alpha_max_de
         pt = GridPoint(altitude_from_static_pressure(p_s), mach, xcg, wf)
         n_des = len(corners & designed)
         try:
-            tr, plant, _ = plant_at(pt)
+            tr, plant, plant_an = plant_at(pt)
         except ValueError as e:
             out.append(CellCheck(pt, p_s, n_des, None, [], f"no 1-g trim ({e})"))
             continue
@@ -178,8 +175,8 @@ def cell_centre_checks(gs: GainSchedule, cfg: DesignConfig, *, trim_alpha_max_de
             out.append(CellCheck(pt, p_s, n_des, None, [],
                                  f"trim alpha {math.degrees(tr.alpha_rad):.1f} deg above the grid limit"))
             continue
-        law = law_from_schedule(gs.at(*centre), gs.constants)
-        an = analyse(plant, linear_controller(law), cfg.analysis,
+        law = LawPoint.from_schedule(gs.at(*centre), gs.constants)
+        an = analyse(plant_an, linear_controller(law), cfg.analysis,
                      n_alpha=n_alpha_g_per_rad(plant.a, plant.airspeed_mps),
                      speed_term_g_per_mps=cfg.speed_term_g_per_mps)
         out.append(CellCheck(pt, p_s, n_des, an, check_point(an, cfg.requirements)))

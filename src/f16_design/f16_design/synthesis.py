@@ -35,7 +35,7 @@ from dataclasses import dataclass
 
 import control as ct
 import numpy as np
-import scipy.signal
+from f16_fcs.law_linear import realise_matrices
 
 from f16_design.handling import TargetZeros
 from f16_design.lqry import LqryResult, lqry
@@ -73,15 +73,31 @@ class PlantModel:
 
     @classmethod
     def from_long(cls, long_sys: ct.StateSpace, airspeed_mps: float) -> PlantModel:
-        """From ``Linearization.longitudinal()`` (first input: elevator_rad; output 0: nz_g)."""
+        """From ``Linearization.longitudinal(...)`` (first input: elevator_rad; output nz_g); the
+        first four states must be (V, alpha, q, theta), any further ones (the LEF) are kept."""
         if tuple(long_sys.state_labels[:4]) != PLANT_STATES:
-            raise ValueError(f"longitudinal model states must be {PLANT_STATES}, "
+            raise ValueError(f"longitudinal model states must start with {PLANT_STATES}, "
                              f"got {tuple(long_sys.state_labels)}")
-        a = np.asarray(long_sys.A)[:4, :4]
-        b = np.asarray(long_sys.B)[:4, :1]
+        n = len(long_sys.state_labels) - (1 if "alt_m" in long_sys.state_labels else 0)
+        a = np.asarray(long_sys.A)[:n, :n]
+        b = np.asarray(long_sys.B)[:n, :1]
         io = list(long_sys.output_labels).index("nz_g")
-        return cls(a, b, np.asarray(long_sys.C)[io:io + 1, :4], float(long_sys.D[io, 0]),
+        return cls(a, b, np.asarray(long_sys.C)[io:io + 1, :n], float(long_sys.D[io, 0]),
                    float(airspeed_mps))
+
+    def residualised(self) -> PlantModel:
+        """The (V, alpha, q, theta) model with the states after the fourth (the LEF and its
+        lead-lag, poles near -6 and -8.5 rad/s) residualised: x_f = -A_ff^-1 (A_fs x_s + B_f u).
+        Keeps the flap's quasi-steady effect on the short period (at 15 000 ft / 500 ft/s it
+        moves omega_sp from 1.07 to 1.52 rad/s and zeta from 0.73 to 0.51)."""
+        if self.a.shape[0] == 4:
+            return self
+        a, b, c = self.a, self.b, self.c_nz
+        s, f = slice(0, 4), slice(4, None)
+        inv = np.linalg.inv(a[f, f])
+        return PlantModel(a[s, s] - a[s, f] @ inv @ a[f, s], b[s] - a[s, f] @ inv @ b[f],
+                          c[:, s] - c[:, f] @ inv @ a[f, s], float(self.d_nz - (c[:, f] @ inv @ b[f])[0, 0]),
+                          self.airspeed_mps)
 
 
 def shaping_filter_tf(zeros: TargetZeros, pole_ratio: float) -> tuple[np.ndarray, np.ndarray]:
@@ -92,19 +108,8 @@ def shaping_filter_tf(zeros: TargetZeros, pole_ratio: float) -> tuple[np.ndarray
     return num * den[-1] / num[-1], den
 
 
-def realise_matrices(num, den) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """(A, B, C, D) of ``scipy.signal.tf2ss``, the controllable-canonical realisation the
-    schedule's gains on filter states refer to (``f16_fcs`` realises the stored num/den the
-    same way). Leading all-zero numerator columns (strictly proper rows) are dropped first:
-    tf2ss pads them back, without its spurious ill-conditioning warning."""
-    num = np.atleast_2d(np.asarray(num, dtype=float))
-    while num.shape[1] > 1 and not np.any(num[:, 0]):
-        num = num[:, 1:]
-    return scipy.signal.tf2ss(num, den)
-
-
 def realise(num, den) -> ct.StateSpace:
-    """``realise_matrices`` as a python-control system."""
+    """``f16_fcs.law_linear.realise_matrices`` as a python-control system."""
     return ct.ss(*realise_matrices(num, den))
 
 

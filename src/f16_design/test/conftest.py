@@ -26,7 +26,14 @@ def ref_point():
 
 @pytest.fixture(scope="session")
 def ref_plant(ref_point):
+    """The design plant (V, alpha, q, theta; LEF residualised)."""
     return plant_at(ref_point)[1]
+
+
+@pytest.fixture(scope="session")
+def ref_plant_analysis(ref_point):
+    """The analysis plant (with the LEF states)."""
+    return plant_at(ref_point)[2]
 
 
 @pytest.fixture(scope="session")

@@ -35,10 +35,10 @@ def test_margins_of_a_delayed_integrator_lag_match_hand_values(k, tau):
     assert m.gain_reduction_db == math.inf          # no phase crossing below the crossover
 
 
-def test_loop_margins_agree_with_python_control(ref_design, ref_plant, cfg):
+def test_loop_margins_agree_with_python_control(ref_design, ref_plant_analysis, cfg):
     """The actuator-input loop of the reference design: python-control's FRD margins agree."""
     w = cfg.analysis.omega_rad_s
-    ag, bg, cg, _ = plant_side(ref_plant, cfg.analysis)
+    ag, bg, cg, _ = plant_side(ref_plant_analysis, cfg.analysis)
     g = frequency_response(ag, bg, cg, np.zeros((cg.shape[0], 1)), w)[:, :, 0]
     g = g * np.exp(-1j * w * cfg.delay_s)[:, None]
     fb = linear_controller(ref_design.law).feedback_part()

@@ -27,9 +27,11 @@ def nearest(points, targets):
 
 
 def test_target_zeros_follow_cap(ref_plant, zeros):
-    """omega_z = sqrt(CAP n/alpha); n/alpha at 15 000 ft / 500 ft/s is about 10.5 g/rad."""
+    """omega_z = sqrt(CAP n/alpha). n/alpha at 15 000 ft / 500 ft/s: 10.49 g/rad with the LEF
+    held, 9.95 with it following its schedule (residualised into the 4-state model, as the
+    design uses it)."""
     n_a = n_alpha_g_per_rad(ref_plant.a, ref_plant.airspeed_mps)
-    assert n_a == pytest.approx(10.49, rel=0.01)
+    assert n_a == pytest.approx(9.945, rel=0.005)
     assert zeros.omega_rad_s == pytest.approx(math.sqrt(n_a), rel=1e-12)
     assert zeros.a_rad_s == pytest.approx(2.0 * -ref_plant.a[1, 1], rel=1e-12)
 

@@ -7,8 +7,8 @@ measures, and with them qbar = 0.7 p M^2, so the grid spans the (qbar, Mach) env
 staying rectilinear. Each field in ``POINT_FIELDS`` is stored with its unit, its full shape
 (grid shape + per-point shape) and its values flattened row-major. Loading checks every key,
 shape, unit and value and raises ``ScheduleError`` naming the bad field. ``GainSchedule.at``
-interpolates every field multilinearly (``scipy.interpolate.RegularGridInterpolator``) and holds
-the edge value outside the grid (reported by ``clamped``).
+interpolates every field multilinearly and holds the edge value outside the grid (reported by
+``clamped``).
 
 Filters are stored as transfer-function coefficients, highest power first; the gains on their
 states refer to the controllable-canonical realisation of ``scipy.signal.tf2ss``.
@@ -22,7 +22,6 @@ from pathlib import Path
 
 import numpy as np
 import yaml
-from scipy.interpolate import RegularGridInterpolator
 
 SCHEMA = "f16_gain_schedule"
 SCHEMA_VERSION = 1
@@ -50,10 +49,16 @@ POINT_FIELDS: dict[str, tuple[str, tuple[int, ...]]] = {
     "qbar_pa": ("Pa", ()),
 }
 CONSTANTS: dict[str, str] = {"speed_term_g_per_mps": "g/(m/s)", "delay_s": "s",
-                             "actuator_bandwidth_rad_s": "rad/s"}
+                             "actuator_bandwidth_rad_s": "rad/s", "elevator_min_rad": "rad",
+                             "elevator_max_rad": "rad", "elevator_rate_rad_s": "rad/s",
+                             "stick_force_per_g_n": "N/g"}
 MEASUREMENTS = ("vt_mps", "alpha_rad", "q_rps", "theta_rad", "nz_g")
 GENERATOR_OUTPUTS = ("elevator_ff_rad", "vt_ref_mps", "alpha_ref_rad", "q_ref_rps", "theta_ref_rad",
                      "nz_target_g")
+
+
+_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)   # libyaml: 30x faster on the 0.5 MB file
+_DUMPER = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
 
 
 class ScheduleError(ValueError):
@@ -70,7 +75,7 @@ class GainSchedule:
     constants: dict[str, float]
     points: list[dict] = field(default_factory=list)
     metadata: dict = field(default_factory=dict)
-    _interp: RegularGridInterpolator | None = field(default=None, repr=False, compare=False)
+    _flat: np.ndarray | None = field(default=None, repr=False, compare=False)
 
     @property
     def grid_shape(self) -> tuple[int, ...]:
@@ -104,35 +109,45 @@ class GainSchedule:
                 raise ScheduleError(f"constant {name!r} missing or not finite")
 
     # -- interpolation -------------------------------------------------------------------
-    def _build(self) -> RegularGridInterpolator:
-        dims = [i for i, n in enumerate(self.grid_shape) if n > 1]
+    def _build(self) -> None:
         gs = self.grid_shape
-        flat = np.concatenate([self.fields[n].reshape(gs + (-1,)) for n in POINT_FIELDS], axis=-1)
-        idx = tuple(slice(None) if i in dims else 0 for i in range(4))
-        pts = [self.breakpoints[VARIABLES[i][0]] for i in dims]
-        self._dims = dims
-        return RegularGridInterpolator(pts, flat[idx], method="linear", bounds_error=False,
-                                       fill_value=None) if dims else None
+        self._flat = np.concatenate([self.fields[n].reshape(gs + (-1,)) for n in POINT_FIELDS], axis=-1)
+        self._axes = [self.breakpoints[v] for v, _ in VARIABLES]
+        self._layout = [(n, self.fields[n].shape[4:]) for n in POINT_FIELDS]
 
     def at(self, static_pressure_pa: float, mach: float, xcg: float, weight_factor: float
            ) -> dict[str, np.ndarray]:
-        """Every point field interpolated at the flight condition (edge held outside)."""
-        x = np.array([static_pressure_pa, mach, xcg, weight_factor], dtype=float)
-        if not np.all(np.isfinite(x)):
-            raise ValueError(f"scheduling variables must be finite, got {x.tolist()}")
-        if self._interp is None:
-            self._interp = self._build() or False
-        for i, (name, _) in enumerate(VARIABLES):
-            b = self.breakpoints[name]
-            x[i] = min(max(x[i], b[0]), b[-1])
-        if self._interp is False:
-            flat = np.concatenate([self.fields[n].reshape(self.grid_shape + (-1,))[0, 0, 0, 0]
-                                   for n in POINT_FIELDS])
-        else:
-            flat = self._interp(x[self._dims][None])[0]
+        """Every point field interpolated multilinearly at the flight condition (the edge value
+        is held outside the grid). Same result as ``scipy.interpolate.RegularGridInterpolator``
+        (method 'linear'; the unit test compares them), without its per-call overhead: the law
+        re-interpolates ten times a second."""
+        x = (static_pressure_pa, mach, xcg, weight_factor)
+        if not all(math.isfinite(v) for v in x):
+            raise ValueError(f"scheduling variables must be finite, got {list(x)}")
+        if self._flat is None:
+            self._build()
+        idx, wts = [], []
+        for v, ax in zip(x, self._axes):
+            if len(ax) == 1:
+                idx.append((0, 0))
+                wts.append(0.0)
+                continue
+            v = min(max(v, ax[0]), ax[-1])
+            i = min(int(np.searchsorted(ax, v, side="right")) - 1, len(ax) - 2)
+            idx.append((i, i + 1))
+            wts.append((v - ax[i]) / (ax[i + 1] - ax[i]))
+        flat = np.zeros(self._flat.shape[-1])
+        for corner in range(16):
+            w = 1.0
+            sel = []
+            for d in range(4):
+                hi = corner >> d & 1
+                w *= wts[d] if hi else 1.0 - wts[d]
+                sel.append(idx[d][hi])
+            if w != 0.0:
+                flat += w * self._flat[tuple(sel)]
         out, i = {}, 0
-        for name in POINT_FIELDS:
-            shp = self.fields[name].shape[4:]
+        for name, shp in self._layout:
             n = int(np.prod(shp)) if shp else 1
             out[name] = flat[i:i + n].reshape(shp) if shp else float(flat[i])
             i += n
@@ -162,7 +177,7 @@ class GainSchedule:
         }
 
     def save(self, path: str | Path) -> None:
-        text = yaml.safe_dump(self.to_dict(), sort_keys=False, default_flow_style=None, width=100)
+        text = yaml.dump(self.to_dict(), Dumper=_DUMPER, sort_keys=False, default_flow_style=None, width=100)
         Path(path).write_text("# F-16 longitudinal gain schedule; generated by f16-design, do not edit.\n"
                               + text)
 
@@ -227,7 +242,7 @@ def load_schedule(path: str | Path = DEFAULT_SCHEDULE) -> GainSchedule:
     if not p.is_file():
         raise ScheduleError(f"{p}: no such schedule file (run f16-design to generate it)")
     try:
-        return from_dict(yaml.safe_load(p.read_text()))
+        return from_dict(yaml.load(p.read_text(), Loader=_LOADER))
     except ScheduleError as e:
         raise ScheduleError(f"{p}: {e}") from None
     except yaml.YAMLError as e:

@@ -25,7 +25,9 @@ def synthetic() -> GainSchedule:
         shp = tuple(8 if s == -1 else s for s in shape)
         fields[name] = base.reshape(GS + (1,) * len(shp)) * (i + 1) + np.arange(
             int(np.prod(shp)) if shp else 1).reshape(shp or ())
-    consts = {"speed_term_g_per_mps": -6.6e-4, "delay_s": 0.08, "actuator_bandwidth_rad_s": 20.2}
+    consts = {"speed_term_g_per_mps": -6.6e-4, "delay_s": 0.08, "actuator_bandwidth_rad_s": 20.2,
+              "elevator_min_rad": -0.436, "elevator_max_rad": 0.436, "elevator_rate_rad_s": 1.047,
+              "stick_force_per_g_n": 22.24}
     return GainSchedule(dict(BP), fields, consts, [{"index": [0, 0, 0, 0], "status": "designed"}],
                         {"package": "test"})
 

@@ -79,10 +79,13 @@ class Linearization:
         return ct.ss(a, b, c, d, states=list(states), inputs=list(inputs),
                      outputs=list(outputs), name=name)
 
-    def longitudinal(self, *, include_altitude: bool = False) -> ct.StateSpace:
-        """States (V m/s, alpha rad, q rad/s, theta rad [, h m]); inputs (elevator_rad,
-        power_pct or thrust_n); outputs (nz_g, alpha_rad, q_rps, vt_mps, theta_rad)."""
-        states = LONG_STATES + (("alt_m",) if include_altitude else ())
+    def longitudinal(self, *, include_altitude: bool = False, include_lef: bool = False) -> ct.StateSpace:
+        """States (V m/s, alpha rad, q rad/s, theta rad [, LEF rad, LEF lead-lag state] [, h m]);
+        inputs (elevator_rad, power_pct or thrust_n); outputs (nz_g, alpha_rad, q_rps, vt_mps,
+        theta_rad). Without ``include_lef`` the leading-edge flap is held at its trim position
+        (Russell 2003); with it the flap follows its automatic schedule, as in flight."""
+        states = (LONG_STATES + (("lef_rad", "lef_filter_rad") if include_lef else ())
+                  + (("alt_m",) if include_altitude else ()))
         if self.trim.engine:
             return self._reduced(states, ("elevator_rad", "power_pct"), LONG_OUTPUTS, "f16_long")
         # bypass thrust is an input of the full model, not a state: splice its column in

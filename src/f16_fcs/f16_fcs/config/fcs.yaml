@@ -1,0 +1,27 @@
+# Flight control system settings (issue 4). SI units and radians.
+schema_version: 1
+rate_hz: 100.0                 # controller frame rate
+reschedule_s: 0.2              # how often the gains are re-interpolated at the measured ps, Mach
+theta_washout_s: 1.0e9          # no washout (see longitudinal.py)
+lateral:                       # f16_fcs.lateral
+  k_p: 0.2
+  k_phi: 0.15
+  k_r: 0.5
+  washout_s: 1.0
+autothrottle:                  # f16_fcs.autothrottle (off unless the scenario switches it on)
+  k_p_per_mps: 0.02
+  k_i_per_m: 0.002
+# Valid ranges of the measurements the laws use: a sample outside (or NaN / Inf) is rejected,
+# the last good value is held and the channel's fault flag is raised. Physical limits of the
+# aircraft and its sensors, not flight-envelope limits.
+valid_ranges:
+  vt_mps: [20.0, 400.0]
+  alpha_rad: [-0.35, 1.57]
+  q_rps: [-3.0, 3.0]
+  theta_rad: [-1.57, 1.57]
+  nz_g: [-5.0, 12.0]
+  ps_pa: [1000.0, 110000.0]
+  mach: [0.05, 1.2]
+  p_rps: [-6.0, 6.0]
+  r_rps: [-3.0, 3.0]
+  phi_rad: [-3.15, 3.15]

@@ -1,0 +1,74 @@
+"""Discrete-time blocks of the flight computer: an LTI block with zero-order-hold discretisation
+that keeps its state when its matrices are rescheduled, and the sensor input filters."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import scipy.linalg
+
+
+def zoh(a: np.ndarray, b: np.ndarray, dt_s: float) -> tuple[np.ndarray, np.ndarray]:
+    """Exact zero-order-hold discretisation: (Phi, Gamma) = blocks of expm([[A, B], [0, 0]] dt)."""
+    n, m = a.shape[0], b.shape[1]
+    e = scipy.linalg.expm(np.block([[a, b], [np.zeros((m, n + m))]]) * dt_s)
+    return e[:n, :n], e[:n, n:]
+
+
+class DiscreteLti:
+    """x_{k+1} = Phi x_k + Gamma u_k, y_k = C x_k + D u_k, from continuous (A, B, C, D).
+
+    ``reschedule`` replaces the matrices and keeps x: the states of the canonical realisations
+    in the schedule keep their meaning between neighbouring points, so the output moves with the
+    coefficients and does not jump."""
+
+    def __init__(self, a, b, c, d, dt_s: float):
+        self.dt_s = float(dt_s)
+        self.x = np.zeros(np.asarray(a).shape[0])
+        self.reschedule(a, b, c, d)
+
+    def reschedule(self, a, b, c, d) -> None:
+        a, b = np.atleast_2d(np.asarray(a, float)), np.asarray(b, float).reshape(len(a), -1)
+        self.phi, self.gamma = zoh(a, b, self.dt_s)
+        self.c, self.d = np.atleast_2d(np.asarray(c, float)), np.atleast_2d(np.asarray(d, float))
+        if self.x.shape[0] != a.shape[0]:
+            raise ValueError(f"rescheduled block has {a.shape[0]} states, had {self.x.shape[0]}")
+
+    def output(self, u: np.ndarray) -> np.ndarray:
+        """y_k for the input vector u (shape (m,))."""
+        return self.c @ self.x + self.d @ u
+
+    def advance(self, u: np.ndarray) -> None:
+        self.x = self.phi @ self.x + self.gamma @ u
+
+    def set_steady(self, u) -> None:
+        """Put the block at the equilibrium of a constant input (for initialisation)."""
+        u = np.atleast_1d(np.asarray(u, float))
+        n = self.x.shape[0]
+        self.x = np.linalg.solve(np.eye(n) - self.phi, self.gamma @ u)
+
+
+def filter_matrices(kind: str, bandwidth_rad_s: float, zeta: float):
+    """(A, B, C, D) of the analysis model's sensor block, unit static gain."""
+    w = bandwidth_rad_s
+    if kind == "none":
+        return np.zeros((0, 0)), np.zeros((0, 1)), np.zeros((1, 0)), np.ones((1, 1))
+    if kind == "first_order":
+        return np.array([[-w]]), np.array([[w]]), np.array([[1.0]]), np.zeros((1, 1))
+    if kind == "second_order":
+        return (np.array([[0.0, 1.0], [-w * w, -2 * zeta * w]]), np.array([[0.0], [w * w]]),
+                np.array([[1.0, 0.0]]), np.zeros((1, 1)))
+    raise ValueError(f"input filter kind must be none, first_order or second_order, got {kind!r}")
+
+
+def input_filters(specs: list[tuple[str, float, float]], dt_s: float) -> DiscreteLti:
+    """All input filters as one block-diagonal discrete block (one product per frame)."""
+    mats = [filter_matrices(*s) for s in specs]
+    return DiscreteLti(*(scipy.linalg.block_diag(*[m[i] for m in mats]) for i in range(4)), dt_s)
+
+
+def rate_limit(previous: float, command: float, lo: float, hi: float, rate: float, dt_s: float) -> float:
+    """Position- and rate-limited command (the controller's copy of the actuator limits)."""
+    step = rate * dt_s
+    return min(max(command, lo, previous - step), hi, previous + step) if math.isfinite(command) else previous

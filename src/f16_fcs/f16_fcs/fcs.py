@@ -1,0 +1,175 @@
+"""The flight control system: input validation, the scheduled longitudinal EMF law, the lateral
+SAS and the throttle (hold or autothrottle), at a fixed frame rate.
+
+``FlightControlSystem.step(sample, pilot)`` takes a sensor sample (``f16_plant.sensors``
+``SAMPLE_NAMES`` order, or a dict of those names) and the pilot inputs, and returns the
+commands [throttle, elevator, aileron, rudder] (1, rad, rad, rad) and a status. A measurement
+that is NaN, Inf or outside ``valid_ranges`` is rejected: the last good value is used and its
+bit is set in ``status.input_faults``; nothing invalid reaches a filter or the integral.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import yaml
+from f16_plant.sensors import IS
+
+from f16_fcs.autothrottle import Autothrottle, AutothrottleGains
+from f16_fcs.lateral import LateralGains, LateralSas
+from f16_fcs.longitudinal import LongitudinalLaw, LongitudinalSettings
+from f16_fcs.schedule import DEFAULT_SCHEDULE, GainSchedule, load_schedule
+
+DEFAULT_FCS = Path(__file__).resolve().parent / "config" / "fcs.yaml"
+INPUTS = ("vt_mps", "alpha_rad", "q_rps", "theta_rad", "nz_g", "ps_pa", "mach", "p_rps", "r_rps",
+          "phi_rad")
+_SAMPLE_INDEX = [IS[n] for n in INPUTS]       # positions in the sensor-sample contract
+
+
+@dataclass(frozen=True)
+class FcsConfig:
+    rate_hz: float
+    reschedule_s: float
+    theta_washout_s: float
+    lateral: LateralGains
+    autothrottle: AutothrottleGains
+    valid_ranges: dict[str, tuple[float, float]]
+
+    @property
+    def dt_s(self) -> float:
+        return 1.0 / self.rate_hz
+
+
+def load_fcs_config(path: str | Path = DEFAULT_FCS) -> FcsConfig:
+    """Parse and validate the FCS settings; errors name the field."""
+    d = yaml.safe_load(Path(path).read_text())
+    if not isinstance(d, dict) or d.get("schema_version") != 1:
+        raise ValueError(f"{path}: schema_version must be 1")
+
+    def num(v, name):
+        try:
+            x = float(v)
+        except (TypeError, ValueError):
+            raise ValueError(f"{path}: {name!r} must be a number, got {v!r}") from None
+        if not (math.isfinite(x) and x > 0):
+            raise ValueError(f"{path}: {name!r} must be positive and finite, got {v!r}")
+        return x
+
+    for key in ("rate_hz", "reschedule_s", "theta_washout_s", "lateral", "autothrottle", "valid_ranges"):
+        if key not in d:
+            raise ValueError(f"{path}: missing key {key!r}")
+    ranges = {}
+    for name in INPUTS:
+        r = d["valid_ranges"].get(name)
+        ok = isinstance(r, list) and len(r) == 2 and all(math.isfinite(float(x)) for x in r)
+        if not (ok and r[0] < r[1]):
+            raise ValueError(f"{path}: 'valid_ranges.{name}' must be [low, high] with low < high, got {r!r}")
+        ranges[name] = (float(r[0]), float(r[1]))
+    lat = LateralGains(**{k: num(v, f"lateral.{k}") for k, v in d["lateral"].items()})
+    at = AutothrottleGains(**{k: num(v, f"autothrottle.{k}") for k, v in d["autothrottle"].items()})
+    return FcsConfig(num(d["rate_hz"], "rate_hz"), num(d["reschedule_s"], "reschedule_s"),
+                     num(d["theta_washout_s"], "theta_washout_s"), lat, at, ranges)
+
+
+@dataclass
+class PilotInput:
+    """Pilot and mode inputs: Nz command increment (g) or stick force (N, pull positive; used
+    when not None), roll-rate command (rad/s), throttle (0..1, used when the autothrottle is off),
+    autothrottle on/off and its speed (m/s, None: the speed at engagement)."""
+
+    nz_cmd_g: float = 0.0
+    stick_force_n: float | None = None
+    roll_rate_cmd_rps: float = 0.0
+    throttle: float = math.nan
+    autothrottle: bool = False
+    speed_ref_mps: float | None = None
+
+
+@dataclass
+class FcsStatus:
+    input_faults: int = 0                       # bit i: INPUTS[i] rejected this frame
+    rejected_total: dict[str, int] = field(default_factory=dict)
+    elevator_saturated: bool = False
+    scheduling_clamped: list[str] = field(default_factory=list)
+
+    def faulted(self) -> list[str]:
+        return [n for i, n in enumerate(INPUTS) if self.input_faults >> i & 1]
+
+
+class FlightControlSystem:
+    def __init__(self, schedule: GainSchedule | None = None, config: FcsConfig | None = None, *,
+                 xcg: float = 0.30, weight_factor: float = 1.0):
+        self.cfg = config or load_fcs_config()
+        self.schedule = schedule or load_schedule(DEFAULT_SCHEDULE)
+        dt = self.cfg.dt_s
+        self.lon = LongitudinalLaw(self.schedule, LongitudinalSettings(dt, self.cfg.reschedule_s,
+                                                                        self.cfg.theta_washout_s,
+                                                                        xcg, weight_factor))
+        self.lat = LateralSas(self.cfg.lateral, dt)
+        self.at = Autothrottle(self.cfg.autothrottle, dt)
+        self.last_good = np.full(len(INPUTS), np.nan)
+        self._lo = np.array([self.cfg.valid_ranges[n][0] for n in INPUTS])
+        self._hi = np.array([self.cfg.valid_ranges[n][1] for n in INPUTS])
+        self.status = FcsStatus(rejected_total={n: 0 for n in INPUTS})
+        self.throttle = math.nan
+        self._at_on = False
+
+    def _validate(self, sample) -> np.ndarray:
+        if isinstance(sample, dict):
+            raw = np.array([float(sample.get(n, math.nan)) for n in INPUTS])
+        else:
+            from f16_plant.sensors import IS  # the sample contract's layout
+            raw = np.asarray(sample, float)[[IS[n] for n in INPUTS]]
+        with np.errstate(invalid="ignore"):
+            ok = (raw >= self._lo) & (raw <= self._hi)        # False for NaN
+        bad = ~ok
+        self.status.input_faults = 0
+        if bad.any():
+            for i in np.nonzero(bad)[0]:
+                self.status.input_faults |= 1 << int(i)
+                self.status.rejected_total[INPUTS[i]] += 1
+            self.last_good = np.where(ok, raw, self.last_good)
+        else:
+            self.last_good = raw
+        return self.last_good.copy()
+
+    def engage(self, sample, *, elevator_rad: float, throttle: float,
+               speed_ref_mps: float | None = None) -> None:
+        """Start flying from the current condition (bumpless in elevator and throttle)."""
+        y = self._validate(sample)
+        if not np.all(np.isfinite(y)):
+            missing = [n for n, v in zip(INPUTS, y) if not np.isfinite(v)]
+            raise ValueError(f"cannot engage: no valid value yet for {missing}")
+        d = dict(zip(INPUTS, y))
+        self.lon.engage(np.array([d["vt_mps"], d["alpha_rad"], d["q_rps"], d["theta_rad"], d["nz_g"],
+                                  d["ps_pa"], d["mach"]]), elevator_rad, v_ref_mps=speed_ref_mps)
+        self.lat.engage(d["phi_rad"], d["r_rps"])
+        self.throttle = float(throttle)
+        self.at.engage(self.throttle, self.lon.v_ref)
+
+    def step(self, sample, pilot: PilotInput) -> np.ndarray:
+        """One frame: commands [throttle, elevator rad, aileron rad, rudder rad]."""
+        d = dict(zip(INPUTS, self._validate(sample)))
+        n_c = self.lon.stick_to_nz(pilot.stick_force_n) if pilot.stick_force_n is not None else pilot.nz_cmd_g
+        if not math.isfinite(n_c):
+            n_c = 0.0
+        if pilot.autothrottle and not self._at_on:       # switching on: bumpless from the current throttle
+            self.at.engage(self.throttle, pilot.speed_ref_mps or d["vt_mps"])
+            self.lon.v_ref = self.at.v_ref
+        self._at_on = pilot.autothrottle
+        y = np.array([d["vt_mps"], d["alpha_rad"], d["q_rps"], d["theta_rad"], d["nz_g"], d["ps_pa"],
+                      d["mach"]])
+        de = self.lon.step(y, n_c)
+        da, dr = self.lat.step(d["p_rps"], d["r_rps"], d["phi_rad"], pilot.roll_rate_cmd_rps)
+        if self._at_on:
+            self.throttle = self.at.step(d["vt_mps"])
+        elif math.isfinite(pilot.throttle):
+            self.throttle = min(max(pilot.throttle, 0.0), 1.0)
+        self.status.elevator_saturated = self.lon.saturated
+        st = self.lon.st
+        self.status.scheduling_clamped = self.schedule.clamped(d["ps_pa"], d["mach"], st.xcg,
+                                                               st.weight_factor)
+        return np.array([self.throttle, de, da, dr])

@@ -1,0 +1,154 @@
+"""The scheduled EMF longitudinal law in discrete time (``f16_fcs.law_linear`` gives the
+continuous equations and their meaning; this module flies them).
+
+Each frame of ``dt_s`` (default 10 ms, 100 Hz):
+1. the measurements [V, alpha, q, theta, Nz] pass the input filters (the analysis model's sensor
+   blocks, from the schedule's model settings), then become deviations:
+   V - V_ref (V_ref: the reference speed, set at engagement or by the autothrottle), alpha minus
+   the scheduled 1-g trim alpha, q, theta washed out (time constant ``theta_washout_s``: the
+   attitude term acts on manoeuvres, not on a climb angle), Nz - 1 g;
+2. every ``reschedule_s`` the law's numbers are interpolated at the measured static pressure and
+   Mach (and the configured xcg and weight) and the discrete blocks are rebuilt, states kept;
+3. the command generator (pilot Nz command n_c in g) gives u_ff, the reference states and the
+   target n_t; e = dNz + c_V dV - n_t goes through W(s);
+4. u = u_ff - K_p (dy - x_r) - K_a d_a - K_d d_d - K_w x_w - u_I, elevator command
+   = scheduled trim elevator + u, then position- and rate-limited like the actuator;
+5. the integral in velocity form, u_I += dt K_I(rho) w, so a gain change does not move the
+   elevator; anti-windup: while the limited command differs from the demand, u_I is not moved in
+   the direction that would deepen the saturation (conditional integration); the actuator and
+   delay models d_a, d_d are driven by the *applied* feedback part, so they track the real
+   surface during saturation.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from f16_fcs.discrete import DiscreteLti, input_filters, rate_limit
+from f16_fcs.law_linear import LawPoint, realise_matrices
+from f16_fcs.schedule import MEASUREMENTS, GainSchedule
+
+
+@dataclass(frozen=True)
+class LongitudinalSettings:
+    dt_s: float = 0.01
+    reschedule_s: float = 0.1
+    theta_washout_s: float = 10.0
+    xcg: float = 0.30
+    weight_factor: float = 1.0
+
+
+class LongitudinalLaw:
+    """State and step of the longitudinal law. ``gain_scale`` multiplies the feedback part of the
+    elevator command, i.e. the loop gain at the actuator input (a test hook for confirming the
+    gain margins on the nonlinear aircraft; set it before ``engage``)."""
+
+    def __init__(self, schedule: GainSchedule, settings: LongitudinalSettings = LongitudinalSettings()):
+        self.gs, self.st = schedule, settings
+        c = schedule.constants
+        self.c_v = c["speed_term_g_per_mps"]
+        self.tau, self.wa = c["delay_s"], c["actuator_bandwidth_rad_s"]
+        self.de_min, self.de_max = c["elevator_min_rad"], c["elevator_max_rad"]
+        self.de_rate = c["elevator_rate_rad_s"]
+        self.force_per_g = c["stick_force_per_g_n"]
+        self.gain_scale = 1.0
+        sensors = schedule.metadata.get("model_settings", {}).get("sensors")
+        if not isinstance(sensors, dict) or set(sensors) != set(MEASUREMENTS):
+            raise ValueError(f"schedule metadata 'model_settings.sensors' must give the input filter of "
+                             f"each of {list(MEASUREMENTS)}")
+        self.filters = input_filters([(sensors[n]["kind"], float(sensors[n]["bandwidth_rad_s"]),
+                                       float(sensors[n]["zeta"])) for n in MEASUREMENTS], settings.dt_s)
+        self.gen = self.w = self.dev = None
+        self.u_i = 0.0
+        self.theta_lp = math.nan
+        self.v_ref = math.nan
+        self.cmd = math.nan
+        self._t_sched = -math.inf
+        self.t = 0.0
+        self.saturated = False
+        self.law: LawPoint | None = None
+        self.fields: dict | None = None
+
+    # -- scheduling ------------------------------------------------------------------------
+    def _reschedule(self, ps_pa: float, mach: float) -> None:
+        f = self.gs.at(ps_pa, mach, self.st.xcg, self.st.weight_factor)
+        law = LawPoint.from_schedule(f, self.gs.constants)
+        ag, bg, cg, dg = realise_matrices(law.generator_num, law.generator_den)
+        aw, bw, cw, dw = realise_matrices(law.shaping_num, law.shaping_den)
+        a_dev = np.array([[-self.wa, 2 * self.wa], [0.0, -2.0 / self.tau]])
+        b_dev = np.array([[-self.wa], [2.0 / self.tau]])
+        if self.gen is None:
+            dt = self.st.dt_s
+            self.gen, self.w = DiscreteLti(ag, bg, cg, dg, dt), DiscreteLti(aw, bw, cw, dw, dt)
+            self.dev = DiscreteLti(a_dev, b_dev, np.eye(2), np.zeros((2, 1)), dt)
+        else:
+            self.gen.reschedule(ag, bg, cg, dg)
+            self.w.reschedule(aw, bw, cw, dw)
+        self.law, self.fields = law, f
+
+    def engage(self, y: np.ndarray, elevator_rad: float, *, v_ref_mps: float | None = None) -> None:
+        """Initialise at the measured condition y = [V, alpha, q, theta, Nz, ps, Mach]: filters
+        at steady state, references captured, the integral set so that the first command equals
+        ``elevator_rad`` (bumpless engagement)."""
+        v, alpha, q, theta, nz, ps, mach = (float(x) for x in y)
+        self._reschedule(ps, mach)
+        self._t_sched = self.t
+        self.filters.set_steady(np.array([v, alpha, q, theta, nz]))
+        self.theta_lp = theta
+        self.v_ref = v if v_ref_mps is None else float(v_ref_mps)
+        self.cmd = float(elevator_rad)
+        self.u_i = 0.0
+        _, u_ff, _, fb0 = self._demand(np.array([v, alpha, q, theta, nz]), 0.0, advance=False)
+        want = float(elevator_rad) - self.fields["elevator_trim_rad"] - u_ff
+        self.u_i = fb0 - want / self.gain_scale
+
+    # -- one frame ---------------------------------------------------------------------------
+    def _demand(self, yf: np.ndarray, n_c: float, *, advance: bool):
+        f, law = self.fields, self.law
+        dy = np.array([yf[0] - self.v_ref, yf[1] - f["alpha_trim_rad"], yf[2], yf[3] - self.theta_lp,
+                       yf[4] - 1.0])
+        nc = np.array([n_c])
+        g = self.gen.output(nc)
+        u_ff, x_r, n_t = g[0], g[1:5], g[5]
+        e = dy[4] + self.c_v * dy[0] - n_t
+        ev = np.array([e])
+        w = float(self.w.output(ev)[0])
+        u_fb = (-law.k_plant @ (dy[:4] - x_r) - law.k_elevator_dev * self.dev.x[0]
+                - law.k_delay_dev * self.dev.x[1] - law.k_shaping @ self.w.x - self.u_i)
+        if advance:
+            self.gen.advance(nc)
+            self.w.advance(ev)
+        return float(u_ff + self.gain_scale * u_fb), float(u_ff), w, float(u_fb)
+
+    def step(self, y: np.ndarray, n_c: float) -> float:
+        """One frame: y = [V, alpha, q, theta, Nz, ps, Mach] (validated), n_c the Nz command
+        increment (g). Returns the elevator command (rad), limited."""
+        if self.gen is None:
+            raise RuntimeError("engage() the law before stepping it")
+        dt = self.st.dt_s
+        if self.t - self._t_sched >= self.st.reschedule_s - 1e-9:
+            self._reschedule(float(y[5]), float(y[6]))
+            self._t_sched = self.t
+        y5 = np.asarray(y[:5], dtype=float)
+        yf = self.filters.output(y5)
+        self.filters.advance(y5)
+        u, u_ff, w, _ = self._demand(yf, n_c, advance=True)
+        trim = self.fields["elevator_trim_rad"]
+        demand = trim + u
+        limited = rate_limit(self.cmd, demand, self.de_min, self.de_max, self.de_rate, dt)
+        self.saturated = abs(limited - demand) > 1e-12
+        du_i = dt * self.law.k_integral * w
+        if not (self.saturated and (-du_i) * (demand - limited) > 0):
+            self.u_i += du_i
+        self.dev.advance(np.array([((limited - trim) - u_ff) / self.gain_scale]))   # applied feedback
+        self.theta_lp += dt / self.st.theta_washout_s * (yf[3] - self.theta_lp)
+        self.cmd = limited
+        self.t += dt
+        return limited
+
+    def stick_to_nz(self, force_n: float) -> float:
+        """Pilot stick force (N, pull positive) to the Nz command increment (g)."""
+        return force_n / self.force_per_g

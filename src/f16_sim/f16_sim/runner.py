@@ -1,0 +1,122 @@
+"""The offline closed-loop runner: plant (RK4) + sensors + flight control system in lockstep.
+
+Order in each plant step of ``plant_dt_s`` (default 5 ms), the same order the ROS graph keeps:
+on a controller frame (every 10 ms) the FCS reads the sensor sample delivered now and computes
+its commands, which reach the actuators ``TRANSPORT_S`` later (one 10 ms computation frame plus
+45 ms of transport); then the plant advances one step with the commands that have arrived and
+the sensors sample the new outputs. With the sensors' 20 ms latency and the 5 ms mean age of the
+100 Hz hold, the loop delay is the design's 80 ms (``extra_delay_s`` adds to it, for tests).
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from dataclasses import dataclass, field
+
+import numpy as np
+from f16_fcs.fcs import FlightControlSystem, PilotInput
+from f16_fcs.schedule import GainSchedule
+from f16_plant.plant import OUTPUT_NAMES, evaluate, rk4_step
+from f16_plant.sensors import SAMPLE_NAMES, SensorSuite
+from f16_plant.state import STATE_NAMES
+
+from f16_plant import nominal, status, trim
+from f16_sim.scenario import Scenario
+
+CONTROL_DT_S = 0.01
+TRANSPORT_S = 0.010 + 0.045
+RECORD_EXTRA = ("t_s", "nz_cmd_g", "nz_target_g", "throttle_cmd", "elevator_cmd_rad", "aileron_cmd_rad",
+                "rudder_cmd_rad", "input_faults", "elevator_saturated", "autothrottle_on")
+
+
+@dataclass
+class RunResult:
+    """Time histories at the controller rate: ``signals[name]`` for every plant output (truth),
+    state, sensor sample (prefix ``meas_``) and ``RECORD_EXTRA``; ``aborted`` names why a run
+    stopped early (an envelope limit), empty if it ran to the end."""
+
+    scenario: Scenario
+    signals: dict[str, np.ndarray]
+    aborted: str = ""
+    trim: dict = field(default_factory=dict)
+    wall_time_s: float = math.nan
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        return self.signals[name]
+
+
+def run(sc: Scenario, schedule: GainSchedule | None = None, *, progress=None) -> RunResult:
+    """Fly ``sc``; ``progress`` is an optional callable(fraction) for a progress bar."""
+    import time
+    t_wall = time.perf_counter()
+    params = nominal().with_weight_factor(sc.weight_factor).with_xcg(sc.xcg)
+    prm = params.packed
+    tr = trim(params, altitude_m=sc.altitude_m, airspeed_mps=sc.airspeed_mps, gamma_rad=sc.gamma_rad)
+    dt = sc.plant_dt_s
+    ratio = int(round(CONTROL_DT_S / dt))
+    n_steps = int(round(sc.duration_s / dt))
+    x, applied = tr.x.copy(), tr.u.copy()
+    _, _, y = evaluate(x, applied, prm, math.nan)
+    sensors = SensorSuite(dt, seed=sc.seed, faults=sc.faults, noise=sc.noise)
+    n_pre = int(round(0.1 / dt))
+    for k in range(-n_pre, 0):                      # 100 ms of sensor history at the trim
+        sensors.update(k * dt, y)
+    fcs = FlightControlSystem(schedule, xcg=sc.xcg, weight_factor=sc.weight_factor)
+    fcs.lon.gain_scale = sc.gain_scale
+    fcs.engage(sensors.sample(), elevator_rad=tr.elevator_rad, throttle=tr.throttle)
+    t_grid = np.arange(0, n_steps, ratio) * dt
+    nz_cmd = sc.channel("nz_cmd_g", t_grid)
+    force = sc.channel("stick_force_n", t_grid) if sc.uses("stick_force_n") else None
+    roll = sc.channel("roll_rate_cmd_rps", t_grid)
+    thr = tr.throttle + sc.channel("throttle", t_grid)
+    n_rec = len(t_grid)
+    rec_y = np.full((n_rec, len(OUTPUT_NAMES)), np.nan)
+    rec_x = np.full((n_rec, len(STATE_NAMES)), np.nan)
+    rec_s = np.full((n_rec, len(SAMPLE_NAMES)), np.nan)
+    rec_e = np.full((n_rec, len(RECORD_EXTRA)), np.nan)
+    queue: deque = deque()
+    delay = TRANSPORT_S + sc.extra_delay_s
+    aborted = ""
+    j = 0
+    for i in range(n_steps):
+        t = i * dt
+        if i % ratio == 0:
+            sample = sensors.sample()
+            at_on = t >= sc.autothrottle_on_s
+            pilot = PilotInput(nz_cmd_g=float(nz_cmd[j]),
+                               stick_force_n=None if force is None else float(force[j]),
+                               roll_rate_cmd_rps=float(roll[j]), throttle=float(thr[j]),
+                               autothrottle=at_on, speed_ref_mps=sc.speed_ref_mps)
+            cmd = fcs.step(sample, pilot)
+            queue.append((t + delay - 1e-9, cmd))
+            rec_y[j], rec_x[j], rec_s[j] = y, x, sample
+            n_c = pilot.nz_cmd_g if force is None else fcs.lon.stick_to_nz(force[j])
+            g_out = fcs.lon.gen.output(np.zeros(1))     # the target of the next frame
+            rec_e[j] = (t, n_c, float(g_out[5]), cmd[0], cmd[1], cmd[2], cmd[3],
+                        fcs.status.input_faults, fcs.lon.saturated, at_on)
+            j += 1
+            if progress is not None and j % 500 == 0:
+                progress(j / n_rec)
+        while queue and queue[0][0] <= t:
+            applied = queue.popleft()[1]
+        x_new, flags = rk4_step(x, applied, prm, dt, math.nan)
+        if flags & status.HARD:
+            aborted = f"t = {t:.2f} s: {status.describe(flags)}"
+            break
+        x = x_new
+        _, _, y = evaluate(x, applied, prm, math.nan)
+        sensors.update(t + dt, y)
+    signals = {"t_s": t_grid[:j]}
+    for k, n in enumerate(OUTPUT_NAMES):
+        signals[n] = rec_y[:j, k]
+    for k, n in enumerate(STATE_NAMES):
+        signals["state_" + n] = rec_x[:j, k]
+    for k, n in enumerate(SAMPLE_NAMES):
+        signals["meas_" + n] = rec_s[:j, k]
+    for k, n in enumerate(RECORD_EXTRA[1:], start=1):
+        signals[n] = rec_e[:j, k]
+    trim_info = {"alpha_rad": tr.alpha_rad, "elevator_rad": tr.elevator_rad, "throttle": tr.throttle,
+                 "qbar_pa": tr.qbar_pa, "mach": tr.mach}
+    return RunResult(sc, signals, aborted, trim_info, time.perf_counter() - t_wall)
+
