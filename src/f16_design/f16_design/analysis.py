@@ -69,6 +69,7 @@ class LoopMargins:
     gain_reduction_freq_rad_s: float
     phase_margin_deg: float
     crossover_rad_s: float
+    delay_margin_s: float = math.inf   # min over gain crossings of PM_i / w_i: extra delay to instability
 
     @property
     def crossover_band(self) -> str:
@@ -189,7 +190,8 @@ def loop_margins(l_jw: np.ndarray, w: np.ndarray) -> LoopMargins:
     gi = min(up, default=(math.inf, math.nan))
     gr = min(down, default=(math.inf, math.nan))
     pmin = min(pms, default=(math.inf, math.nan))
-    return LoopMargins(gi[0], gi[1], gr[0], gr[1], pmin[0], pmin[1])
+    dm = min((math.radians(p) / f for p, f in pms if f > 0), default=math.inf)
+    return LoopMargins(gi[0], gi[1], gr[0], gr[1], pmin[0], pmin[1], dm)
 
 
 def _pade_ss(tau: float, order: int):

@@ -49,7 +49,8 @@ def point_fields(d: PointDesign) -> dict[str, np.ndarray]:
 def _record(d: PointDesign) -> dict:
     an = d.analysis
     m = {k: {"gain_increase_db": _f(v.gain_increase_db), "gain_reduction_db": _f(v.gain_reduction_db),
-             "phase_margin_deg": _f(v.phase_margin_deg), "crossover_rad_s": _f(v.crossover_rad_s)}
+             "phase_margin_deg": _f(v.phase_margin_deg), "crossover_rad_s": _f(v.crossover_rad_s),
+             "delay_margin_s": _f(v.delay_margin_s)}
          for k, v in an.margins.items()}
     return {
         "status": "designed", "passed": d.passed,

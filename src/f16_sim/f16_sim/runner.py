@@ -5,7 +5,8 @@ on a controller frame (every 10 ms) the FCS reads the sensor sample delivered no
 its commands, which reach the actuators ``TRANSPORT_S`` later (one 10 ms computation frame plus
 45 ms of transport); then the plant advances one step with the commands that have arrived and
 the sensors sample the new outputs. With the sensors' 20 ms latency and the 5 ms mean age of the
-100 Hz hold, the loop delay is the design's 80 ms (``extra_delay_s`` adds to it, for tests).
+100 Hz hold, the loop delay is the design's 80 ms (``extra_delay_s`` adds to the elevator's, for
+the margin tests of the longitudinal loop).
 """
 
 from __future__ import annotations
@@ -76,7 +77,8 @@ def run(sc: Scenario, schedule: GainSchedule | None = None, *, progress=None) ->
     rec_s = np.full((n_rec, len(SAMPLE_NAMES)), np.nan)
     rec_e = np.full((n_rec, len(RECORD_EXTRA)), np.nan)
     queue: deque = deque()
-    delay = TRANSPORT_S + sc.extra_delay_s
+    elev_queue: deque = deque()                     # the elevator's own extra delay (margin tests)
+    delay = TRANSPORT_S
     aborted = ""
     j = 0
     for i in range(n_steps):
@@ -90,6 +92,7 @@ def run(sc: Scenario, schedule: GainSchedule | None = None, *, progress=None) ->
                                autothrottle=at_on, speed_ref_mps=sc.speed_ref_mps)
             cmd = fcs.step(sample, pilot)
             queue.append((t + delay - 1e-9, cmd))
+            elev_queue.append((t + delay + sc.extra_delay_s - 1e-9, float(cmd[1])))
             rec_y[j], rec_x[j], rec_s[j] = y, x, sample
             n_c = pilot.nz_cmd_g if force is None else fcs.lon.stick_to_nz(force[j])
             g_out = fcs.lon.gen.output(np.zeros(1))     # the target of the next frame
@@ -99,7 +102,11 @@ def run(sc: Scenario, schedule: GainSchedule | None = None, *, progress=None) ->
             if progress is not None and j % 500 == 0:
                 progress(j / n_rec)
         while queue and queue[0][0] <= t:
-            applied = queue.popleft()[1]
+            de = applied[1]
+            applied = queue.popleft()[1].copy()
+            applied[1] = de
+        while elev_queue and elev_queue[0][0] <= t:
+            applied[1] = elev_queue.popleft()[1]
         x_new, flags = rk4_step(x, applied, prm, dt, math.nan)
         if flags & status.HARD:
             aborted = f"t = {t:.2f} s: {status.describe(flags)}"

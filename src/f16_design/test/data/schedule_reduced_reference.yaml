@@ -215,12 +215,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 25.341063, gain_reduction_db: inf, phase_margin_deg: 102.479437, crossover_rad_s: 0.34409}
-      vt_mps: {gain_increase_db: 62.1274, gain_reduction_db: inf, phase_margin_deg: 59.101757, crossover_rad_s: 0.008718}
-      alpha_rad: {gain_increase_db: 22.767246, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 25.417045, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 61.925365, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 11.327667, gain_reduction_db: inf, phase_margin_deg: 74.211135, crossover_rad_s: 0.223261}
+      actuator: {gain_increase_db: 25.341063, gain_reduction_db: inf, phase_margin_deg: 102.479437, crossover_rad_s: 0.34409,
+        delay_margin_s: 5.198074}
+      vt_mps: {gain_increase_db: 62.1274, gain_reduction_db: inf, phase_margin_deg: 59.101757, crossover_rad_s: 0.008718,
+        delay_margin_s: 118.318808}
+      alpha_rad: {gain_increase_db: 22.767246, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 25.417045, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 61.925365, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 11.327667, gain_reduction_db: inf, phase_margin_deg: 74.211135, crossover_rad_s: 0.223261,
+        delay_margin_s: 5.801413}
     disk_gain_margin_db: 19.43103
     disk_phase_margin_deg: 77.811256
     omega_sp_rad_s: 1.550748
@@ -241,12 +247,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 17.544208, gain_reduction_db: inf, phase_margin_deg: 63.067981, crossover_rad_s: 1.950256}
-      vt_mps: {gain_increase_db: 48.704298, gain_reduction_db: inf, phase_margin_deg: 60.556059, crossover_rad_s: 0.012359}
-      alpha_rad: {gain_increase_db: 17.264123, gain_reduction_db: inf, phase_margin_deg: 64.563644, crossover_rad_s: 1.162074}
-      q_rps: {gain_increase_db: 18.146935, gain_reduction_db: inf, phase_margin_deg: 86.087039, crossover_rad_s: 2.401315}
-      theta_rad: {gain_increase_db: 50.566059, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 10.513244, gain_reduction_db: inf, phase_margin_deg: 68.561171, crossover_rad_s: 0.037821}
+      actuator: {gain_increase_db: 17.544208, gain_reduction_db: inf, phase_margin_deg: 63.067981, crossover_rad_s: 1.950256,
+        delay_margin_s: 0.56441}
+      vt_mps: {gain_increase_db: 48.704298, gain_reduction_db: inf, phase_margin_deg: 60.556059, crossover_rad_s: 0.012359,
+        delay_margin_s: 85.517041}
+      alpha_rad: {gain_increase_db: 17.264123, gain_reduction_db: inf, phase_margin_deg: 64.563644, crossover_rad_s: 1.162074,
+        delay_margin_s: 0.969687}
+      q_rps: {gain_increase_db: 18.146935, gain_reduction_db: inf, phase_margin_deg: 86.087039, crossover_rad_s: 2.401315,
+        delay_margin_s: 0.6257}
+      theta_rad: {gain_increase_db: 50.566059, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 10.513244, gain_reduction_db: inf, phase_margin_deg: 68.561171, crossover_rad_s: 0.037821,
+        delay_margin_s: 4.520582}
     disk_gain_margin_db: 11.424208
     disk_phase_margin_deg: 59.95134
     omega_sp_rad_s: 2.631696
@@ -267,12 +279,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 19.526098, gain_reduction_db: inf, phase_margin_deg: 98.042178, crossover_rad_s: 1.853348}
-      vt_mps: {gain_increase_db: 25.468313, gain_reduction_db: inf, phase_margin_deg: 60.90079, crossover_rad_s: 0.010463}
-      alpha_rad: {gain_increase_db: 16.883132, gain_reduction_db: inf, phase_margin_deg: 82.858007, crossover_rad_s: 1.233766}
-      q_rps: {gain_increase_db: 19.72823, gain_reduction_db: inf, phase_margin_deg: 103.042657, crossover_rad_s: 2.407313}
-      theta_rad: {gain_increase_db: 51.060595, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 8.702453, gain_reduction_db: inf, phase_margin_deg: 66.772502, crossover_rad_s: 0.231343}
+      actuator: {gain_increase_db: 19.526098, gain_reduction_db: inf, phase_margin_deg: 98.042178, crossover_rad_s: 1.853348,
+        delay_margin_s: 0.92328}
+      vt_mps: {gain_increase_db: 25.468313, gain_reduction_db: inf, phase_margin_deg: 60.90079, crossover_rad_s: 0.010463,
+        delay_margin_s: 101.591046}
+      alpha_rad: {gain_increase_db: 16.883132, gain_reduction_db: inf, phase_margin_deg: 82.858007, crossover_rad_s: 1.233766,
+        delay_margin_s: 1.172139}
+      q_rps: {gain_increase_db: 19.72823, gain_reduction_db: inf, phase_margin_deg: 103.042657, crossover_rad_s: 2.407313,
+        delay_margin_s: 0.747071}
+      theta_rad: {gain_increase_db: 51.060595, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 8.702453, gain_reduction_db: inf, phase_margin_deg: 66.772502, crossover_rad_s: 0.231343,
+        delay_margin_s: 5.037534}
     disk_gain_margin_db: 14.005152
     disk_phase_margin_deg: 67.44538
     omega_sp_rad_s: 2.37649
@@ -294,13 +312,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 16.469242, gain_reduction_db: 32.99173, phase_margin_deg: 59.532054,
-        crossover_rad_s: 2.088935}
-      vt_mps: {gain_increase_db: 51.984076, gain_reduction_db: inf, phase_margin_deg: 63.669547, crossover_rad_s: 0.013162}
+        crossover_rad_s: 2.088935, delay_margin_s: 0.497397}
+      vt_mps: {gain_increase_db: 51.984076, gain_reduction_db: inf, phase_margin_deg: 63.669547, crossover_rad_s: 0.013162,
+        delay_margin_s: 84.426796}
       alpha_rad: {gain_increase_db: 16.088887, gain_reduction_db: 23.48621, phase_margin_deg: 60.367621,
-        crossover_rad_s: 1.248851}
-      q_rps: {gain_increase_db: 17.078627, gain_reduction_db: inf, phase_margin_deg: 81.892227, crossover_rad_s: 2.618866}
-      theta_rad: {gain_increase_db: 49.804688, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 10.425249, gain_reduction_db: inf, phase_margin_deg: 68.469577, crossover_rad_s: 0.028533}
+        crossover_rad_s: 1.248851, delay_margin_s: 0.843666}
+      q_rps: {gain_increase_db: 17.078627, gain_reduction_db: inf, phase_margin_deg: 81.892227, crossover_rad_s: 2.618866,
+        delay_margin_s: 0.545766}
+      theta_rad: {gain_increase_db: 49.804688, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 10.425249, gain_reduction_db: inf, phase_margin_deg: 68.469577, crossover_rad_s: 0.028533,
+        delay_margin_s: 4.541205}
     disk_gain_margin_db: 10.765028
     disk_phase_margin_deg: 57.701487
     omega_sp_rad_s: 2.603435
@@ -321,12 +343,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 21.537372, gain_reduction_db: inf, phase_margin_deg: 109.980274, crossover_rad_s: 0.522364}
-      vt_mps: {gain_increase_db: 23.773634, gain_reduction_db: inf, phase_margin_deg: 60.936838, crossover_rad_s: 0.010061}
-      alpha_rad: {gain_increase_db: 19.38393, gain_reduction_db: inf, phase_margin_deg: 114.935645, crossover_rad_s: 0.998593}
-      q_rps: {gain_increase_db: 21.693758, gain_reduction_db: inf, phase_margin_deg: 136.551266, crossover_rad_s: 1.896671}
-      theta_rad: {gain_increase_db: 48.485875, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 10.328827, gain_reduction_db: inf, phase_margin_deg: 71.007864, crossover_rad_s: 0.249661}
+      actuator: {gain_increase_db: 21.537372, gain_reduction_db: inf, phase_margin_deg: 109.980274, crossover_rad_s: 0.522364,
+        delay_margin_s: 3.674672}
+      vt_mps: {gain_increase_db: 23.773634, gain_reduction_db: inf, phase_margin_deg: 60.936838, crossover_rad_s: 0.010061,
+        delay_margin_s: 105.714676}
+      alpha_rad: {gain_increase_db: 19.38393, gain_reduction_db: inf, phase_margin_deg: 114.935645, crossover_rad_s: 0.998593,
+        delay_margin_s: 2.008832}
+      q_rps: {gain_increase_db: 21.693758, gain_reduction_db: inf, phase_margin_deg: 136.551266, crossover_rad_s: 1.896671,
+        delay_margin_s: 1.256554}
+      theta_rad: {gain_increase_db: 48.485875, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 10.328827, gain_reduction_db: inf, phase_margin_deg: 71.007864, crossover_rad_s: 0.249661,
+        delay_margin_s: 4.964012}
     disk_gain_margin_db: 16.152342
     disk_phase_margin_deg: 72.296427
     omega_sp_rad_s: 2.114586
@@ -347,12 +375,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 17.999166, gain_reduction_db: inf, phase_margin_deg: 65.348951, crossover_rad_s: 1.818162}
-      vt_mps: {gain_increase_db: 56.063576, gain_reduction_db: inf, phase_margin_deg: 62.567597, crossover_rad_s: 0.012223}
-      alpha_rad: {gain_increase_db: 17.276372, gain_reduction_db: inf, phase_margin_deg: 67.390025, crossover_rad_s: 1.203566}
-      q_rps: {gain_increase_db: 18.439902, gain_reduction_db: inf, phase_margin_deg: 89.505657, crossover_rad_s: 2.322696}
-      theta_rad: {gain_increase_db: 47.217278, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 9.917615, gain_reduction_db: inf, phase_margin_deg: 68.36069, crossover_rad_s: 0.272042}
+      actuator: {gain_increase_db: 17.999166, gain_reduction_db: inf, phase_margin_deg: 65.348951, crossover_rad_s: 1.818162,
+        delay_margin_s: 0.627312}
+      vt_mps: {gain_increase_db: 56.063576, gain_reduction_db: inf, phase_margin_deg: 62.567597, crossover_rad_s: 0.012223,
+        delay_margin_s: 89.343833}
+      alpha_rad: {gain_increase_db: 17.276372, gain_reduction_db: inf, phase_margin_deg: 67.390025, crossover_rad_s: 1.203566,
+        delay_margin_s: 0.977244}
+      q_rps: {gain_increase_db: 18.439902, gain_reduction_db: inf, phase_margin_deg: 89.505657, crossover_rad_s: 2.322696,
+        delay_margin_s: 0.672567}
+      theta_rad: {gain_increase_db: 47.217278, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 9.917615, gain_reduction_db: inf, phase_margin_deg: 68.36069, crossover_rad_s: 0.272042,
+        delay_margin_s: 4.385786}
     disk_gain_margin_db: 12.162713
     disk_phase_margin_deg: 62.302392
     omega_sp_rad_s: 4.122126
@@ -373,12 +407,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 16.161588, gain_reduction_db: inf, phase_margin_deg: 82.401337, crossover_rad_s: 2.514282}
-      vt_mps: {gain_increase_db: 19.23861, gain_reduction_db: inf, phase_margin_deg: 60.943011, crossover_rad_s: 0.010352}
-      alpha_rad: {gain_increase_db: 14.398187, gain_reduction_db: inf, phase_margin_deg: 72.843746, crossover_rad_s: 1.592364}
-      q_rps: {gain_increase_db: 16.541298, gain_reduction_db: inf, phase_margin_deg: 89.412723, crossover_rad_s: 3.243344}
-      theta_rad: {gain_increase_db: 47.262607, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 8.365264, gain_reduction_db: inf, phase_margin_deg: 65.490629, crossover_rad_s: 0.254151}
+      actuator: {gain_increase_db: 16.161588, gain_reduction_db: inf, phase_margin_deg: 82.401337, crossover_rad_s: 2.514282,
+        delay_margin_s: 0.572002}
+      vt_mps: {gain_increase_db: 19.23861, gain_reduction_db: inf, phase_margin_deg: 60.943011, crossover_rad_s: 0.010352,
+        delay_margin_s: 102.747231}
+      alpha_rad: {gain_increase_db: 14.398187, gain_reduction_db: inf, phase_margin_deg: 72.843746, crossover_rad_s: 1.592364,
+        delay_margin_s: 0.798412}
+      q_rps: {gain_increase_db: 16.541298, gain_reduction_db: inf, phase_margin_deg: 89.412723, crossover_rad_s: 3.243344,
+        delay_margin_s: 0.481153}
+      theta_rad: {gain_increase_db: 47.262607, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 8.365264, gain_reduction_db: inf, phase_margin_deg: 65.490629, crossover_rad_s: 0.254151,
+        delay_margin_s: 4.497436}
     disk_gain_margin_db: 11.706847
     disk_phase_margin_deg: 60.871848
     omega_sp_rad_s: 3.538831
@@ -400,13 +440,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 13.882405, gain_reduction_db: 34.454042, phase_margin_deg: 56.206327,
-        crossover_rad_s: 2.773878}
-      vt_mps: {gain_increase_db: 26.41031, gain_reduction_db: inf, phase_margin_deg: 62.029217, crossover_rad_s: 0.011065}
+        crossover_rad_s: 2.773878, delay_margin_s: 0.353651}
+      vt_mps: {gain_increase_db: 26.41031, gain_reduction_db: inf, phase_margin_deg: 62.029217, crossover_rad_s: 0.011065,
+        delay_margin_s: 97.84057}
       alpha_rad: {gain_increase_db: 12.997107, gain_reduction_db: 15.416539, phase_margin_deg: 54.464254,
-        crossover_rad_s: 1.689329}
-      q_rps: {gain_increase_db: 14.477282, gain_reduction_db: inf, phase_margin_deg: 70.795865, crossover_rad_s: 3.528831}
-      theta_rad: {gain_increase_db: 47.134872, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 8.39187, gain_reduction_db: inf, phase_margin_deg: 64.935144, crossover_rad_s: 0.263754}
+        crossover_rad_s: 1.689329, delay_margin_s: 0.562697}
+      q_rps: {gain_increase_db: 14.477282, gain_reduction_db: inf, phase_margin_deg: 70.795865, crossover_rad_s: 3.528831,
+        delay_margin_s: 0.35015}
+      theta_rad: {gain_increase_db: 47.134872, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 8.39187, gain_reduction_db: inf, phase_margin_deg: 64.935144, crossover_rad_s: 0.263754,
+        delay_margin_s: 4.29693}
     disk_gain_margin_db: 9.334488
     disk_phase_margin_deg: 52.299217
     omega_sp_rad_s: 3.745077

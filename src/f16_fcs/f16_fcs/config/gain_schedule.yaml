@@ -2860,12 +2860,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 30.23105, gain_reduction_db: inf, phase_margin_deg: 102.063672, crossover_rad_s: 0.245789}
-      vt_mps: {gain_increase_db: 38.230551, gain_reduction_db: inf, phase_margin_deg: 54.971817, crossover_rad_s: 0.007586}
-      alpha_rad: {gain_increase_db: 28.071065, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 30.558975, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 27.81159, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 14.082228, gain_reduction_db: inf, phase_margin_deg: 70.125893, crossover_rad_s: 0.046241}
+      actuator: {gain_increase_db: 30.23105, gain_reduction_db: inf, phase_margin_deg: 102.063672, crossover_rad_s: 0.245789,
+        delay_margin_s: 7.247467}
+      vt_mps: {gain_increase_db: 38.230551, gain_reduction_db: inf, phase_margin_deg: 54.971817, crossover_rad_s: 0.007586,
+        delay_margin_s: 126.47172}
+      alpha_rad: {gain_increase_db: 28.071065, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 30.558975, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 27.81159, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 14.082228, gain_reduction_db: inf, phase_margin_deg: 70.125893, crossover_rad_s: 0.046241,
+        delay_margin_s: 7.606468}
     disk_gain_margin_db: 24.128115
     disk_phase_margin_deg: 82.884782
     omega_sp_rad_s: 3.256312
@@ -2894,12 +2900,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 24.661081, gain_reduction_db: inf, phase_margin_deg: 67.100603, crossover_rad_s: 0.817303}
-      vt_mps: {gain_increase_db: 33.536767, gain_reduction_db: inf, phase_margin_deg: 62.236587, crossover_rad_s: 0.013747}
-      alpha_rad: {gain_increase_db: 24.326007, gain_reduction_db: inf, phase_margin_deg: 71.17098, crossover_rad_s: 0.578437}
-      q_rps: {gain_increase_db: 25.088743, gain_reduction_db: inf, phase_margin_deg: 107.885195, crossover_rad_s: 1.071982}
-      theta_rad: {gain_increase_db: 42.810744, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 13.393402, gain_reduction_db: inf, phase_margin_deg: 62.730067, crossover_rad_s: 0.038546}
+      actuator: {gain_increase_db: 24.661081, gain_reduction_db: inf, phase_margin_deg: 67.100603, crossover_rad_s: 0.817303,
+        delay_margin_s: 1.432916}
+      vt_mps: {gain_increase_db: 33.536767, gain_reduction_db: inf, phase_margin_deg: 62.236587, crossover_rad_s: 0.013747,
+        delay_margin_s: 79.015733}
+      alpha_rad: {gain_increase_db: 24.326007, gain_reduction_db: inf, phase_margin_deg: 71.17098, crossover_rad_s: 0.578437,
+        delay_margin_s: 2.147456}
+      q_rps: {gain_increase_db: 25.088743, gain_reduction_db: inf, phase_margin_deg: 107.885195, crossover_rad_s: 1.071982,
+        delay_margin_s: 1.756514}
+      theta_rad: {gain_increase_db: 42.810744, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 13.393402, gain_reduction_db: inf, phase_margin_deg: 62.730067, crossover_rad_s: 0.038546,
+        delay_margin_s: 5.974987}
     disk_gain_margin_db: 13.554923
     disk_phase_margin_deg: 66.278608
     omega_sp_rad_s: 3.207708
@@ -2929,13 +2941,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 19.499636, gain_reduction_db: 6.686701, phase_margin_deg: 50.225661,
-        crossover_rad_s: 1.182069}
-      vt_mps: {gain_increase_db: 34.33124, gain_reduction_db: inf, phase_margin_deg: 94.624501, crossover_rad_s: 0.019282}
+        crossover_rad_s: 1.182069, delay_margin_s: 0.741584}
+      vt_mps: {gain_increase_db: 34.33124, gain_reduction_db: inf, phase_margin_deg: 94.624501, crossover_rad_s: 0.019282,
+        delay_margin_s: 85.648928}
       alpha_rad: {gain_increase_db: 19.221734, gain_reduction_db: 7.855716, phase_margin_deg: 48.262653,
-        crossover_rad_s: 0.690831}
-      q_rps: {gain_increase_db: 20.010455, gain_reduction_db: inf, phase_margin_deg: 83.890073, crossover_rad_s: 1.618212}
-      theta_rad: {gain_increase_db: 28.577956, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 17.992975, gain_reduction_db: inf, phase_margin_deg: 71.211838, crossover_rad_s: 0.049199}
+        crossover_rad_s: 0.690831, delay_margin_s: 1.219317}
+      q_rps: {gain_increase_db: 20.010455, gain_reduction_db: inf, phase_margin_deg: 83.890073, crossover_rad_s: 1.618212,
+        delay_margin_s: 0.9048}
+      theta_rad: {gain_increase_db: 28.577956, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 17.992975, gain_reduction_db: inf, phase_margin_deg: 71.211838, crossover_rad_s: 0.049199,
+        delay_margin_s: 7.872206}
     disk_gain_margin_db: 6.43869
     disk_phase_margin_deg: 39.044135
     omega_sp_rad_s: 1.532533
@@ -2965,13 +2981,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 15.565012, gain_reduction_db: 7.130791, phase_margin_deg: 45.30633,
-        crossover_rad_s: 1.935578}
-      vt_mps: {gain_increase_db: 37.80841, gain_reduction_db: inf, phase_margin_deg: 83.650782, crossover_rad_s: 0.01721}
+        crossover_rad_s: 1.935578, delay_margin_s: 0.408532}
+      vt_mps: {gain_increase_db: 37.80841, gain_reduction_db: inf, phase_margin_deg: 83.650782, crossover_rad_s: 0.01721,
+        delay_margin_s: 84.83549}
       alpha_rad: {gain_increase_db: 14.95007, gain_reduction_db: 7.774242, phase_margin_deg: 43.222616,
-        crossover_rad_s: 1.043086}
-      q_rps: {gain_increase_db: 16.233465, gain_reduction_db: inf, phase_margin_deg: 68.622454, crossover_rad_s: 2.5729}
-      theta_rad: {gain_increase_db: 26.209653, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 14.490166, gain_reduction_db: inf, phase_margin_deg: 66.422392, crossover_rad_s: 0.04598}
+        crossover_rad_s: 1.043086, delay_margin_s: 0.723217}
+      q_rps: {gain_increase_db: 16.233465, gain_reduction_db: inf, phase_margin_deg: 68.622454, crossover_rad_s: 2.5729,
+        delay_margin_s: 0.465501}
+      theta_rad: {gain_increase_db: 26.209653, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 14.490166, gain_reduction_db: inf, phase_margin_deg: 66.422392, crossover_rad_s: 0.04598,
+        delay_margin_s: 6.517049}
     disk_gain_margin_db: 6.533835
     disk_phase_margin_deg: 39.529897
     omega_sp_rad_s: 2.02969
@@ -3000,12 +3020,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 20.890837, gain_reduction_db: inf, phase_margin_deg: 84.955313, crossover_rad_s: 2.230584}
-      vt_mps: {gain_increase_db: 46.320622, gain_reduction_db: inf, phase_margin_deg: 69.979802, crossover_rad_s: 0.012029}
-      alpha_rad: {gain_increase_db: 18.42777, gain_reduction_db: inf, phase_margin_deg: 137.862403, crossover_rad_s: 0.786123}
-      q_rps: {gain_increase_db: 21.293953, gain_reduction_db: inf, phase_margin_deg: 107.213469, crossover_rad_s: 2.400971}
-      theta_rad: {gain_increase_db: 29.898363, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 11.372539, gain_reduction_db: inf, phase_margin_deg: 65.860226, crossover_rad_s: 0.035423}
+      actuator: {gain_increase_db: 20.890837, gain_reduction_db: inf, phase_margin_deg: 84.955313, crossover_rad_s: 2.230584,
+        delay_margin_s: 0.664736}
+      vt_mps: {gain_increase_db: 46.320622, gain_reduction_db: inf, phase_margin_deg: 69.979802, crossover_rad_s: 0.012029,
+        delay_margin_s: 101.534537}
+      alpha_rad: {gain_increase_db: 18.42777, gain_reduction_db: inf, phase_margin_deg: 137.862403, crossover_rad_s: 0.786123,
+        delay_margin_s: 3.060785}
+      q_rps: {gain_increase_db: 21.293953, gain_reduction_db: inf, phase_margin_deg: 107.213469, crossover_rad_s: 2.400971,
+        delay_margin_s: 0.779363}
+      theta_rad: {gain_increase_db: 29.898363, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 11.372539, gain_reduction_db: inf, phase_margin_deg: 65.860226, crossover_rad_s: 0.035423,
+        delay_margin_s: 6.48508}
     disk_gain_margin_db: 13.837769
     disk_phase_margin_deg: 67.018089
     omega_sp_rad_s: 2.478471
@@ -3026,12 +3052,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 24.838234, gain_reduction_db: inf, phase_margin_deg: 82.337211, crossover_rad_s: 0.903825}
-      vt_mps: {gain_increase_db: 37.426959, gain_reduction_db: inf, phase_margin_deg: 64.147046, crossover_rad_s: 0.013341}
-      alpha_rad: {gain_increase_db: 23.471835, gain_reduction_db: inf, phase_margin_deg: 80.590752, crossover_rad_s: 0.645366}
-      q_rps: {gain_increase_db: 25.19673, gain_reduction_db: inf, phase_margin_deg: 116.322357, crossover_rad_s: 1.176382}
-      theta_rad: {gain_increase_db: 36.237103, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 11.797202, gain_reduction_db: inf, phase_margin_deg: 62.421979, crossover_rad_s: 0.03309}
+      actuator: {gain_increase_db: 24.838234, gain_reduction_db: inf, phase_margin_deg: 82.337211, crossover_rad_s: 0.903825,
+        delay_margin_s: 1.589971}
+      vt_mps: {gain_increase_db: 37.426959, gain_reduction_db: inf, phase_margin_deg: 64.147046, crossover_rad_s: 0.013341,
+        delay_margin_s: 83.92283}
+      alpha_rad: {gain_increase_db: 23.471835, gain_reduction_db: inf, phase_margin_deg: 80.590752, crossover_rad_s: 0.645366,
+        delay_margin_s: 2.179498}
+      q_rps: {gain_increase_db: 25.19673, gain_reduction_db: inf, phase_margin_deg: 116.322357, crossover_rad_s: 1.176382,
+        delay_margin_s: 1.725806}
+      theta_rad: {gain_increase_db: 36.237103, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 11.797202, gain_reduction_db: inf, phase_margin_deg: 62.421979, crossover_rad_s: 0.03309,
+        delay_margin_s: 6.246395}
     disk_gain_margin_db: 18.041662
     disk_phase_margin_deg: 75.717232
     omega_sp_rad_s: 3.190514
@@ -3052,12 +3084,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 28.448326, gain_reduction_db: inf, phase_margin_deg: 96.870921, crossover_rad_s: 0.203812}
-      vt_mps: {gain_increase_db: 42.679086, gain_reduction_db: inf, phase_margin_deg: 78.440977, crossover_rad_s: 0.010214}
-      alpha_rad: {gain_increase_db: 26.822121, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 28.633131, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 29.828362, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 14.107141, gain_reduction_db: inf, phase_margin_deg: 70.74626, crossover_rad_s: 0.04002}
+      actuator: {gain_increase_db: 28.448326, gain_reduction_db: inf, phase_margin_deg: 96.870921, crossover_rad_s: 0.203812,
+        delay_margin_s: 8.295459}
+      vt_mps: {gain_increase_db: 42.679086, gain_reduction_db: inf, phase_margin_deg: 78.440977, crossover_rad_s: 0.010214,
+        delay_margin_s: 134.03682}
+      alpha_rad: {gain_increase_db: 26.822121, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 28.633131, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 29.828362, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 14.107141, gain_reduction_db: inf, phase_margin_deg: 70.74626, crossover_rad_s: 0.04002,
+        delay_margin_s: 8.164044}
     disk_gain_margin_db: 22.69574
     disk_phase_margin_deg: 81.613336
     omega_sp_rad_s: 1.308583
@@ -3079,13 +3117,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 20.14724, gain_reduction_db: 9.434632, phase_margin_deg: 54.631376,
-        crossover_rad_s: 1.173913}
-      vt_mps: {gain_increase_db: 37.650901, gain_reduction_db: inf, phase_margin_deg: 70.630507, crossover_rad_s: 0.015877}
+        crossover_rad_s: 1.173913, delay_margin_s: 0.812239}
+      vt_mps: {gain_increase_db: 37.650901, gain_reduction_db: inf, phase_margin_deg: 70.630507, crossover_rad_s: 0.015877,
+        delay_margin_s: 77.643463}
       alpha_rad: {gain_increase_db: 19.772841, gain_reduction_db: 11.472419, phase_margin_deg: 51.331009,
-        crossover_rad_s: 0.719839}
-      q_rps: {gain_increase_db: 20.66315, gain_reduction_db: inf, phase_margin_deg: 88.967038, crossover_rad_s: 1.578351}
-      theta_rad: {gain_increase_db: 39.855329, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 11.009547, gain_reduction_db: inf, phase_margin_deg: 63.316542, crossover_rad_s: 0.034042}
+        crossover_rad_s: 0.719839, delay_margin_s: 1.244578}
+      q_rps: {gain_increase_db: 20.66315, gain_reduction_db: inf, phase_margin_deg: 88.967038, crossover_rad_s: 1.578351,
+        delay_margin_s: 0.983791}
+      theta_rad: {gain_increase_db: 39.855329, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 11.009547, gain_reduction_db: inf, phase_margin_deg: 63.316542, crossover_rad_s: 0.034042,
+        delay_margin_s: 6.719369}
     disk_gain_margin_db: 7.901695
     disk_phase_margin_deg: 46.136777
     omega_sp_rad_s: 1.5552
@@ -3106,12 +3148,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 22.504358, gain_reduction_db: inf, phase_margin_deg: 69.394832, crossover_rad_s: 1.100115}
-      vt_mps: {gain_increase_db: 36.901146, gain_reduction_db: inf, phase_margin_deg: 68.83884, crossover_rad_s: 0.01648}
-      alpha_rad: {gain_increase_db: 22.503186, gain_reduction_db: inf, phase_margin_deg: 74.253911, crossover_rad_s: 0.711368}
-      q_rps: {gain_increase_db: 22.884593, gain_reduction_db: inf, phase_margin_deg: 96.551284, crossover_rad_s: 1.402499}
-      theta_rad: {gain_increase_db: 53.279888, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 11.619977, gain_reduction_db: inf, phase_margin_deg: 62.491211, crossover_rad_s: 0.032587}
+      actuator: {gain_increase_db: 22.504358, gain_reduction_db: inf, phase_margin_deg: 69.394832, crossover_rad_s: 1.100115,
+        delay_margin_s: 1.100947}
+      vt_mps: {gain_increase_db: 36.901146, gain_reduction_db: inf, phase_margin_deg: 68.83884, crossover_rad_s: 0.01648,
+        delay_margin_s: 72.903956}
+      alpha_rad: {gain_increase_db: 22.503186, gain_reduction_db: inf, phase_margin_deg: 74.253911, crossover_rad_s: 0.711368,
+        delay_margin_s: 1.821806}
+      q_rps: {gain_increase_db: 22.884593, gain_reduction_db: inf, phase_margin_deg: 96.551284, crossover_rad_s: 1.402499,
+        delay_margin_s: 1.201525}
+      theta_rad: {gain_increase_db: 53.279888, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 11.619977, gain_reduction_db: inf, phase_margin_deg: 62.491211, crossover_rad_s: 0.032587,
+        delay_margin_s: 5.512599}
     disk_gain_margin_db: 14.678808
     disk_phase_margin_deg: 69.089991
     omega_sp_rad_s: 3.386267
@@ -3133,13 +3181,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 14.765844, gain_reduction_db: 8.071414, phase_margin_deg: 46.446916,
-        crossover_rad_s: 2.21348}
-      vt_mps: {gain_increase_db: 42.422812, gain_reduction_db: inf, phase_margin_deg: 72.397527, crossover_rad_s: 0.016191}
+        crossover_rad_s: 2.21348, delay_margin_s: 0.366234}
+      vt_mps: {gain_increase_db: 42.422812, gain_reduction_db: inf, phase_margin_deg: 72.397527, crossover_rad_s: 0.016191,
+        delay_margin_s: 78.041793}
       alpha_rad: {gain_increase_db: 14.423051, gain_reduction_db: 7.910216, phase_margin_deg: 44.653893,
-        crossover_rad_s: 1.140261}
-      q_rps: {gain_increase_db: 15.487956, gain_reduction_db: inf, phase_margin_deg: 67.298946, crossover_rad_s: 2.862984}
-      theta_rad: {gain_increase_db: 32.633283, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 10.907479, gain_reduction_db: inf, phase_margin_deg: 63.128636, crossover_rad_s: 0.034657}
+        crossover_rad_s: 1.140261, delay_margin_s: 0.68349}
+      q_rps: {gain_increase_db: 15.487956, gain_reduction_db: inf, phase_margin_deg: 67.298946, crossover_rad_s: 2.862984,
+        delay_margin_s: 0.410267}
+      theta_rad: {gain_increase_db: 32.633283, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 10.907479, gain_reduction_db: inf, phase_margin_deg: 63.128636, crossover_rad_s: 0.034657,
+        delay_margin_s: 6.154293}
     disk_gain_margin_db: 7.368021
     disk_phase_margin_deg: 43.643335
     omega_sp_rad_s: 2.436887
@@ -3161,13 +3213,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 18.701316, gain_reduction_db: 9.375287, phase_margin_deg: 53.099482,
-        crossover_rad_s: 1.385732}
-      vt_mps: {gain_increase_db: 38.237992, gain_reduction_db: inf, phase_margin_deg: 71.561773, crossover_rad_s: 0.017221}
+        crossover_rad_s: 1.385732, delay_margin_s: 0.668788}
+      vt_mps: {gain_increase_db: 38.237992, gain_reduction_db: inf, phase_margin_deg: 71.561773, crossover_rad_s: 0.017221,
+        delay_margin_s: 72.527061}
       alpha_rad: {gain_increase_db: 18.879696, gain_reduction_db: 12.122342, phase_margin_deg: 52.010653,
-        crossover_rad_s: 0.812294}
-      q_rps: {gain_increase_db: 19.202765, gain_reduction_db: inf, phase_margin_deg: 80.804728, crossover_rad_s: 1.830541}
-      theta_rad: {gain_increase_db: 54.523632, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 11.774572, gain_reduction_db: inf, phase_margin_deg: 63.441071, crossover_rad_s: 0.033215}
+        crossover_rad_s: 0.812294, delay_margin_s: 1.117522}
+      q_rps: {gain_increase_db: 19.202765, gain_reduction_db: inf, phase_margin_deg: 80.804728, crossover_rad_s: 1.830541,
+        delay_margin_s: 0.770433}
+      theta_rad: {gain_increase_db: 54.523632, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 11.774572, gain_reduction_db: inf, phase_margin_deg: 63.441071, crossover_rad_s: 0.033215,
+        delay_margin_s: 6.114596}
     disk_gain_margin_db: 7.883203
     disk_phase_margin_deg: 46.052188
     omega_sp_rad_s: 1.686669
@@ -3189,14 +3245,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 13.638823, gain_reduction_db: 6.603851, phase_margin_deg: 41.694897,
-        crossover_rad_s: 2.390398}
-      vt_mps: {gain_increase_db: 41.38387, gain_reduction_db: inf, phase_margin_deg: 80.527649, crossover_rad_s: 0.017736}
+        crossover_rad_s: 2.390398, delay_margin_s: 0.304432}
+      vt_mps: {gain_increase_db: 41.38387, gain_reduction_db: inf, phase_margin_deg: 80.527649, crossover_rad_s: 0.017736,
+        delay_margin_s: 79.244159}
       alpha_rad: {gain_increase_db: 12.988226, gain_reduction_db: 6.635216, phase_margin_deg: 40.81919,
-        crossover_rad_s: 1.245831}
+        crossover_rad_s: 1.245831, delay_margin_s: 0.571851}
       q_rps: {gain_increase_db: 14.392278, gain_reduction_db: 33.944882, phase_margin_deg: 61.388194,
-        crossover_rad_s: 3.146474}
-      theta_rad: {gain_increase_db: 28.199264, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 10.463521, gain_reduction_db: inf, phase_margin_deg: 64.129758, crossover_rad_s: 0.037753}
+        crossover_rad_s: 3.146474, delay_margin_s: 0.340516}
+      theta_rad: {gain_increase_db: 28.199264, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 10.463521, gain_reduction_db: inf, phase_margin_deg: 64.129758, crossover_rad_s: 0.037753,
+        delay_margin_s: 6.694308}
     disk_gain_margin_db: 6.238313
     disk_phase_margin_deg: 38.010128
     omega_sp_rad_s: 2.571337
@@ -3346,12 +3405,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 28.20568, gain_reduction_db: inf, phase_margin_deg: 101.883211, crossover_rad_s: 0.424143}
-      vt_mps: {gain_increase_db: 34.582411, gain_reduction_db: inf, phase_margin_deg: 41.893051, crossover_rad_s: 0.007415}
-      alpha_rad: {gain_increase_db: 27.426618, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 28.89236, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 32.531677, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 15.80882, gain_reduction_db: inf, phase_margin_deg: 68.748777, crossover_rad_s: 0.048317}
+      actuator: {gain_increase_db: 28.20568, gain_reduction_db: inf, phase_margin_deg: 101.883211, crossover_rad_s: 0.424143,
+        delay_margin_s: 4.192448}
+      vt_mps: {gain_increase_db: 34.582411, gain_reduction_db: inf, phase_margin_deg: 41.893051, crossover_rad_s: 0.007415,
+        delay_margin_s: 98.604397}
+      alpha_rad: {gain_increase_db: 27.426618, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 28.89236, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 32.531677, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 15.80882, gain_reduction_db: inf, phase_margin_deg: 68.748777, crossover_rad_s: 0.048317,
+        delay_margin_s: 5.482462}
     disk_gain_margin_db: 21.551187
     disk_phase_margin_deg: 80.437235
     omega_sp_rad_s: 1.375896
@@ -3381,13 +3446,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 25.906302, gain_reduction_db: 27.769742, phase_margin_deg: 68.732545,
-        crossover_rad_s: 0.71119}
-      vt_mps: {gain_increase_db: 33.532874, gain_reduction_db: inf, phase_margin_deg: 52.694403, crossover_rad_s: 0.011472}
+        crossover_rad_s: 0.71119, delay_margin_s: 1.686763}
+      vt_mps: {gain_increase_db: 33.532874, gain_reduction_db: inf, phase_margin_deg: 52.694403, crossover_rad_s: 0.011472,
+        delay_margin_s: 80.16775}
       alpha_rad: {gain_increase_db: 25.996643, gain_reduction_db: 33.618054, phase_margin_deg: 84.473347,
-        crossover_rad_s: 0.542469}
-      q_rps: {gain_increase_db: 26.419113, gain_reduction_db: inf, phase_margin_deg: 124.410597, crossover_rad_s: 0.91224}
-      theta_rad: {gain_increase_db: 56.86292, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 14.686311, gain_reduction_db: inf, phase_margin_deg: 65.326901, crossover_rad_s: 0.042173}
+        crossover_rad_s: 0.542469, delay_margin_s: 2.71783}
+      q_rps: {gain_increase_db: 26.419113, gain_reduction_db: inf, phase_margin_deg: 124.410597, crossover_rad_s: 0.91224,
+        delay_margin_s: 2.380267}
+      theta_rad: {gain_increase_db: 56.86292, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 14.686311, gain_reduction_db: inf, phase_margin_deg: 65.326901, crossover_rad_s: 0.042173,
+        delay_margin_s: 5.660342}
     disk_gain_margin_db: 14.259748
     disk_phase_margin_deg: 68.080892
     omega_sp_rad_s: 3.299557
@@ -3417,13 +3486,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 19.271669, gain_reduction_db: 7.42368, phase_margin_deg: 51.425253,
-        crossover_rad_s: 1.295165}
-      vt_mps: {gain_increase_db: 36.176643, gain_reduction_db: inf, phase_margin_deg: 72.965245, crossover_rad_s: 0.012419}
+        crossover_rad_s: 1.295165, delay_margin_s: 0.692993}
+      vt_mps: {gain_increase_db: 36.176643, gain_reduction_db: inf, phase_margin_deg: 72.965245, crossover_rad_s: 0.012419,
+        delay_margin_s: 102.539226}
       alpha_rad: {gain_increase_db: 18.329595, gain_reduction_db: 7.729349, phase_margin_deg: 48.4791,
-        crossover_rad_s: 0.807114}
-      q_rps: {gain_increase_db: 19.726859, gain_reduction_db: inf, phase_margin_deg: 84.81296, crossover_rad_s: 1.744247}
-      theta_rad: {gain_increase_db: 38.267368, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 12.566275, gain_reduction_db: inf, phase_margin_deg: 71.627997, crossover_rad_s: 0.051494}
+        crossover_rad_s: 0.807114, delay_margin_s: 1.048328}
+      q_rps: {gain_increase_db: 19.726859, gain_reduction_db: inf, phase_margin_deg: 84.81296, crossover_rad_s: 1.744247,
+        delay_margin_s: 0.848656}
+      theta_rad: {gain_increase_db: 38.267368, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 12.566275, gain_reduction_db: inf, phase_margin_deg: 71.627997, crossover_rad_s: 0.051494,
+        delay_margin_s: 6.021857}
     disk_gain_margin_db: 7.299629
     disk_phase_margin_deg: 43.315982
     omega_sp_rad_s: 2.040887
@@ -3445,13 +3518,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 23.381733, gain_reduction_db: 7.87139, phase_margin_deg: 55.868171,
-        crossover_rad_s: 0.817132}
-      vt_mps: {gain_increase_db: 28.916225, gain_reduction_db: inf, phase_margin_deg: 82.014115, crossover_rad_s: 0.018148}
+        crossover_rad_s: 0.817132, delay_margin_s: 1.1933}
+      vt_mps: {gain_increase_db: 28.916225, gain_reduction_db: inf, phase_margin_deg: 82.014115, crossover_rad_s: 0.018148,
+        delay_margin_s: 78.872988}
       alpha_rad: {gain_increase_db: 23.082921, gain_reduction_db: 9.304179, phase_margin_deg: 59.241175,
-        crossover_rad_s: 0.536186}
-      q_rps: {gain_increase_db: 23.806195, gain_reduction_db: inf, phase_margin_deg: 96.099522, crossover_rad_s: 0.286305}
-      theta_rad: {gain_increase_db: 38.426997, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 17.11883, gain_reduction_db: inf, phase_margin_deg: 70.311477, crossover_rad_s: 0.053948}
+        crossover_rad_s: 0.536186, delay_margin_s: 1.928349}
+      q_rps: {gain_increase_db: 23.806195, gain_reduction_db: inf, phase_margin_deg: 96.099522, crossover_rad_s: 0.286305,
+        delay_margin_s: 1.577457}
+      theta_rad: {gain_increase_db: 38.426997, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 17.11883, gain_reduction_db: inf, phase_margin_deg: 70.311477, crossover_rad_s: 0.053948,
+        delay_margin_s: 6.616849}
     disk_gain_margin_db: 7.871209
     disk_phase_margin_deg: 45.99725
     omega_sp_rad_s: 3.155243
@@ -3473,13 +3550,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 15.985529, gain_reduction_db: 7.002509, phase_margin_deg: 46.163556,
-        crossover_rad_s: 1.825957}
-      vt_mps: {gain_increase_db: 36.23561, gain_reduction_db: inf, phase_margin_deg: 85.512785, crossover_rad_s: 0.017094}
+        crossover_rad_s: 1.825957, delay_margin_s: 0.441251}
+      vt_mps: {gain_increase_db: 36.23561, gain_reduction_db: inf, phase_margin_deg: 85.512785, crossover_rad_s: 0.017094,
+        delay_margin_s: 87.309948}
       alpha_rad: {gain_increase_db: 15.833654, gain_reduction_db: 7.83136, phase_margin_deg: 45.888223,
-        crossover_rad_s: 1.025949}
-      q_rps: {gain_increase_db: 16.716454, gain_reduction_db: inf, phase_margin_deg: 72.152835, crossover_rad_s: 2.432602}
-      theta_rad: {gain_increase_db: 29.772001, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 16.260751, gain_reduction_db: inf, phase_margin_deg: 70.656982, crossover_rad_s: 0.05458}
+        crossover_rad_s: 1.025949, delay_margin_s: 0.780644}
+      q_rps: {gain_increase_db: 16.716454, gain_reduction_db: inf, phase_margin_deg: 72.152835, crossover_rad_s: 2.432602,
+        delay_margin_s: 0.517678}
+      theta_rad: {gain_increase_db: 29.772001, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 16.260751, gain_reduction_db: inf, phase_margin_deg: 70.656982, crossover_rad_s: 0.05458,
+        delay_margin_s: 5.87013}
     disk_gain_margin_db: 6.54609
     disk_phase_margin_deg: 39.592221
     omega_sp_rad_s: 1.907439
@@ -3501,13 +3582,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 18.910882, gain_reduction_db: 6.289571, phase_margin_deg: 48.374664,
-        crossover_rad_s: 1.256429}
-      vt_mps: {gain_increase_db: 31.476792, gain_reduction_db: inf, phase_margin_deg: 102.718329, crossover_rad_s: 0.021748}
+        crossover_rad_s: 1.256429, delay_margin_s: 0.671982}
+      vt_mps: {gain_increase_db: 31.476792, gain_reduction_db: inf, phase_margin_deg: 102.718329, crossover_rad_s: 0.021748,
+        delay_margin_s: 82.43489}
       alpha_rad: {gain_increase_db: 18.432417, gain_reduction_db: 7.308181, phase_margin_deg: 46.273994,
-        crossover_rad_s: 0.737784}
-      q_rps: {gain_increase_db: 19.424597, gain_reduction_db: inf, phase_margin_deg: 80.457015, crossover_rad_s: 1.731714}
-      theta_rad: {gain_increase_db: 22.762998, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 18.512998, gain_reduction_db: inf, phase_margin_deg: 73.61095, crossover_rad_s: 0.063525}
+        crossover_rad_s: 0.737784, delay_margin_s: 1.094674}
+      q_rps: {gain_increase_db: 19.424597, gain_reduction_db: inf, phase_margin_deg: 80.457015, crossover_rad_s: 1.731714,
+        delay_margin_s: 0.810896}
+      theta_rad: {gain_increase_db: 22.762998, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 18.512998, gain_reduction_db: inf, phase_margin_deg: 73.61095, crossover_rad_s: 0.063525,
+        delay_margin_s: 7.054989}
     disk_gain_margin_db: 6.222685
     disk_phase_margin_deg: 37.928861
     omega_sp_rad_s: 1.856282
@@ -3528,12 +3613,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 33.657332, gain_reduction_db: inf, phase_margin_deg: 93.250557, crossover_rad_s: 0.003693}
-      vt_mps: {gain_increase_db: 55.706434, gain_reduction_db: inf, phase_margin_deg: 71.485916, crossover_rad_s: 0.005338}
-      alpha_rad: {gain_increase_db: 29.646744, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 33.958147, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 23.761797, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 19.128232, gain_reduction_db: inf, phase_margin_deg: 81.740013, crossover_rad_s: 0.054088}
+      actuator: {gain_increase_db: 33.657332, gain_reduction_db: inf, phase_margin_deg: 93.250557, crossover_rad_s: 0.003693,
+        delay_margin_s: 11.083544}
+      vt_mps: {gain_increase_db: 55.706434, gain_reduction_db: inf, phase_margin_deg: 71.485916, crossover_rad_s: 0.005338,
+        delay_margin_s: 233.728421}
+      alpha_rad: {gain_increase_db: 29.646744, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 33.958147, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 23.761797, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 19.128232, gain_reduction_db: inf, phase_margin_deg: 81.740013, crossover_rad_s: 0.054088,
+        delay_margin_s: 10.054238}
     disk_gain_margin_db: 28.073984
     disk_phase_margin_deg: 85.479067
     omega_sp_rad_s: 1.781668
@@ -3554,12 +3645,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 24.666101, gain_reduction_db: inf, phase_margin_deg: 75.72606, crossover_rad_s: 0.851916}
-      vt_mps: {gain_increase_db: 39.412569, gain_reduction_db: inf, phase_margin_deg: 57.915829, crossover_rad_s: 0.012614}
-      alpha_rad: {gain_increase_db: 23.722657, gain_reduction_db: inf, phase_margin_deg: 81.35843, crossover_rad_s: 0.65464}
-      q_rps: {gain_increase_db: 25.165296, gain_reduction_db: inf, phase_margin_deg: 127.425389, crossover_rad_s: 1.101539}
-      theta_rad: {gain_increase_db: 59.855779, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 12.869515, gain_reduction_db: inf, phase_margin_deg: 64.256336, crossover_rad_s: 0.032818}
+      actuator: {gain_increase_db: 24.666101, gain_reduction_db: inf, phase_margin_deg: 75.72606, crossover_rad_s: 0.851916,
+        delay_margin_s: 1.551407}
+      vt_mps: {gain_increase_db: 39.412569, gain_reduction_db: inf, phase_margin_deg: 57.915829, crossover_rad_s: 0.012614,
+        delay_margin_s: 80.137131}
+      alpha_rad: {gain_increase_db: 23.722657, gain_reduction_db: inf, phase_margin_deg: 81.35843, crossover_rad_s: 0.65464,
+        delay_margin_s: 2.169089}
+      q_rps: {gain_increase_db: 25.165296, gain_reduction_db: inf, phase_margin_deg: 127.425389, crossover_rad_s: 1.101539,
+        delay_margin_s: 2.018987}
+      theta_rad: {gain_increase_db: 59.855779, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 12.869515, gain_reduction_db: inf, phase_margin_deg: 64.256336, crossover_rad_s: 0.032818,
+        delay_margin_s: 5.626094}
     disk_gain_margin_db: 17.302905
     disk_phase_margin_deg: 74.46415
     omega_sp_rad_s: 3.312584
@@ -3580,12 +3677,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 29.175463, gain_reduction_db: inf, phase_margin_deg: 96.66657, crossover_rad_s: 0.228168}
-      vt_mps: {gain_increase_db: 47.311587, gain_reduction_db: inf, phase_margin_deg: 71.928874, crossover_rad_s: 0.00898}
-      alpha_rad: {gain_increase_db: 28.045642, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 29.482778, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 35.633215, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 15.031029, gain_reduction_db: inf, phase_margin_deg: 75.170676, crossover_rad_s: 0.043238}
+      actuator: {gain_increase_db: 29.175463, gain_reduction_db: inf, phase_margin_deg: 96.66657, crossover_rad_s: 0.228168,
+        delay_margin_s: 7.394319}
+      vt_mps: {gain_increase_db: 47.311587, gain_reduction_db: inf, phase_margin_deg: 71.928874, crossover_rad_s: 0.00898,
+        delay_margin_s: 139.792994}
+      alpha_rad: {gain_increase_db: 28.045642, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 29.482778, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 35.633215, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 15.031029, gain_reduction_db: inf, phase_margin_deg: 75.170676, crossover_rad_s: 0.043238,
+        delay_margin_s: 7.431375}
     disk_gain_margin_db: 23.691231
     disk_phase_margin_deg: 82.518763
     omega_sp_rad_s: 1.383015
@@ -3607,13 +3710,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 19.749127, gain_reduction_db: 7.893375, phase_margin_deg: 52.658975,
-        crossover_rad_s: 1.195408}
-      vt_mps: {gain_increase_db: 37.610295, gain_reduction_db: inf, phase_margin_deg: 75.469848, crossover_rad_s: 0.016068}
+        crossover_rad_s: 1.195408, delay_margin_s: 0.768836}
+      vt_mps: {gain_increase_db: 37.610295, gain_reduction_db: inf, phase_margin_deg: 75.469848, crossover_rad_s: 0.016068,
+        delay_margin_s: 81.977099}
       alpha_rad: {gain_increase_db: 19.572116, gain_reduction_db: 10.686948, phase_margin_deg: 52.443852,
-        crossover_rad_s: 0.759106}
-      q_rps: {gain_increase_db: 20.3772, gain_reduction_db: inf, phase_margin_deg: 91.891105, crossover_rad_s: 1.602898}
-      theta_rad: {gain_increase_db: 87.195262, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 15.723639, gain_reduction_db: inf, phase_margin_deg: 70.284258, crossover_rad_s: 0.038069}
+        crossover_rad_s: 0.759106, delay_margin_s: 1.205785}
+      q_rps: {gain_increase_db: 20.3772, gain_reduction_db: inf, phase_margin_deg: 91.891105, crossover_rad_s: 1.602898,
+        delay_margin_s: 1.000564}
+      theta_rad: {gain_increase_db: 87.195262, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 15.723639, gain_reduction_db: inf, phase_margin_deg: 70.284258, crossover_rad_s: 0.038069,
+        delay_margin_s: 6.402943}
     disk_gain_margin_db: 7.329095
     disk_phase_margin_deg: 43.457236
     omega_sp_rad_s: 1.724479
@@ -3634,12 +3741,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 22.861181, gain_reduction_db: inf, phase_margin_deg: 71.132279, crossover_rad_s: 1.053964}
-      vt_mps: {gain_increase_db: 39.005636, gain_reduction_db: inf, phase_margin_deg: 66.648107, crossover_rad_s: 0.015256}
-      alpha_rad: {gain_increase_db: 23.205829, gain_reduction_db: inf, phase_margin_deg: 84.691629, crossover_rad_s: 0.717991}
-      q_rps: {gain_increase_db: 23.317081, gain_reduction_db: inf, phase_margin_deg: 104.216241, crossover_rad_s: 1.358491}
-      theta_rad: {gain_increase_db: 55.194667, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 12.761223, gain_reduction_db: inf, phase_margin_deg: 65.735063, crossover_rad_s: 0.03377}
+      actuator: {gain_increase_db: 22.861181, gain_reduction_db: inf, phase_margin_deg: 71.132279, crossover_rad_s: 1.053964,
+        delay_margin_s: 1.177927}
+      vt_mps: {gain_increase_db: 39.005636, gain_reduction_db: inf, phase_margin_deg: 66.648107, crossover_rad_s: 0.015256,
+        delay_margin_s: 76.244884}
+      alpha_rad: {gain_increase_db: 23.205829, gain_reduction_db: inf, phase_margin_deg: 84.691629, crossover_rad_s: 0.717991,
+        delay_margin_s: 2.058726}
+      q_rps: {gain_increase_db: 23.317081, gain_reduction_db: inf, phase_margin_deg: 104.216241, crossover_rad_s: 1.358491,
+        delay_margin_s: 1.338924}
+      theta_rad: {gain_increase_db: 55.194667, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 12.761223, gain_reduction_db: inf, phase_margin_deg: 65.735063, crossover_rad_s: 0.03377,
+        delay_margin_s: 5.099442}
     disk_gain_margin_db: 15.281526
     disk_phase_margin_deg: 70.463808
     omega_sp_rad_s: 3.528947
@@ -3660,12 +3773,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 24.23465, gain_reduction_db: inf, phase_margin_deg: 73.769018, crossover_rad_s: 0.921164}
-      vt_mps: {gain_increase_db: 36.067478, gain_reduction_db: inf, phase_margin_deg: 68.285383, crossover_rad_s: 0.015638}
-      alpha_rad: {gain_increase_db: 24.566197, gain_reduction_db: inf, phase_margin_deg: 88.652589, crossover_rad_s: 0.636085}
-      q_rps: {gain_increase_db: 24.642176, gain_reduction_db: inf, phase_margin_deg: 106.59633, crossover_rad_s: 1.19796}
-      theta_rad: {gain_increase_db: 62.892229, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 12.837587, gain_reduction_db: inf, phase_margin_deg: 64.697303, crossover_rad_s: 0.036246}
+      actuator: {gain_increase_db: 24.23465, gain_reduction_db: inf, phase_margin_deg: 73.769018, crossover_rad_s: 0.921164,
+        delay_margin_s: 1.397701}
+      vt_mps: {gain_increase_db: 36.067478, gain_reduction_db: inf, phase_margin_deg: 68.285383, crossover_rad_s: 0.015638,
+        delay_margin_s: 76.210352}
+      alpha_rad: {gain_increase_db: 24.566197, gain_reduction_db: inf, phase_margin_deg: 88.652589, crossover_rad_s: 0.636085,
+        delay_margin_s: 2.432506}
+      q_rps: {gain_increase_db: 24.642176, gain_reduction_db: inf, phase_margin_deg: 106.59633, crossover_rad_s: 1.19796,
+        delay_margin_s: 1.553021}
+      theta_rad: {gain_increase_db: 62.892229, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 12.837587, gain_reduction_db: inf, phase_margin_deg: 64.697303, crossover_rad_s: 0.036246,
+        delay_margin_s: 5.42365}
     disk_gain_margin_db: 16.309684
     disk_phase_margin_deg: 72.609335
     omega_sp_rad_s: 3.499498
@@ -3687,13 +3806,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 18.832335, gain_reduction_db: 10.048498, phase_margin_deg: 53.34346,
-        crossover_rad_s: 1.369878}
-      vt_mps: {gain_increase_db: 38.411894, gain_reduction_db: inf, phase_margin_deg: 72.435735, crossover_rad_s: 0.017077}
+        crossover_rad_s: 1.369878, delay_margin_s: 0.679636}
+      vt_mps: {gain_increase_db: 38.411894, gain_reduction_db: inf, phase_margin_deg: 72.435735, crossover_rad_s: 0.017077,
+        delay_margin_s: 74.030196}
       alpha_rad: {gain_increase_db: 19.429392, gain_reduction_db: 15.87047, phase_margin_deg: 56.521157,
-        crossover_rad_s: 0.838447}
-      q_rps: {gain_increase_db: 19.409202, gain_reduction_db: inf, phase_margin_deg: 83.887108, crossover_rad_s: 1.795851}
-      theta_rad: {gain_increase_db: 59.340683, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 14.292335, gain_reduction_db: inf, phase_margin_deg: 67.768109, crossover_rad_s: 0.035366}
+        crossover_rad_s: 0.838447, delay_margin_s: 1.176556}
+      q_rps: {gain_increase_db: 19.409202, gain_reduction_db: inf, phase_margin_deg: 83.887108, crossover_rad_s: 1.795851,
+        delay_margin_s: 0.815271}
+      theta_rad: {gain_increase_db: 59.340683, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 14.292335, gain_reduction_db: inf, phase_margin_deg: 67.768109, crossover_rad_s: 0.035366,
+        delay_margin_s: 5.522928}
     disk_gain_margin_db: 8.060991
     disk_phase_margin_deg: 46.860092
     omega_sp_rad_s: 1.770872
@@ -3715,13 +3838,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 19.852969, gain_reduction_db: 10.070992, phase_margin_deg: 54.092604,
-        crossover_rad_s: 1.222987}
-      vt_mps: {gain_increase_db: 36.086817, gain_reduction_db: inf, phase_margin_deg: 74.079981, crossover_rad_s: 0.017808}
+        crossover_rad_s: 1.222987, delay_margin_s: 0.771958}
+      vt_mps: {gain_increase_db: 36.086817, gain_reduction_db: inf, phase_margin_deg: 74.079981, crossover_rad_s: 0.017808,
+        delay_margin_s: 72.605364}
       alpha_rad: {gain_increase_db: 20.223712, gain_reduction_db: 14.02151, phase_margin_deg: 56.006478,
-        crossover_rad_s: 0.749866}
-      q_rps: {gain_increase_db: 20.361136, gain_reduction_db: inf, phase_margin_deg: 85.585684, crossover_rad_s: 1.613089}
-      theta_rad: {gain_increase_db: 71.10615, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 14.447448, gain_reduction_db: inf, phase_margin_deg: 66.501316, crossover_rad_s: 0.037657}
+        crossover_rad_s: 0.749866, delay_margin_s: 1.303563}
+      q_rps: {gain_increase_db: 20.361136, gain_reduction_db: inf, phase_margin_deg: 85.585684, crossover_rad_s: 1.613089,
+        delay_margin_s: 0.92602}
+      theta_rad: {gain_increase_db: 71.10615, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 14.447448, gain_reduction_db: inf, phase_margin_deg: 66.501316, crossover_rad_s: 0.037657,
+        delay_margin_s: 5.87421}
     disk_gain_margin_db: 8.068663
     disk_phase_margin_deg: 46.894685
     omega_sp_rad_s: 1.582219
@@ -3742,12 +3869,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 27.7056, gain_reduction_db: inf, phase_margin_deg: 92.981823, crossover_rad_s: 0.186355}
-      vt_mps: {gain_increase_db: 59.976812, gain_reduction_db: inf, phase_margin_deg: 73.934845, crossover_rad_s: 0.008333}
-      alpha_rad: {gain_increase_db: 25.184372, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 27.818105, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 34.997758, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 15.528949, gain_reduction_db: inf, phase_margin_deg: 76.846854, crossover_rad_s: 0.035839}
+      actuator: {gain_increase_db: 27.7056, gain_reduction_db: inf, phase_margin_deg: 92.981823, crossover_rad_s: 0.186355,
+        delay_margin_s: 8.708324}
+      vt_mps: {gain_increase_db: 59.976812, gain_reduction_db: inf, phase_margin_deg: 73.934845, crossover_rad_s: 0.008333,
+        delay_margin_s: 154.848679}
+      alpha_rad: {gain_increase_db: 25.184372, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 27.818105, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 34.997758, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 15.528949, gain_reduction_db: inf, phase_margin_deg: 76.846854, crossover_rad_s: 0.035839,
+        delay_margin_s: 8.487981}
     disk_gain_margin_db: 22.227675
     disk_phase_margin_deg: 81.150793
     omega_sp_rad_s: 2.117333
@@ -3768,12 +3901,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 29.435931, gain_reduction_db: inf, phase_margin_deg: 93.504017, crossover_rad_s: 0.162886}
-      vt_mps: {gain_increase_db: 55.480968, gain_reduction_db: inf, phase_margin_deg: 76.147478, crossover_rad_s: 0.007532}
-      alpha_rad: {gain_increase_db: 26.319935, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 29.516658, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 29.401199, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 16.348542, gain_reduction_db: inf, phase_margin_deg: 76.828329, crossover_rad_s: 0.039834}
+      actuator: {gain_increase_db: 29.435931, gain_reduction_db: inf, phase_margin_deg: 93.504017, crossover_rad_s: 0.162886,
+        delay_margin_s: 10.019006}
+      vt_mps: {gain_increase_db: 55.480968, gain_reduction_db: inf, phase_margin_deg: 76.147478, crossover_rad_s: 0.007532,
+        delay_margin_s: 176.448218}
+      alpha_rad: {gain_increase_db: 26.319935, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 29.516658, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 29.401199, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 16.348542, gain_reduction_db: inf, phase_margin_deg: 76.828329, crossover_rad_s: 0.039834,
+        delay_margin_s: 9.510532}
     disk_gain_margin_db: 23.711499
     disk_phase_margin_deg: 82.53615
     omega_sp_rad_s: 1.933213
@@ -3794,12 +3933,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 23.846234, gain_reduction_db: inf, phase_margin_deg: 101.478064, crossover_rad_s: 0.314949}
-      vt_mps: {gain_increase_db: 50.827188, gain_reduction_db: inf, phase_margin_deg: 69.398086, crossover_rad_s: 0.01168}
-      alpha_rad: {gain_increase_db: 22.969287, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 24.115743, gain_reduction_db: inf, phase_margin_deg: 154.392574, crossover_rad_s: 1.545938}
-      theta_rad: {gain_increase_db: 63.961418, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 12.495601, gain_reduction_db: inf, phase_margin_deg: 69.94936, crossover_rad_s: 0.030253}
+      actuator: {gain_increase_db: 23.846234, gain_reduction_db: inf, phase_margin_deg: 101.478064, crossover_rad_s: 0.314949,
+        delay_margin_s: 5.623534}
+      vt_mps: {gain_increase_db: 50.827188, gain_reduction_db: inf, phase_margin_deg: 69.398086, crossover_rad_s: 0.01168,
+        delay_margin_s: 103.69934}
+      alpha_rad: {gain_increase_db: 22.969287, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 24.115743, gain_reduction_db: inf, phase_margin_deg: 154.392574, crossover_rad_s: 1.545938,
+        delay_margin_s: 1.743057}
+      theta_rad: {gain_increase_db: 63.961418, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 12.495601, gain_reduction_db: inf, phase_margin_deg: 69.94936, crossover_rad_s: 0.030253,
+        delay_margin_s: 6.156396}
     disk_gain_margin_db: 18.415084
     disk_phase_margin_deg: 76.312438
     omega_sp_rad_s: 1.698273
@@ -3820,12 +3965,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 25.472083, gain_reduction_db: inf, phase_margin_deg: 99.170188, crossover_rad_s: 0.264525}
-      vt_mps: {gain_increase_db: 47.540893, gain_reduction_db: inf, phase_margin_deg: 72.245615, crossover_rad_s: 0.011375}
-      alpha_rad: {gain_increase_db: 24.360305, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 25.692787, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 43.847962, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 12.929908, gain_reduction_db: inf, phase_margin_deg: 69.882377, crossover_rad_s: 0.033134}
+      actuator: {gain_increase_db: 25.472083, gain_reduction_db: inf, phase_margin_deg: 99.170188, crossover_rad_s: 0.264525,
+        delay_margin_s: 6.543234}
+      vt_mps: {gain_increase_db: 47.540893, gain_reduction_db: inf, phase_margin_deg: 72.245615, crossover_rad_s: 0.011375,
+        delay_margin_s: 110.850375}
+      alpha_rad: {gain_increase_db: 24.360305, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 25.692787, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 43.847962, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 12.929908, gain_reduction_db: inf, phase_margin_deg: 69.882377, crossover_rad_s: 0.033134,
+        delay_margin_s: 6.834742}
     disk_gain_margin_db: 19.848983
     disk_phase_margin_deg: 78.379862
     omega_sp_rad_s: 1.521763
@@ -3847,13 +3998,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 14.347177, gain_reduction_db: 57.385723, phase_margin_deg: 51.67186,
-        crossover_rad_s: 2.741468}
-      vt_mps: {gain_increase_db: 47.00472, gain_reduction_db: inf, phase_margin_deg: 65.741675, crossover_rad_s: 0.015666}
+        crossover_rad_s: 2.741468, delay_margin_s: 0.328964}
+      vt_mps: {gain_increase_db: 47.00472, gain_reduction_db: inf, phase_margin_deg: 65.741675, crossover_rad_s: 0.015666,
+        delay_margin_s: 73.242081}
       alpha_rad: {gain_increase_db: 13.706292, gain_reduction_db: 20.276997, phase_margin_deg: 56.568448,
-        crossover_rad_s: 1.553037}
-      q_rps: {gain_increase_db: 15.078156, gain_reduction_db: inf, phase_margin_deg: 68.12519, crossover_rad_s: 3.372762}
-      theta_rad: {gain_increase_db: 57.505549, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 10.973553, gain_reduction_db: inf, phase_margin_deg: 64.417158, crossover_rad_s: 0.027502}
+        crossover_rad_s: 1.553037, delay_margin_s: 0.635726}
+      q_rps: {gain_increase_db: 15.078156, gain_reduction_db: inf, phase_margin_deg: 68.12519, crossover_rad_s: 3.372762,
+        delay_margin_s: 0.352533}
+      theta_rad: {gain_increase_db: 57.505549, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 10.973553, gain_reduction_db: inf, phase_margin_deg: 64.417158, crossover_rad_s: 0.027502,
+        delay_margin_s: 4.17914}
     disk_gain_margin_db: 8.711206
     disk_phase_margin_deg: 49.71304
     omega_sp_rad_s: 3.05473
@@ -3875,13 +4030,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 15.517087, gain_reduction_db: 62.263477, phase_margin_deg: 53.006555,
-        crossover_rad_s: 2.419667}
-      vt_mps: {gain_increase_db: 42.083867, gain_reduction_db: inf, phase_margin_deg: 67.258117, crossover_rad_s: 0.017969}
+        crossover_rad_s: 2.419667, delay_margin_s: 0.382341}
+      vt_mps: {gain_increase_db: 42.083867, gain_reduction_db: inf, phase_margin_deg: 67.258117, crossover_rad_s: 0.017969,
+        delay_margin_s: 65.329437}
       alpha_rad: {gain_increase_db: 15.382655, gain_reduction_db: 32.422376, phase_margin_deg: 61.687333,
-        crossover_rad_s: 1.33334}
-      q_rps: {gain_increase_db: 16.26399, gain_reduction_db: inf, phase_margin_deg: 71.888068, crossover_rad_s: 2.967384}
-      theta_rad: {gain_increase_db: 46.386043, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 13.005579, gain_reduction_db: inf, phase_margin_deg: 63.055005, crossover_rad_s: 0.029428}
+        crossover_rad_s: 1.33334, delay_margin_s: 0.807481}
+      q_rps: {gain_increase_db: 16.26399, gain_reduction_db: inf, phase_margin_deg: 71.888068, crossover_rad_s: 2.967384,
+        delay_margin_s: 0.422825}
+      theta_rad: {gain_increase_db: 46.386043, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 13.005579, gain_reduction_db: inf, phase_margin_deg: 63.055005, crossover_rad_s: 0.029428,
+        delay_margin_s: 4.190426}
     disk_gain_margin_db: 9.236194
     disk_phase_margin_deg: 51.900924
     omega_sp_rad_s: 2.753019
@@ -3903,13 +4062,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 15.997687, gain_reduction_db: 9.445115, phase_margin_deg: 50.894043,
-        crossover_rad_s: 1.876884}
-      vt_mps: {gain_increase_db: 44.836753, gain_reduction_db: inf, phase_margin_deg: 67.025137, crossover_rad_s: 0.015299}
+        crossover_rad_s: 1.876884, delay_margin_s: 0.473268}
+      vt_mps: {gain_increase_db: 44.836753, gain_reduction_db: inf, phase_margin_deg: 67.025137, crossover_rad_s: 0.015299,
+        delay_margin_s: 76.461329}
       alpha_rad: {gain_increase_db: 16.692846, gain_reduction_db: 12.666534, phase_margin_deg: 52.745092,
-        crossover_rad_s: 1.089061}
-      q_rps: {gain_increase_db: 16.665101, gain_reduction_db: inf, phase_margin_deg: 74.928019, crossover_rad_s: 2.438776}
-      theta_rad: {gain_increase_db: 55.691419, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 12.790376, gain_reduction_db: inf, phase_margin_deg: 65.59032, crossover_rad_s: 0.027776}
+        crossover_rad_s: 1.089061, delay_margin_s: 0.845293}
+      q_rps: {gain_increase_db: 16.665101, gain_reduction_db: inf, phase_margin_deg: 74.928019, crossover_rad_s: 2.438776,
+        delay_margin_s: 0.536228}
+      theta_rad: {gain_increase_db: 55.691419, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 12.790376, gain_reduction_db: inf, phase_margin_deg: 65.59032, crossover_rad_s: 0.027776,
+        delay_margin_s: 5.220757}
     disk_gain_margin_db: 7.969978
     disk_phase_margin_deg: 46.448007
     omega_sp_rad_s: 2.237634
@@ -3931,13 +4094,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 16.98073, gain_reduction_db: 9.306376, phase_margin_deg: 51.69865,
-        crossover_rad_s: 1.6781}
-      vt_mps: {gain_increase_db: 42.371167, gain_reduction_db: inf, phase_margin_deg: 68.128571, crossover_rad_s: 0.015892}
+        crossover_rad_s: 1.6781, delay_margin_s: 0.537698}
+      vt_mps: {gain_increase_db: 42.371167, gain_reduction_db: inf, phase_margin_deg: 68.128571, crossover_rad_s: 0.015892,
+        delay_margin_s: 74.821405}
       alpha_rad: {gain_increase_db: 17.458899, gain_reduction_db: 12.141653, phase_margin_deg: 52.080743,
-        crossover_rad_s: 0.974004}
-      q_rps: {gain_increase_db: 17.581144, gain_reduction_db: inf, phase_margin_deg: 77.045784, crossover_rad_s: 2.196664}
-      theta_rad: {gain_increase_db: 59.786899, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 12.941668, gain_reduction_db: inf, phase_margin_deg: 64.462527, crossover_rad_s: 0.029471}
+        crossover_rad_s: 0.974004, delay_margin_s: 0.933241}
+      q_rps: {gain_increase_db: 17.581144, gain_reduction_db: inf, phase_margin_deg: 77.045784, crossover_rad_s: 2.196664,
+        delay_margin_s: 0.612157}
+      theta_rad: {gain_increase_db: 59.786899, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 12.941668, gain_reduction_db: inf, phase_margin_deg: 64.462527, crossover_rad_s: 0.029471,
+        delay_margin_s: 5.574465}
     disk_gain_margin_db: 7.888416
     disk_phase_margin_deg: 46.076047
     omega_sp_rad_s: 2.019557
@@ -4055,13 +4222,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 24.261271, gain_reduction_db: 6.789735, phase_margin_deg: 56.613771,
-        crossover_rad_s: 0.739936}
-      vt_mps: {gain_increase_db: 24.451518, gain_reduction_db: inf, phase_margin_deg: 92.005403, crossover_rad_s: 0.046068}
+        crossover_rad_s: 0.739936, delay_margin_s: 1.335382}
+      vt_mps: {gain_increase_db: 24.451518, gain_reduction_db: inf, phase_margin_deg: 92.005403, crossover_rad_s: 0.046068,
+        delay_margin_s: 34.856868}
       alpha_rad: {gain_increase_db: 24.564114, gain_reduction_db: 10.595837, phase_margin_deg: 69.059205,
-        crossover_rad_s: 0.517099}
-      q_rps: {gain_increase_db: 24.77353, gain_reduction_db: inf, phase_margin_deg: 96.820926, crossover_rad_s: 0.27521}
-      theta_rad: {gain_increase_db: 55.374762, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 19.035364, gain_reduction_db: inf, phase_margin_deg: 76.939007, crossover_rad_s: 0.224418}
+        crossover_rad_s: 0.517099, delay_margin_s: 2.330908}
+      q_rps: {gain_increase_db: 24.77353, gain_reduction_db: inf, phase_margin_deg: 96.820926, crossover_rad_s: 0.27521,
+        delay_margin_s: 2.006068}
+      theta_rad: {gain_increase_db: 55.374762, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 19.035364, gain_reduction_db: inf, phase_margin_deg: 76.939007, crossover_rad_s: 0.224418,
+        delay_margin_s: 5.983643}
     disk_gain_margin_db: 6.79741
     disk_phase_margin_deg: 40.857916
     omega_sp_rad_s: 1.379736
@@ -4091,13 +4262,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 18.519361, gain_reduction_db: 6.846671, phase_margin_deg: 48.835564,
-        crossover_rad_s: 1.387424}
-      vt_mps: {gain_increase_db: 31.147636, gain_reduction_db: inf, phase_margin_deg: 71.823727, crossover_rad_s: 0.012492}
+        crossover_rad_s: 1.387424, delay_margin_s: 0.614334}
+      vt_mps: {gain_increase_db: 31.147636, gain_reduction_db: inf, phase_margin_deg: 71.823727, crossover_rad_s: 0.012492,
+        delay_margin_s: 100.351988}
       alpha_rad: {gain_increase_db: 18.11632, gain_reduction_db: 7.775769, phase_margin_deg: 49.769424,
-        crossover_rad_s: 0.870671}
-      q_rps: {gain_increase_db: 19.110846, gain_reduction_db: inf, phase_margin_deg: 81.593396, crossover_rad_s: 1.872012}
-      theta_rad: {gain_increase_db: 30.751066, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 15.97978, gain_reduction_db: inf, phase_margin_deg: 73.959927, crossover_rad_s: 0.070644}
+        crossover_rad_s: 0.870671, delay_margin_s: 0.997668}
+      q_rps: {gain_increase_db: 19.110846, gain_reduction_db: inf, phase_margin_deg: 81.593396, crossover_rad_s: 1.872012,
+        delay_margin_s: 0.760718}
+      theta_rad: {gain_increase_db: 30.751066, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 15.97978, gain_reduction_db: inf, phase_margin_deg: 73.959927, crossover_rad_s: 0.070644,
+        delay_margin_s: 5.180565}
     disk_gain_margin_db: 6.846681
     disk_phase_margin_deg: 41.103278
     omega_sp_rad_s: 1.916695
@@ -4126,12 +4301,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 36.01156, gain_reduction_db: inf, phase_margin_deg: 92.138139, crossover_rad_s: 0.002676}
-      vt_mps: {gain_increase_db: 60.206288, gain_reduction_db: inf, phase_margin_deg: 64.734331, crossover_rad_s: 0.004236}
-      alpha_rad: {gain_increase_db: 32.253526, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 36.633589, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 22.568668, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 21.189929, gain_reduction_db: inf, phase_margin_deg: 85.791729, crossover_rad_s: 0.067555}
+      actuator: {gain_increase_db: 36.01156, gain_reduction_db: inf, phase_margin_deg: 92.138139, crossover_rad_s: 0.002676,
+        delay_margin_s: 10.619728}
+      vt_mps: {gain_increase_db: 60.206288, gain_reduction_db: inf, phase_margin_deg: 64.734331, crossover_rad_s: 0.004236,
+        delay_margin_s: 266.700351}
+      alpha_rad: {gain_increase_db: 32.253526, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 36.633589, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 22.568668, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 21.189929, gain_reduction_db: inf, phase_margin_deg: 85.791729, crossover_rad_s: 0.067555,
+        delay_margin_s: 9.471738}
     disk_gain_margin_db: 30.716437
     disk_phase_margin_deg: 86.664138
     omega_sp_rad_s: 1.789992
@@ -4152,12 +4333,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 26.769912, gain_reduction_db: inf, phase_margin_deg: 83.560646, crossover_rad_s: 0.654826}
-      vt_mps: {gain_increase_db: 40.700326, gain_reduction_db: inf, phase_margin_deg: 50.505709, crossover_rad_s: 0.010627}
-      alpha_rad: {gain_increase_db: 26.098961, gain_reduction_db: inf, phase_margin_deg: 110.044514, crossover_rad_s: 0.006219}
-      q_rps: {gain_increase_db: 27.363788, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 53.363265, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 14.353748, gain_reduction_db: inf, phase_margin_deg: 67.232728, crossover_rad_s: 0.036304}
+      actuator: {gain_increase_db: 26.769912, gain_reduction_db: inf, phase_margin_deg: 83.560646, crossover_rad_s: 0.654826,
+        delay_margin_s: 2.22717}
+      vt_mps: {gain_increase_db: 40.700326, gain_reduction_db: inf, phase_margin_deg: 50.505709, crossover_rad_s: 0.010627,
+        delay_margin_s: 82.949436}
+      alpha_rad: {gain_increase_db: 26.098961, gain_reduction_db: inf, phase_margin_deg: 110.044514, crossover_rad_s: 0.006219,
+        delay_margin_s: 3.455886}
+      q_rps: {gain_increase_db: 27.363788, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 53.363265, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 14.353748, gain_reduction_db: inf, phase_margin_deg: 67.232728, crossover_rad_s: 0.036304,
+        delay_margin_s: 5.600729}
     disk_gain_margin_db: 20.195064
     disk_phase_margin_deg: 78.830826
     omega_sp_rad_s: 3.436152
@@ -4178,12 +4365,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 31.223029, gain_reduction_db: inf, phase_margin_deg: 95.925241, crossover_rad_s: 0.230814}
-      vt_mps: {gain_increase_db: 50.671529, gain_reduction_db: inf, phase_margin_deg: 66.76201, crossover_rad_s: 0.007361}
-      alpha_rad: {gain_increase_db: 30.591249, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 31.697756, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 38.444549, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 16.841407, gain_reduction_db: inf, phase_margin_deg: 79.826626, crossover_rad_s: 0.052876}
+      actuator: {gain_increase_db: 31.223029, gain_reduction_db: inf, phase_margin_deg: 95.925241, crossover_rad_s: 0.230814,
+        delay_margin_s: 7.253514}
+      vt_mps: {gain_increase_db: 50.671529, gain_reduction_db: inf, phase_margin_deg: 66.76201, crossover_rad_s: 0.007361,
+        delay_margin_s: 158.285839}
+      alpha_rad: {gain_increase_db: 30.591249, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 31.697756, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 38.444549, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 16.841407, gain_reduction_db: inf, phase_margin_deg: 79.826626, crossover_rad_s: 0.052876,
+        delay_margin_s: 7.279987}
     disk_gain_margin_db: 25.963985
     disk_phase_margin_deg: 84.237816
     omega_sp_rad_s: 1.393048
@@ -4205,13 +4398,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 21.176155, gain_reduction_db: 7.528654, phase_margin_deg: 54.706565,
-        crossover_rad_s: 1.0399}
-      vt_mps: {gain_increase_db: 33.944737, gain_reduction_db: inf, phase_margin_deg: 80.212159, crossover_rad_s: 0.01867}
+        crossover_rad_s: 1.0399, delay_margin_s: 0.918174}
+      vt_mps: {gain_increase_db: 33.944737, gain_reduction_db: inf, phase_margin_deg: 80.212159, crossover_rad_s: 0.01867,
+        delay_margin_s: 74.985785}
       alpha_rad: {gain_increase_db: 21.240383, gain_reduction_db: 11.650171, phase_margin_deg: 58.957486,
-        crossover_rad_s: 0.708404}
-      q_rps: {gain_increase_db: 21.858108, gain_reduction_db: inf, phase_margin_deg: 102.658343, crossover_rad_s: 1.346081}
-      theta_rad: {gain_increase_db: 61.237484, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 16.547157, gain_reduction_db: inf, phase_margin_deg: 73.467267, crossover_rad_s: 0.221668}
+        crossover_rad_s: 0.708404, delay_margin_s: 1.452563}
+      q_rps: {gain_increase_db: 21.858108, gain_reduction_db: inf, phase_margin_deg: 102.658343, crossover_rad_s: 1.346081,
+        delay_margin_s: 1.331069}
+      theta_rad: {gain_increase_db: 61.237484, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 16.547157, gain_reduction_db: inf, phase_margin_deg: 73.467267, crossover_rad_s: 0.221668,
+        delay_margin_s: 5.784525}
     disk_gain_margin_db: 7.52833
     disk_phase_margin_deg: 44.403696
     omega_sp_rad_s: 1.711736
@@ -4232,12 +4429,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 24.378567, gain_reduction_db: inf, phase_margin_deg: 75.692618, crossover_rad_s: 0.888701}
-      vt_mps: {gain_increase_db: 38.843576, gain_reduction_db: inf, phase_margin_deg: 65.480295, crossover_rad_s: 0.014583}
-      alpha_rad: {gain_increase_db: 25.209117, gain_reduction_db: inf, phase_margin_deg: 107.875945, crossover_rad_s: 0.63477}
-      q_rps: {gain_increase_db: 24.906362, gain_reduction_db: inf, phase_margin_deg: 121.034742, crossover_rad_s: 1.151561}
-      theta_rad: {gain_increase_db: 50.530345, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 14.039822, gain_reduction_db: inf, phase_margin_deg: 68.826567, crossover_rad_s: 0.037974}
+      actuator: {gain_increase_db: 24.378567, gain_reduction_db: inf, phase_margin_deg: 75.692618, crossover_rad_s: 0.888701,
+        delay_margin_s: 1.486536}
+      vt_mps: {gain_increase_db: 38.843576, gain_reduction_db: inf, phase_margin_deg: 65.480295, crossover_rad_s: 0.014583,
+        delay_margin_s: 78.366636}
+      alpha_rad: {gain_increase_db: 25.209117, gain_reduction_db: inf, phase_margin_deg: 107.875945, crossover_rad_s: 0.63477,
+        delay_margin_s: 2.966099}
+      q_rps: {gain_increase_db: 24.906362, gain_reduction_db: inf, phase_margin_deg: 121.034742, crossover_rad_s: 1.151561,
+        delay_margin_s: 1.834428}
+      theta_rad: {gain_increase_db: 50.530345, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 14.039822, gain_reduction_db: inf, phase_margin_deg: 68.826567, crossover_rad_s: 0.037974,
+        delay_margin_s: 4.967567}
     disk_gain_margin_db: 16.973308
     disk_phase_margin_deg: 73.871054
     omega_sp_rad_s: 3.641351
@@ -4258,12 +4461,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 25.774346, gain_reduction_db: inf, phase_margin_deg: 78.595075, crossover_rad_s: 0.769225}
-      vt_mps: {gain_increase_db: 36.361907, gain_reduction_db: inf, phase_margin_deg: 65.407048, crossover_rad_s: 0.014268}
-      alpha_rad: {gain_increase_db: 26.608321, gain_reduction_db: inf, phase_margin_deg: 116.207161, crossover_rad_s: 0.551344}
-      q_rps: {gain_increase_db: 26.247047, gain_reduction_db: inf, phase_margin_deg: 124.041404, crossover_rad_s: 1.018902}
-      theta_rad: {gain_increase_db: 53.000624, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 14.04754, gain_reduction_db: inf, phase_margin_deg: 67.483341, crossover_rad_s: 0.040704}
+      actuator: {gain_increase_db: 25.774346, gain_reduction_db: inf, phase_margin_deg: 78.595075, crossover_rad_s: 0.769225,
+        delay_margin_s: 1.783278}
+      vt_mps: {gain_increase_db: 36.361907, gain_reduction_db: inf, phase_margin_deg: 65.407048, crossover_rad_s: 0.014268,
+        delay_margin_s: 80.010376}
+      alpha_rad: {gain_increase_db: 26.608321, gain_reduction_db: inf, phase_margin_deg: 116.207161, crossover_rad_s: 0.551344,
+        delay_margin_s: 3.678643}
+      q_rps: {gain_increase_db: 26.247047, gain_reduction_db: inf, phase_margin_deg: 124.041404, crossover_rad_s: 1.018902,
+        delay_margin_s: 2.124768}
+      theta_rad: {gain_increase_db: 53.000624, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 14.04754, gain_reduction_db: inf, phase_margin_deg: 67.483341, crossover_rad_s: 0.040704,
+        delay_margin_s: 5.292086}
     disk_gain_margin_db: 18.102706
     disk_phase_margin_deg: 75.816236
     omega_sp_rad_s: 3.573942
@@ -4285,13 +4494,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 19.875357, gain_reduction_db: 9.114561, phase_margin_deg: 54.667878,
-        crossover_rad_s: 1.232468}
-      vt_mps: {gain_increase_db: 35.599811, gain_reduction_db: inf, phase_margin_deg: 77.186266, crossover_rad_s: 0.019153}
+        crossover_rad_s: 1.232468, delay_margin_s: 0.774166}
+      vt_mps: {gain_increase_db: 35.599811, gain_reduction_db: inf, phase_margin_deg: 77.186266, crossover_rad_s: 0.019153,
+        delay_margin_s: 70.336613}
       alpha_rad: {gain_increase_db: 20.87358, gain_reduction_db: 15.804068, phase_margin_deg: 63.252859,
-        crossover_rad_s: 0.794087}
-      q_rps: {gain_increase_db: 20.499698, gain_reduction_db: inf, phase_margin_deg: 90.349929, crossover_rad_s: 1.592533}
-      theta_rad: {gain_increase_db: 54.363677, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 15.420108, gain_reduction_db: inf, phase_margin_deg: 72.317352, crossover_rad_s: 0.041374}
+        crossover_rad_s: 0.794087, delay_margin_s: 1.390238}
+      q_rps: {gain_increase_db: 20.499698, gain_reduction_db: inf, phase_margin_deg: 90.349929, crossover_rad_s: 1.592533,
+        delay_margin_s: 0.990186}
+      theta_rad: {gain_increase_db: 54.363677, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 15.420108, gain_reduction_db: inf, phase_margin_deg: 72.317352, crossover_rad_s: 0.041374,
+        delay_margin_s: 5.149529}
     disk_gain_margin_db: 8.456479
     disk_phase_margin_deg: 48.614364
     omega_sp_rad_s: 1.751515
@@ -4313,13 +4526,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 20.873462, gain_reduction_db: 8.994796, phase_margin_deg: 55.232699,
-        crossover_rad_s: 1.101019}
-      vt_mps: {gain_increase_db: 33.59846, gain_reduction_db: inf, phase_margin_deg: 78.180782, crossover_rad_s: 0.019744}
+        crossover_rad_s: 1.101019, delay_margin_s: 0.875545}
+      vt_mps: {gain_increase_db: 33.59846, gain_reduction_db: inf, phase_margin_deg: 78.180782, crossover_rad_s: 0.019744,
+        delay_margin_s: 69.110933}
       alpha_rad: {gain_increase_db: 21.626622, gain_reduction_db: 13.692021, phase_margin_deg: 62.425408,
-        crossover_rad_s: 0.710862}
-      q_rps: {gain_increase_db: 21.423478, gain_reduction_db: inf, phase_margin_deg: 91.717438, crossover_rad_s: 1.434534}
-      theta_rad: {gain_increase_db: 58.08663, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 15.537885, gain_reduction_db: inf, phase_margin_deg: 70.769531, crossover_rad_s: 0.043919}
+        crossover_rad_s: 0.710862, delay_margin_s: 1.532687}
+      q_rps: {gain_increase_db: 21.423478, gain_reduction_db: inf, phase_margin_deg: 91.717438, crossover_rad_s: 1.434534,
+        delay_margin_s: 1.115883}
+      theta_rad: {gain_increase_db: 58.08663, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 15.537885, gain_reduction_db: inf, phase_margin_deg: 70.769531, crossover_rad_s: 0.043919,
+        delay_margin_s: 5.465623}
     disk_gain_margin_db: 8.431094
     disk_phase_margin_deg: 48.503536
     omega_sp_rad_s: 1.572752
@@ -4340,12 +4557,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 28.792849, gain_reduction_db: inf, phase_margin_deg: 93.792675, crossover_rad_s: 0.201517}
-      vt_mps: {gain_increase_db: 40.641908, gain_reduction_db: inf, phase_margin_deg: 71.241849, crossover_rad_s: 0.007604}
-      alpha_rad: {gain_increase_db: 26.666126, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 29.083854, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 36.462602, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 16.810567, gain_reduction_db: inf, phase_margin_deg: 81.904965, crossover_rad_s: 0.039524}
+      actuator: {gain_increase_db: 28.792849, gain_reduction_db: inf, phase_margin_deg: 93.792675, crossover_rad_s: 0.201517,
+        delay_margin_s: 8.12334}
+      vt_mps: {gain_increase_db: 40.641908, gain_reduction_db: inf, phase_margin_deg: 71.241849, crossover_rad_s: 0.007604,
+        delay_margin_s: 163.522249}
+      alpha_rad: {gain_increase_db: 26.666126, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 29.083854, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 36.462602, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 16.810567, gain_reduction_db: inf, phase_margin_deg: 81.904965, crossover_rad_s: 0.039524,
+        delay_margin_s: 7.937623}
     disk_gain_margin_db: 23.690459
     disk_phase_margin_deg: 82.5181
     omega_sp_rad_s: 2.201817
@@ -4366,12 +4589,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 30.587516, gain_reduction_db: inf, phase_margin_deg: 94.422224, crossover_rad_s: 0.177188}
-      vt_mps: {gain_increase_db: 62.964674, gain_reduction_db: inf, phase_margin_deg: 72.343252, crossover_rad_s: 0.006811}
-      alpha_rad: {gain_increase_db: 27.806276, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 30.845117, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 30.186226, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 17.526849, gain_reduction_db: inf, phase_margin_deg: 81.490867, crossover_rad_s: 0.044354}
+      actuator: {gain_increase_db: 30.587516, gain_reduction_db: inf, phase_margin_deg: 94.422224, crossover_rad_s: 0.177188,
+        delay_margin_s: 9.300717}
+      vt_mps: {gain_increase_db: 62.964674, gain_reduction_db: inf, phase_margin_deg: 72.343252, crossover_rad_s: 0.006811,
+        delay_margin_s: 185.386113}
+      alpha_rad: {gain_increase_db: 27.806276, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 30.845117, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 30.186226, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 17.526849, gain_reduction_db: inf, phase_margin_deg: 81.490867, crossover_rad_s: 0.044354,
+        delay_margin_s: 8.82038}
     disk_gain_margin_db: 25.207967
     disk_phase_margin_deg: 83.714809
     omega_sp_rad_s: 2.007297
@@ -4392,12 +4621,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 24.664028, gain_reduction_db: inf, phase_margin_deg: 100.217833, crossover_rad_s: 0.3363}
-      vt_mps: {gain_increase_db: 55.385089, gain_reduction_db: inf, phase_margin_deg: 68.035877, crossover_rad_s: 0.010822}
-      alpha_rad: {gain_increase_db: 24.156038, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 25.048726, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 55.318515, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 13.664673, gain_reduction_db: inf, phase_margin_deg: 74.544358, crossover_rad_s: 0.032228}
+      actuator: {gain_increase_db: 24.664028, gain_reduction_db: inf, phase_margin_deg: 100.217833, crossover_rad_s: 0.3363,
+        delay_margin_s: 5.201109}
+      vt_mps: {gain_increase_db: 55.385089, gain_reduction_db: inf, phase_margin_deg: 68.035877, crossover_rad_s: 0.010822,
+        delay_margin_s: 109.729395}
+      alpha_rad: {gain_increase_db: 24.156038, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 25.048726, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 55.318515, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 13.664673, gain_reduction_db: inf, phase_margin_deg: 74.544358, crossover_rad_s: 0.032228,
+        delay_margin_s: 5.852036}
     disk_gain_margin_db: 19.513791
     disk_phase_margin_deg: 77.925984
     omega_sp_rad_s: 1.770241
@@ -4418,12 +4653,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 26.326228, gain_reduction_db: inf, phase_margin_deg: 98.335568, crossover_rad_s: 0.284326}
-      vt_mps: {gain_increase_db: 51.642386, gain_reduction_db: inf, phase_margin_deg: 69.718018, crossover_rad_s: 0.010365}
-      alpha_rad: {gain_increase_db: 25.569382, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 26.657381, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 66.655314, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 13.995571, gain_reduction_db: inf, phase_margin_deg: 74.190619, crossover_rad_s: 0.035616}
+      actuator: {gain_increase_db: 26.326228, gain_reduction_db: inf, phase_margin_deg: 98.335568, crossover_rad_s: 0.284326,
+        delay_margin_s: 6.036317}
+      vt_mps: {gain_increase_db: 51.642386, gain_reduction_db: inf, phase_margin_deg: 69.718018, crossover_rad_s: 0.010365,
+        delay_margin_s: 117.39687}
+      alpha_rad: {gain_increase_db: 25.569382, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 26.657381, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 66.655314, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 13.995571, gain_reduction_db: inf, phase_margin_deg: 74.190619, crossover_rad_s: 0.035616,
+        delay_margin_s: 6.451674}
     disk_gain_margin_db: 20.970934
     disk_phase_margin_deg: 79.779967
     omega_sp_rad_s: 1.584005
@@ -4445,13 +4686,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 14.472541, gain_reduction_db: 37.473167, phase_margin_deg: 52.074395,
-        crossover_rad_s: 2.665952}
-      vt_mps: {gain_increase_db: 49.140555, gain_reduction_db: inf, phase_margin_deg: 66.023073, crossover_rad_s: 0.01474}
+        crossover_rad_s: 2.665952, delay_margin_s: 0.340917}
+      vt_mps: {gain_increase_db: 49.140555, gain_reduction_db: inf, phase_margin_deg: 66.023073, crossover_rad_s: 0.01474,
+        delay_margin_s: 78.177037}
       alpha_rad: {gain_increase_db: 14.079152, gain_reduction_db: 26.575862, phase_margin_deg: 58.713481,
-        crossover_rad_s: 1.569731}
-      q_rps: {gain_increase_db: 15.287231, gain_reduction_db: inf, phase_margin_deg: 70.868752, crossover_rad_s: 3.317675}
-      theta_rad: {gain_increase_db: 49.332108, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 11.924385, gain_reduction_db: inf, phase_margin_deg: 68.115444, crossover_rad_s: 0.029016}
+        crossover_rad_s: 1.569731, delay_margin_s: 0.652815}
+      q_rps: {gain_increase_db: 15.287231, gain_reduction_db: inf, phase_margin_deg: 70.868752, crossover_rad_s: 3.317675,
+        delay_margin_s: 0.372819}
+      theta_rad: {gain_increase_db: 49.332108, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 11.924385, gain_reduction_db: inf, phase_margin_deg: 68.115444, crossover_rad_s: 0.029016,
+        delay_margin_s: 4.020521}
     disk_gain_margin_db: 8.868046
     disk_phase_margin_deg: 50.377418
     omega_sp_rad_s: 3.224231
@@ -4472,13 +4717,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 15.785977, gain_reduction_db: inf, phase_margin_deg: 61.084443, crossover_rad_s: 2.49723}
-      vt_mps: {gain_increase_db: 12.879059, gain_reduction_db: inf, phase_margin_deg: 54.343284, crossover_rad_s: 0.009476}
+      actuator: {gain_increase_db: 15.785977, gain_reduction_db: inf, phase_margin_deg: 61.084443, crossover_rad_s: 2.49723,
+        delay_margin_s: 0.426923}
+      vt_mps: {gain_increase_db: 12.879059, gain_reduction_db: inf, phase_margin_deg: 54.343284, crossover_rad_s: 0.009476,
+        delay_margin_s: 100.089038}
       alpha_rad: {gain_increase_db: 15.17369, gain_reduction_db: 13.4416, phase_margin_deg: 57.965295,
-        crossover_rad_s: 1.150886}
-      q_rps: {gain_increase_db: 16.322754, gain_reduction_db: inf, phase_margin_deg: 80.901891, crossover_rad_s: 2.902667}
-      theta_rad: {gain_increase_db: 48.210741, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 7.612195, gain_reduction_db: inf, phase_margin_deg: 62.146822, crossover_rad_s: 0.186114}
+        crossover_rad_s: 1.150886, delay_margin_s: 0.879049}
+      q_rps: {gain_increase_db: 16.322754, gain_reduction_db: inf, phase_margin_deg: 80.901891, crossover_rad_s: 2.902667,
+        delay_margin_s: 0.486451}
+      theta_rad: {gain_increase_db: 48.210741, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 7.612195, gain_reduction_db: inf, phase_margin_deg: 62.146822, crossover_rad_s: 0.186114,
+        delay_margin_s: 5.827957}
     disk_gain_margin_db: 10.057997
     disk_phase_margin_deg: 55.122562
     omega_sp_rad_s: 3.222039
@@ -4500,13 +4750,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 16.238086, gain_reduction_db: 9.566747, phase_margin_deg: 50.829972,
-        crossover_rad_s: 1.821536}
-      vt_mps: {gain_increase_db: 44.56645, gain_reduction_db: inf, phase_margin_deg: 69.747823, crossover_rad_s: 0.015263}
+        crossover_rad_s: 1.821536, delay_margin_s: 0.487034}
+      vt_mps: {gain_increase_db: 44.56645, gain_reduction_db: inf, phase_margin_deg: 69.747823, crossover_rad_s: 0.015263,
+        delay_margin_s: 79.755567}
       alpha_rad: {gain_increase_db: 17.066608, gain_reduction_db: 14.601352, phase_margin_deg: 55.138815,
-        crossover_rad_s: 1.099925}
-      q_rps: {gain_increase_db: 16.977293, gain_reduction_db: inf, phase_margin_deg: 78.011083, crossover_rad_s: 2.366022}
-      theta_rad: {gain_increase_db: 53.187581, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 13.682769, gain_reduction_db: inf, phase_margin_deg: 70.417408, crossover_rad_s: 0.029942}
+        crossover_rad_s: 1.099925, delay_margin_s: 0.874927}
+      q_rps: {gain_increase_db: 16.977293, gain_reduction_db: inf, phase_margin_deg: 78.011083, crossover_rad_s: 2.366022,
+        delay_margin_s: 0.57546}
+      theta_rad: {gain_increase_db: 53.187581, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 13.682769, gain_reduction_db: inf, phase_margin_deg: 70.417408, crossover_rad_s: 0.029942,
+        delay_margin_s: 4.988321}
     disk_gain_margin_db: 7.915375
     disk_phase_margin_deg: 46.199273
     omega_sp_rad_s: 2.282156
@@ -4528,13 +4782,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 17.26649, gain_reduction_db: 9.97953, phase_margin_deg: 52.179145,
-        crossover_rad_s: 1.634094}
-      vt_mps: {gain_increase_db: 41.952842, gain_reduction_db: inf, phase_margin_deg: 70.132455, crossover_rad_s: 0.016159}
+        crossover_rad_s: 1.634094, delay_margin_s: 0.557311}
+      vt_mps: {gain_increase_db: 41.952842, gain_reduction_db: inf, phase_margin_deg: 70.132455, crossover_rad_s: 0.016159,
+        delay_margin_s: 75.750297}
       alpha_rad: {gain_increase_db: 18.08823, gain_reduction_db: 15.676809, phase_margin_deg: 56.371237,
-        crossover_rad_s: 0.988018}
-      q_rps: {gain_increase_db: 17.929976, gain_reduction_db: inf, phase_margin_deg: 80.149877, crossover_rad_s: 2.124434}
-      theta_rad: {gain_increase_db: 54.853927, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 13.821693, gain_reduction_db: inf, phase_margin_deg: 68.667917, crossover_rad_s: 0.031441}
+        crossover_rad_s: 0.988018, delay_margin_s: 0.995795}
+      q_rps: {gain_increase_db: 17.929976, gain_reduction_db: inf, phase_margin_deg: 80.149877, crossover_rad_s: 2.124434,
+        delay_margin_s: 0.658472}
+      theta_rad: {gain_increase_db: 54.853927, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 13.821693, gain_reduction_db: inf, phase_margin_deg: 68.667917, crossover_rad_s: 0.031441,
+        delay_margin_s: 5.138843}
     disk_gain_margin_db: 8.102782
     disk_phase_margin_deg: 47.04826
     omega_sp_rad_s: 2.067251
@@ -4555,12 +4813,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 22.968213, gain_reduction_db: inf, phase_margin_deg: 94.161671, crossover_rad_s: 0.266597}
-      vt_mps: {gain_increase_db: 29.680413, gain_reduction_db: inf, phase_margin_deg: 66.513392, crossover_rad_s: 0.009566}
-      alpha_rad: {gain_increase_db: 21.657961, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 23.239012, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 58.993302, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 13.445757, gain_reduction_db: inf, phase_margin_deg: 76.306785, crossover_rad_s: 0.025461}
+      actuator: {gain_increase_db: 22.968213, gain_reduction_db: inf, phase_margin_deg: 94.161671, crossover_rad_s: 0.266597,
+        delay_margin_s: 6.164469}
+      vt_mps: {gain_increase_db: 29.680413, gain_reduction_db: inf, phase_margin_deg: 66.513392, crossover_rad_s: 0.009566,
+        delay_margin_s: 121.35865}
+      alpha_rad: {gain_increase_db: 21.657961, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 23.239012, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 58.993302, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 13.445757, gain_reduction_db: inf, phase_margin_deg: 76.306785, crossover_rad_s: 0.025461,
+        delay_margin_s: 6.475602}
     disk_gain_margin_db: 18.288871
     disk_phase_margin_deg: 76.114036
     omega_sp_rad_s: 2.614971
@@ -4581,12 +4845,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 24.623288, gain_reduction_db: inf, phase_margin_deg: 93.386693, crossover_rad_s: 0.230819}
-      vt_mps: {gain_increase_db: 69.561009, gain_reduction_db: inf, phase_margin_deg: 68.751556, crossover_rad_s: 0.009377}
-      alpha_rad: {gain_increase_db: 22.714631, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 24.797217, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 62.218992, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 13.830274, gain_reduction_db: inf, phase_margin_deg: 75.508477, crossover_rad_s: 0.028719}
+      actuator: {gain_increase_db: 24.623288, gain_reduction_db: inf, phase_margin_deg: 93.386693, crossover_rad_s: 0.230819,
+        delay_margin_s: 7.06139}
+      vt_mps: {gain_increase_db: 69.561009, gain_reduction_db: inf, phase_margin_deg: 68.751556, crossover_rad_s: 0.009377,
+        delay_margin_s: 127.964139}
+      alpha_rad: {gain_increase_db: 22.714631, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 24.797217, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 62.218992, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 13.830274, gain_reduction_db: inf, phase_margin_deg: 75.508477, crossover_rad_s: 0.028719,
+        delay_margin_s: 7.198348}
     disk_gain_margin_db: 19.501353
     disk_phase_margin_deg: 77.90881
     omega_sp_rad_s: 2.356689
@@ -4607,12 +4877,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 19.574724, gain_reduction_db: inf, phase_margin_deg: 115.851921, crossover_rad_s: 0.566915}
-      vt_mps: {gain_increase_db: 62.661292, gain_reduction_db: inf, phase_margin_deg: 63.913816, crossover_rad_s: 0.0114}
-      alpha_rad: {gain_increase_db: 19.195695, gain_reduction_db: inf, phase_margin_deg: 129.545537, crossover_rad_s: 0.947482}
-      q_rps: {gain_increase_db: 20.0407, gain_reduction_db: inf, phase_margin_deg: 119.91155, crossover_rad_s: 2.270665}
-      theta_rad: {gain_increase_db: 50.887151, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 11.44005, gain_reduction_db: inf, phase_margin_deg: 70.915839, crossover_rad_s: 0.023085}
+      actuator: {gain_increase_db: 19.574724, gain_reduction_db: inf, phase_margin_deg: 115.851921, crossover_rad_s: 0.566915,
+        delay_margin_s: 3.566668}
+      vt_mps: {gain_increase_db: 62.661292, gain_reduction_db: inf, phase_margin_deg: 63.913816, crossover_rad_s: 0.0114,
+        delay_margin_s: 97.850012}
+      alpha_rad: {gain_increase_db: 19.195695, gain_reduction_db: inf, phase_margin_deg: 129.545537, crossover_rad_s: 0.947482,
+        delay_margin_s: 2.386321}
+      q_rps: {gain_increase_db: 20.0407, gain_reduction_db: inf, phase_margin_deg: 119.91155, crossover_rad_s: 2.270665,
+        delay_margin_s: 0.921691}
+      theta_rad: {gain_increase_db: 50.887151, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 11.44005, gain_reduction_db: inf, phase_margin_deg: 70.915839, crossover_rad_s: 0.023085,
+        delay_margin_s: 4.990157}
     disk_gain_margin_db: 14.822613
     disk_phase_margin_deg: 69.42594
     omega_sp_rad_s: 2.277697
@@ -4633,12 +4909,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 21.007638, gain_reduction_db: inf, phase_margin_deg: 111.210403, crossover_rad_s: 0.454786}
-      vt_mps: {gain_increase_db: 56.591969, gain_reduction_db: inf, phase_margin_deg: 64.763508, crossover_rad_s: 0.011755}
-      alpha_rad: {gain_increase_db: 20.284225, gain_reduction_db: inf, phase_margin_deg: 146.268918, crossover_rad_s: 0.766598}
-      q_rps: {gain_increase_db: 21.377756, gain_reduction_db: inf, phase_margin_deg: 122.507185, crossover_rad_s: 2.017509}
-      theta_rad: {gain_increase_db: 53.158576, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 11.43839, gain_reduction_db: inf, phase_margin_deg: 69.228809, crossover_rad_s: 0.025294}
+      actuator: {gain_increase_db: 21.007638, gain_reduction_db: inf, phase_margin_deg: 111.210403, crossover_rad_s: 0.454786,
+        delay_margin_s: 4.267912}
+      vt_mps: {gain_increase_db: 56.591969, gain_reduction_db: inf, phase_margin_deg: 64.763508, crossover_rad_s: 0.011755,
+        delay_margin_s: 96.15539}
+      alpha_rad: {gain_increase_db: 20.284225, gain_reduction_db: inf, phase_margin_deg: 146.268918, crossover_rad_s: 0.766598,
+        delay_margin_s: 3.330136}
+      q_rps: {gain_increase_db: 21.377756, gain_reduction_db: inf, phase_margin_deg: 122.507185, crossover_rad_s: 2.017509,
+        delay_margin_s: 1.059799}
+      theta_rad: {gain_increase_db: 53.158576, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 11.43839, gain_reduction_db: inf, phase_margin_deg: 69.228809, crossover_rad_s: 0.025294,
+        delay_margin_s: 5.368901}
     disk_gain_margin_db: 15.856694
     disk_phase_margin_deg: 71.693672
     omega_sp_rad_s: 1.97288
@@ -4660,13 +4942,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 15.950449, gain_reduction_db: 27.667289, phase_margin_deg: 59.069751,
-        crossover_rad_s: 2.14273}
-      vt_mps: {gain_increase_db: 55.925741, gain_reduction_db: inf, phase_margin_deg: 63.228698, crossover_rad_s: 0.012604}
+        crossover_rad_s: 2.14273, delay_margin_s: 0.481144}
+      vt_mps: {gain_increase_db: 55.925741, gain_reduction_db: inf, phase_margin_deg: 63.228698, crossover_rad_s: 0.012604,
+        delay_margin_s: 87.556152}
       alpha_rad: {gain_increase_db: 16.03214, gain_reduction_db: 30.231047, phase_margin_deg: 62.900501,
-        crossover_rad_s: 1.296795}
-      q_rps: {gain_increase_db: 16.639591, gain_reduction_db: inf, phase_margin_deg: 82.208661, crossover_rad_s: 2.707349}
-      theta_rad: {gain_increase_db: 50.050356, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 11.196745, gain_reduction_db: inf, phase_margin_deg: 68.687748, crossover_rad_s: 0.022198}
+        crossover_rad_s: 1.296795, delay_margin_s: 0.846564}
+      q_rps: {gain_increase_db: 16.639591, gain_reduction_db: inf, phase_margin_deg: 82.208661, crossover_rad_s: 2.707349,
+        delay_margin_s: 0.529969}
+      theta_rad: {gain_increase_db: 50.050356, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 11.196745, gain_reduction_db: inf, phase_margin_deg: 68.687748, crossover_rad_s: 0.022198,
+        delay_margin_s: 4.449442}
     disk_gain_margin_db: 10.78901
     disk_phase_margin_deg: 57.78592
     omega_sp_rad_s: 2.709748
@@ -4688,13 +4974,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 15.131185, gain_reduction_db: 27.900706, phase_margin_deg: 53.502393,
-        crossover_rad_s: 2.392109}
-      vt_mps: {gain_increase_db: 50.612908, gain_reduction_db: inf, phase_margin_deg: 63.988648, crossover_rad_s: 0.014159}
+        crossover_rad_s: 2.392109, delay_margin_s: 0.390364}
+      vt_mps: {gain_increase_db: 50.612908, gain_reduction_db: inf, phase_margin_deg: 63.988648, crossover_rad_s: 0.014159,
+        delay_margin_s: 78.877613}
       alpha_rad: {gain_increase_db: 14.71305, gain_reduction_db: 22.2157, phase_margin_deg: 57.877898,
-        crossover_rad_s: 1.448372}
-      q_rps: {gain_increase_db: 15.823663, gain_reduction_db: inf, phase_margin_deg: 72.948272, crossover_rad_s: 3.030998}
-      theta_rad: {gain_increase_db: 50.407687, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 11.386733, gain_reduction_db: inf, phase_margin_deg: 66.030089, crossover_rad_s: 0.024154}
+        crossover_rad_s: 1.448372, delay_margin_s: 0.697445}
+      q_rps: {gain_increase_db: 15.823663, gain_reduction_db: inf, phase_margin_deg: 72.948272, crossover_rad_s: 3.030998,
+        delay_margin_s: 0.420056}
+      theta_rad: {gain_increase_db: 50.407687, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 11.386733, gain_reduction_db: inf, phase_margin_deg: 66.030089, crossover_rad_s: 0.024154,
+        delay_margin_s: 4.203718}
     disk_gain_margin_db: 9.492832
     disk_phase_margin_deg: 52.933372
     omega_sp_rad_s: 3.349893
@@ -4716,13 +5006,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 13.811773, gain_reduction_db: 9.442197, phase_margin_deg: 48.159352,
-        crossover_rad_s: 2.41383}
-      vt_mps: {gain_increase_db: 53.568809, gain_reduction_db: inf, phase_margin_deg: 64.79835, crossover_rad_s: 0.012973}
+        crossover_rad_s: 2.41383, delay_margin_s: 0.348218}
+      vt_mps: {gain_increase_db: 53.568809, gain_reduction_db: inf, phase_margin_deg: 64.79835, crossover_rad_s: 0.012973,
+        delay_margin_s: 87.179115}
       alpha_rad: {gain_increase_db: 14.362579, gain_reduction_db: 12.301888, phase_margin_deg: 51.572424,
-        crossover_rad_s: 1.414139}
-      q_rps: {gain_increase_db: 14.630777, gain_reduction_db: inf, phase_margin_deg: 69.807361, crossover_rad_s: 3.114601}
-      theta_rad: {gain_increase_db: 51.572171, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 12.221978, gain_reduction_db: inf, phase_margin_deg: 69.334972, crossover_rad_s: 0.02267}
+        crossover_rad_s: 1.414139, delay_margin_s: 0.636506}
+      q_rps: {gain_increase_db: 14.630777, gain_reduction_db: inf, phase_margin_deg: 69.807361, crossover_rad_s: 3.114601,
+        delay_margin_s: 0.39118}
+      theta_rad: {gain_increase_db: 51.572171, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 12.221978, gain_reduction_db: inf, phase_margin_deg: 69.334972, crossover_rad_s: 0.02267,
+        delay_margin_s: 4.736745}
     disk_gain_margin_db: 7.968676
     disk_phase_margin_deg: 46.44209
     omega_sp_rad_s: 2.631734
@@ -4744,13 +5038,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 13.294938, gain_reduction_db: 9.911224, phase_margin_deg: 51.973723,
-        crossover_rad_s: 2.764454}
-      vt_mps: {gain_increase_db: 17.418861, gain_reduction_db: inf, phase_margin_deg: 58.867916, crossover_rad_s: 0.010211}
+        crossover_rad_s: 2.764454, delay_margin_s: 0.328134}
+      vt_mps: {gain_increase_db: 17.418861, gain_reduction_db: inf, phase_margin_deg: 58.867916, crossover_rad_s: 0.010211,
+        delay_margin_s: 100.618509}
       alpha_rad: {gain_increase_db: 13.768468, gain_reduction_db: 8.496563, phase_margin_deg: 48.546028,
-        crossover_rad_s: 1.283106}
-      q_rps: {gain_increase_db: 14.033981, gain_reduction_db: inf, phase_margin_deg: 69.401309, crossover_rad_s: 3.376403}
-      theta_rad: {gain_increase_db: 51.293321, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 8.198551, gain_reduction_db: inf, phase_margin_deg: 63.28275, crossover_rad_s: 0.181029}
+        crossover_rad_s: 1.283106, delay_margin_s: 0.660342}
+      q_rps: {gain_increase_db: 14.033981, gain_reduction_db: inf, phase_margin_deg: 69.401309, crossover_rad_s: 3.376403,
+        delay_margin_s: 0.358749}
+      theta_rad: {gain_increase_db: 51.293321, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 8.198551, gain_reduction_db: inf, phase_margin_deg: 63.28275, crossover_rad_s: 0.181029,
+        delay_margin_s: 6.101183}
     disk_gain_margin_db: 8.583173
     disk_phase_margin_deg: 49.163859
     omega_sp_rad_s: 3.761026
@@ -4835,12 +5133,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 25.94897, gain_reduction_db: inf, phase_margin_deg: 80.580061, crossover_rad_s: 0.73345}
-      vt_mps: {gain_increase_db: 38.364203, gain_reduction_db: inf, phase_margin_deg: 42.353999, crossover_rad_s: 0.009393}
-      alpha_rad: {gain_increase_db: 26.361108, gain_reduction_db: inf, phase_margin_deg: 114.886776, crossover_rad_s: 0.032315}
-      q_rps: {gain_increase_db: 26.945115, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 49.149076, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 18.121324, gain_reduction_db: inf, phase_margin_deg: 70.367873, crossover_rad_s: 0.043436}
+      actuator: {gain_increase_db: 25.94897, gain_reduction_db: inf, phase_margin_deg: 80.580061, crossover_rad_s: 0.73345,
+        delay_margin_s: 1.917496}
+      vt_mps: {gain_increase_db: 38.364203, gain_reduction_db: inf, phase_margin_deg: 42.353999, crossover_rad_s: 0.009393,
+        delay_margin_s: 78.701567}
+      alpha_rad: {gain_increase_db: 26.361108, gain_reduction_db: inf, phase_margin_deg: 114.886776, crossover_rad_s: 0.032315,
+        delay_margin_s: 62.049286}
+      q_rps: {gain_increase_db: 26.945115, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 49.149076, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 18.121324, gain_reduction_db: inf, phase_margin_deg: 70.367873, crossover_rad_s: 0.043436,
+        delay_margin_s: 4.554636}
     disk_gain_margin_db: 18.779664
     disk_phase_margin_deg: 76.870052
     omega_sp_rad_s: 1.563567
@@ -4861,12 +5165,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 28.706221, gain_reduction_db: inf, phase_margin_deg: 94.098791, crossover_rad_s: 0.46644}
-      vt_mps: {gain_increase_db: 38.487959, gain_reduction_db: inf, phase_margin_deg: 15.883705, crossover_rad_s: 0.002956}
-      alpha_rad: {gain_increase_db: 28.94354, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 29.606018, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 56.955429, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 17.862539, gain_reduction_db: inf, phase_margin_deg: 71.407567, crossover_rad_s: 0.051818}
+      actuator: {gain_increase_db: 28.706221, gain_reduction_db: inf, phase_margin_deg: 94.098791, crossover_rad_s: 0.46644,
+        delay_margin_s: 3.520994}
+      vt_mps: {gain_increase_db: 38.487959, gain_reduction_db: inf, phase_margin_deg: 15.883705, crossover_rad_s: 0.002956,
+        delay_margin_s: 93.771039}
+      alpha_rad: {gain_increase_db: 28.94354, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 29.606018, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 56.955429, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 17.862539, gain_reduction_db: inf, phase_margin_deg: 71.407567, crossover_rad_s: 0.051818,
+        delay_margin_s: 5.15713}
     disk_gain_margin_db: 22.204159
     disk_phase_margin_deg: 81.126898
     omega_sp_rad_s: 1.424869
@@ -4888,13 +5198,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 23.185381, gain_reduction_db: 6.952873, phase_margin_deg: 57.801057,
-        crossover_rad_s: 0.85667}
-      vt_mps: {gain_increase_db: 28.090424, gain_reduction_db: inf, phase_margin_deg: 88.593406, crossover_rad_s: 0.03787}
+        crossover_rad_s: 0.85667, delay_margin_s: 1.177605}
+      vt_mps: {gain_increase_db: 28.090424, gain_reduction_db: inf, phase_margin_deg: 88.593406, crossover_rad_s: 0.03787,
+        delay_margin_s: 40.830894}
       alpha_rad: {gain_increase_db: 23.784139, gain_reduction_db: 14.852226, phase_margin_deg: 72.685884,
-        crossover_rad_s: 0.644168}
-      q_rps: {gain_increase_db: 23.995217, gain_reduction_db: inf, phase_margin_deg: 117.220703, crossover_rad_s: 0.367228}
-      theta_rad: {gain_increase_db: 50.578745, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 18.108471, gain_reduction_db: inf, phase_margin_deg: 74.299047, crossover_rad_s: 0.249581}
+        crossover_rad_s: 0.644168, delay_margin_s: 1.969374}
+      q_rps: {gain_increase_db: 23.995217, gain_reduction_db: inf, phase_margin_deg: 117.220703, crossover_rad_s: 0.367228,
+        delay_margin_s: 2.188494}
+      theta_rad: {gain_increase_db: 50.578745, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 18.108471, gain_reduction_db: inf, phase_margin_deg: 74.299047, crossover_rad_s: 0.249581,
+        delay_margin_s: 5.195755}
     disk_gain_margin_db: 6.950841
     disk_phase_margin_deg: 41.618974
     omega_sp_rad_s: 1.78416
@@ -4916,13 +5230,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 26.268608, gain_reduction_db: 10.837544, phase_margin_deg: 66.550827,
-        crossover_rad_s: 0.66141}
-      vt_mps: {gain_increase_db: 30.957612, gain_reduction_db: inf, phase_margin_deg: 52.718789, crossover_rad_s: 0.011622}
+        crossover_rad_s: 0.66141, delay_margin_s: 1.756143}
+      vt_mps: {gain_increase_db: 30.957612, gain_reduction_db: inf, phase_margin_deg: 52.718789, crossover_rad_s: 0.011622,
+        delay_margin_s: 79.172768}
       alpha_rad: {gain_increase_db: 26.940713, gain_reduction_db: 17.193477, phase_margin_deg: 80.577254,
-        crossover_rad_s: 0.050407}
-      q_rps: {gain_increase_db: 26.939267, gain_reduction_db: inf, phase_margin_deg: 143.282217, crossover_rad_s: 0.446065}
-      theta_rad: {gain_increase_db: 49.616243, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 16.75394, gain_reduction_db: inf, phase_margin_deg: 72.112472, crossover_rad_s: 0.049016}
+        crossover_rad_s: 0.050407, delay_margin_s: 3.175566}
+      q_rps: {gain_increase_db: 26.939267, gain_reduction_db: inf, phase_margin_deg: 143.282217, crossover_rad_s: 0.446065,
+        delay_margin_s: 3.414296}
+      theta_rad: {gain_increase_db: 49.616243, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 16.75394, gain_reduction_db: inf, phase_margin_deg: 72.112472, crossover_rad_s: 0.049016,
+        delay_margin_s: 5.423033}
     disk_gain_margin_db: 10.829789
     disk_phase_margin_deg: 57.92903
     omega_sp_rad_s: 1.417142
@@ -4943,12 +5261,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 27.890816, gain_reduction_db: inf, phase_margin_deg: 84.086184, crossover_rad_s: 0.570971}
-      vt_mps: {gain_increase_db: 37.342636, gain_reduction_db: inf, phase_margin_deg: 58.818833, crossover_rad_s: 0.012183}
-      alpha_rad: {gain_increase_db: 29.657663, gain_reduction_db: inf, phase_margin_deg: 118.353594, crossover_rad_s: 0.033832}
-      q_rps: {gain_increase_db: 28.497939, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 47.917129, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 16.267487, gain_reduction_db: inf, phase_margin_deg: 71.280661, crossover_rad_s: 0.048443}
+      actuator: {gain_increase_db: 27.890816, gain_reduction_db: inf, phase_margin_deg: 84.086184, crossover_rad_s: 0.570971,
+        delay_margin_s: 2.570325}
+      vt_mps: {gain_increase_db: 37.342636, gain_reduction_db: inf, phase_margin_deg: 58.818833, crossover_rad_s: 0.012183,
+        delay_margin_s: 84.266946}
+      alpha_rad: {gain_increase_db: 29.657663, gain_reduction_db: inf, phase_margin_deg: 118.353594, crossover_rad_s: 0.033832,
+        delay_margin_s: 61.05561}
+      q_rps: {gain_increase_db: 28.497939, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 47.917129, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 16.267487, gain_reduction_db: inf, phase_margin_deg: 71.280661, crossover_rad_s: 0.048443,
+        delay_margin_s: 5.328762}
     disk_gain_margin_db: 20.88461
     disk_phase_margin_deg: 79.678438
     omega_sp_rad_s: 3.642307
@@ -4970,13 +5294,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 19.591406, gain_reduction_db: 6.682059, phase_margin_deg: 50.898916,
-        crossover_rad_s: 1.223596}
-      vt_mps: {gain_increase_db: 29.884992, gain_reduction_db: inf, phase_margin_deg: 96.059982, crossover_rad_s: 0.035735}
+        crossover_rad_s: 1.223596, delay_margin_s: 0.726019}
+      vt_mps: {gain_increase_db: 29.884992, gain_reduction_db: inf, phase_margin_deg: 96.059982, crossover_rad_s: 0.035735,
+        delay_margin_s: 46.916747}
       alpha_rad: {gain_increase_db: 19.914095, gain_reduction_db: 9.899376, phase_margin_deg: 56.618125,
-        crossover_rad_s: 0.803524}
-      q_rps: {gain_increase_db: 20.284302, gain_reduction_db: inf, phase_margin_deg: 91.079963, crossover_rad_s: 1.615127}
-      theta_rad: {gain_increase_db: 65.021369, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 17.914814, gain_reduction_db: inf, phase_margin_deg: 76.549859, crossover_rad_s: 0.25929}
+        crossover_rad_s: 0.803524, delay_margin_s: 1.229799}
+      q_rps: {gain_increase_db: 20.284302, gain_reduction_db: inf, phase_margin_deg: 91.079963, crossover_rad_s: 1.615127,
+        delay_margin_s: 0.984223}
+      theta_rad: {gain_increase_db: 65.021369, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 17.914814, gain_reduction_db: inf, phase_margin_deg: 76.549859, crossover_rad_s: 0.25929,
+        delay_margin_s: 5.152717}
     disk_gain_margin_db: 6.681829
     disk_phase_margin_deg: 40.278768
     omega_sp_rad_s: 2.141188
@@ -4998,13 +5326,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 22.444265, gain_reduction_db: 7.978427, phase_margin_deg: 57.67785,
-        crossover_rad_s: 0.945371}
-      vt_mps: {gain_increase_db: 29.213012, gain_reduction_db: inf, phase_margin_deg: 86.222348, crossover_rad_s: 0.030076}
+        crossover_rad_s: 0.945371, delay_margin_s: 1.06484}
+      vt_mps: {gain_increase_db: 29.213012, gain_reduction_db: inf, phase_margin_deg: 86.222348, crossover_rad_s: 0.030076,
+        delay_margin_s: 50.035048}
       alpha_rad: {gain_increase_db: 23.949356, gain_reduction_db: 15.270512, phase_margin_deg: 76.864761,
-        crossover_rad_s: 0.653376}
-      q_rps: {gain_increase_db: 23.078255, gain_reduction_db: inf, phase_margin_deg: 102.864419, crossover_rad_s: 0.350037}
-      theta_rad: {gain_increase_db: 49.97578, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 17.093929, gain_reduction_db: inf, phase_margin_deg: 73.931838, crossover_rad_s: 0.25928}
+        crossover_rad_s: 0.653376, delay_margin_s: 2.053248}
+      q_rps: {gain_increase_db: 23.078255, gain_reduction_db: inf, phase_margin_deg: 102.864419, crossover_rad_s: 0.350037,
+        delay_margin_s: 1.526624}
+      theta_rad: {gain_increase_db: 49.97578, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 17.093929, gain_reduction_db: inf, phase_margin_deg: 73.931838, crossover_rad_s: 0.25928,
+        delay_margin_s: 4.976687}
     disk_gain_margin_db: 7.975989
     disk_phase_margin_deg: 46.475319
     omega_sp_rad_s: 1.632093
@@ -5026,13 +5358,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 16.167388, gain_reduction_db: 6.354657, phase_margin_deg: 46.517546,
-        crossover_rad_s: 1.778565}
-      vt_mps: {gain_increase_db: 36.997072, gain_reduction_db: inf, phase_margin_deg: 76.937427, crossover_rad_s: 0.012068}
+        crossover_rad_s: 1.778565, delay_margin_s: 0.456483}
+      vt_mps: {gain_increase_db: 36.997072, gain_reduction_db: inf, phase_margin_deg: 76.937427, crossover_rad_s: 0.012068,
+        delay_margin_s: 111.273067}
       alpha_rad: {gain_increase_db: 15.98369, gain_reduction_db: 6.955636, phase_margin_deg: 46.477459,
-        crossover_rad_s: 1.078108}
-      q_rps: {gain_increase_db: 16.896132, gain_reduction_db: inf, phase_margin_deg: 75.243033, crossover_rad_s: 2.375474}
-      theta_rad: {gain_increase_db: 50.196934, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 13.453698, gain_reduction_db: inf, phase_margin_deg: 74.810171, crossover_rad_s: 0.248228}
+        crossover_rad_s: 1.078108, delay_margin_s: 0.752415}
+      q_rps: {gain_increase_db: 16.896132, gain_reduction_db: inf, phase_margin_deg: 75.243033, crossover_rad_s: 2.375474,
+        delay_margin_s: 0.552832}
+      theta_rad: {gain_increase_db: 50.196934, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 13.453698, gain_reduction_db: inf, phase_margin_deg: 74.810171, crossover_rad_s: 0.248228,
+        delay_margin_s: 5.260015}
     disk_gain_margin_db: 6.354838
     disk_phase_margin_deg: 38.613243
     omega_sp_rad_s: 2.119576
@@ -5053,12 +5389,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 31.378188, gain_reduction_db: inf, phase_margin_deg: 94.786301, crossover_rad_s: 0.203497}
-      vt_mps: {gain_increase_db: 28.472477, gain_reduction_db: inf, phase_margin_deg: 69.849714, crossover_rad_s: 0.006375}
-      alpha_rad: {gain_increase_db: 29.703676, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 31.955342, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 34.450694, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 19.191719, gain_reduction_db: inf, phase_margin_deg: 84.881424, crossover_rad_s: 0.188947}
+      actuator: {gain_increase_db: 31.378188, gain_reduction_db: inf, phase_margin_deg: 94.786301, crossover_rad_s: 0.203497,
+        delay_margin_s: 8.129528}
+      vt_mps: {gain_increase_db: 28.472477, gain_reduction_db: inf, phase_margin_deg: 69.849714, crossover_rad_s: 0.006375,
+        delay_margin_s: 191.246761}
+      alpha_rad: {gain_increase_db: 29.703676, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 31.955342, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 34.450694, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 19.191719, gain_reduction_db: inf, phase_margin_deg: 84.881424, crossover_rad_s: 0.188947,
+        delay_margin_s: 7.840597}
     disk_gain_margin_db: 26.530233
     disk_phase_margin_deg: 84.600924
     omega_sp_rad_s: 2.17162
@@ -5079,12 +5421,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 33.248258, gain_reduction_db: inf, phase_margin_deg: 94.022806, crossover_rad_s: 0.00411}
-      vt_mps: {gain_increase_db: 68.284252, gain_reduction_db: inf, phase_margin_deg: 69.269573, crossover_rad_s: 0.005529}
-      alpha_rad: {gain_increase_db: 30.775569, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 33.798438, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 28.351504, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 19.840105, gain_reduction_db: inf, phase_margin_deg: 85.745494, crossover_rad_s: 0.057235}
+      actuator: {gain_increase_db: 33.248258, gain_reduction_db: inf, phase_margin_deg: 94.022806, crossover_rad_s: 0.00411,
+        delay_margin_s: 9.205803}
+      vt_mps: {gain_increase_db: 68.284252, gain_reduction_db: inf, phase_margin_deg: 69.269573, crossover_rad_s: 0.005529,
+        delay_margin_s: 218.65473}
+      alpha_rad: {gain_increase_db: 30.775569, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 33.798438, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 28.351504, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 19.840105, gain_reduction_db: inf, phase_margin_deg: 85.745494, crossover_rad_s: 0.057235,
+        delay_margin_s: 8.602086}
     disk_gain_margin_db: 28.133633
     disk_phase_margin_deg: 85.509976
     omega_sp_rad_s: 1.982041
@@ -5105,12 +5453,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 26.936791, gain_reduction_db: inf, phase_margin_deg: 97.223633, crossover_rad_s: 0.319564}
-      vt_mps: {gain_increase_db: 58.271032, gain_reduction_db: inf, phase_margin_deg: 67.953106, crossover_rad_s: 0.009712}
-      alpha_rad: {gain_increase_db: 26.93544, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 27.47802, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 53.179465, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 15.651217, gain_reduction_db: inf, phase_margin_deg: 79.473771, crossover_rad_s: 0.039608}
+      actuator: {gain_increase_db: 26.936791, gain_reduction_db: inf, phase_margin_deg: 97.223633, crossover_rad_s: 0.319564,
+        delay_margin_s: 5.30996}
+      vt_mps: {gain_increase_db: 58.271032, gain_reduction_db: inf, phase_margin_deg: 67.953106, crossover_rad_s: 0.009712,
+        delay_margin_s: 122.122238}
+      alpha_rad: {gain_increase_db: 26.93544, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 27.47802, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 53.179465, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 15.651217, gain_reduction_db: inf, phase_margin_deg: 79.473771, crossover_rad_s: 0.039608,
+        delay_margin_s: 5.923557}
     disk_gain_margin_db: 21.976626
     disk_phase_margin_deg: 80.892367
     omega_sp_rad_s: 1.735194
@@ -5131,12 +5485,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 28.657316, gain_reduction_db: inf, phase_margin_deg: 96.24486, crossover_rad_s: 0.274627}
-      vt_mps: {gain_increase_db: 54.135496, gain_reduction_db: inf, phase_margin_deg: 68.533191, crossover_rad_s: 0.008947}
-      alpha_rad: {gain_increase_db: 28.378015, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 29.143186, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 59.931358, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 15.937267, gain_reduction_db: inf, phase_margin_deg: 79.003095, crossover_rad_s: 0.044293}
+      actuator: {gain_increase_db: 28.657316, gain_reduction_db: inf, phase_margin_deg: 96.24486, crossover_rad_s: 0.274627,
+        delay_margin_s: 6.116626}
+      vt_mps: {gain_increase_db: 54.135496, gain_reduction_db: inf, phase_margin_deg: 68.533191, crossover_rad_s: 0.008947,
+        delay_margin_s: 133.685284}
+      alpha_rad: {gain_increase_db: 28.378015, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 29.143186, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 59.931358, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 15.937267, gain_reduction_db: inf, phase_margin_deg: 79.003095, crossover_rad_s: 0.044293,
+        delay_margin_s: 6.498156}
     disk_gain_margin_db: 23.509311
     disk_phase_margin_deg: 82.360885
     omega_sp_rad_s: 1.559559
@@ -5157,12 +5517,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 18.037002, gain_reduction_db: inf, phase_margin_deg: 65.691131, crossover_rad_s: 1.796798}
-      vt_mps: {gain_increase_db: 49.0794, gain_reduction_db: inf, phase_margin_deg: 65.677945, crossover_rad_s: 0.013723}
-      alpha_rad: {gain_increase_db: 18.385575, gain_reduction_db: inf, phase_margin_deg: 76.402038, crossover_rad_s: 1.146548}
-      q_rps: {gain_increase_db: 18.704716, gain_reduction_db: inf, phase_margin_deg: 93.272146, crossover_rad_s: 2.250276}
-      theta_rad: {gain_increase_db: 47.308384, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 12.080385, gain_reduction_db: inf, phase_margin_deg: 71.936007, crossover_rad_s: 0.29466}
+      actuator: {gain_increase_db: 18.037002, gain_reduction_db: inf, phase_margin_deg: 65.691131, crossover_rad_s: 1.796798,
+        delay_margin_s: 0.638094}
+      vt_mps: {gain_increase_db: 49.0794, gain_reduction_db: inf, phase_margin_deg: 65.677945, crossover_rad_s: 0.013723,
+        delay_margin_s: 83.528369}
+      alpha_rad: {gain_increase_db: 18.385575, gain_reduction_db: inf, phase_margin_deg: 76.402038, crossover_rad_s: 1.146548,
+        delay_margin_s: 1.163028}
+      q_rps: {gain_increase_db: 18.704716, gain_reduction_db: inf, phase_margin_deg: 93.272146, crossover_rad_s: 2.250276,
+        delay_margin_s: 0.723425}
+      theta_rad: {gain_increase_db: 47.308384, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 12.080385, gain_reduction_db: inf, phase_margin_deg: 71.936007, crossover_rad_s: 0.29466,
+        delay_margin_s: 4.260918}
     disk_gain_margin_db: 12.386043
     disk_phase_margin_deg: 62.979383
     omega_sp_rad_s: 3.06966
@@ -5183,13 +5549,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 20.48576, gain_reduction_db: inf, phase_margin_deg: 78.060084, crossover_rad_s: 1.337581}
-      vt_mps: {gain_increase_db: 10.064416, gain_reduction_db: inf, phase_margin_deg: 50.643916, crossover_rad_s: 0.008629}
+      actuator: {gain_increase_db: 20.48576, gain_reduction_db: inf, phase_margin_deg: 78.060084, crossover_rad_s: 1.337581,
+        delay_margin_s: 1.018559}
+      vt_mps: {gain_increase_db: 10.064416, gain_reduction_db: inf, phase_margin_deg: 50.643916, crossover_rad_s: 0.008629,
+        delay_margin_s: 102.428442}
       alpha_rad: {gain_increase_db: 18.646205, gain_reduction_db: 10.861683, phase_margin_deg: 60.916849,
-        crossover_rad_s: 0.916236}
-      q_rps: {gain_increase_db: 20.535288, gain_reduction_db: inf, phase_margin_deg: 101.371737, crossover_rad_s: 1.697002}
-      theta_rad: {gain_increase_db: 48.563153, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 7.11783, gain_reduction_db: inf, phase_margin_deg: 60.504379, crossover_rad_s: 0.186385}
+        crossover_rad_s: 0.916236, delay_margin_s: 1.160399}
+      q_rps: {gain_increase_db: 20.535288, gain_reduction_db: inf, phase_margin_deg: 101.371737, crossover_rad_s: 1.697002,
+        delay_margin_s: 1.042586}
+      theta_rad: {gain_increase_db: 48.563153, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 7.11783, gain_reduction_db: inf, phase_margin_deg: 60.504379, crossover_rad_s: 0.186385,
+        delay_margin_s: 5.665695}
     disk_gain_margin_db: 14.800454
     disk_phase_margin_deg: 69.374513
     omega_sp_rad_s: 2.543164
@@ -5211,13 +5582,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 17.397699, gain_reduction_db: 9.374638, phase_margin_deg: 52.504141,
-        crossover_rad_s: 1.615888}
-      vt_mps: {gain_increase_db: 40.260942, gain_reduction_db: inf, phase_margin_deg: 76.190275, crossover_rad_s: 0.017799}
+        crossover_rad_s: 1.615888, delay_margin_s: 0.5671}
+      vt_mps: {gain_increase_db: 40.260942, gain_reduction_db: inf, phase_margin_deg: 76.190275, crossover_rad_s: 0.017799,
+        delay_margin_s: 74.710585}
       alpha_rad: {gain_increase_db: 18.663283, gain_reduction_db: 21.490112, phase_margin_deg: 61.629637,
-        crossover_rad_s: 1.023704}
-      q_rps: {gain_increase_db: 18.187486, gain_reduction_db: inf, phase_margin_deg: 84.862618, crossover_rad_s: 2.070058}
-      theta_rad: {gain_increase_db: 51.108525, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 14.974671, gain_reduction_db: inf, phase_margin_deg: 73.298737, crossover_rad_s: 0.271706}
+        crossover_rad_s: 1.023704, delay_margin_s: 1.050733}
+      q_rps: {gain_increase_db: 18.187486, gain_reduction_db: inf, phase_margin_deg: 84.862618, crossover_rad_s: 2.070058,
+        delay_margin_s: 0.715503}
+      theta_rad: {gain_increase_db: 51.108525, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 14.974671, gain_reduction_db: inf, phase_margin_deg: 73.298737, crossover_rad_s: 0.271706,
+        delay_margin_s: 4.708407}
     disk_gain_margin_db: 8.285589
     disk_phase_margin_deg: 47.863595
     omega_sp_rad_s: 2.195317
@@ -5239,13 +5614,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 18.492306, gain_reduction_db: 9.646571, phase_margin_deg: 53.78811,
-        crossover_rad_s: 1.441106}
-      vt_mps: {gain_increase_db: 38.359277, gain_reduction_db: inf, phase_margin_deg: 75.716928, crossover_rad_s: 0.018485}
+        crossover_rad_s: 1.441106, delay_margin_s: 0.65143}
+      vt_mps: {gain_increase_db: 38.359277, gain_reduction_db: inf, phase_margin_deg: 75.716928, crossover_rad_s: 0.018485,
+        delay_margin_s: 71.490372}
       alpha_rad: {gain_increase_db: 19.690757, gain_reduction_db: 21.167358, phase_margin_deg: 63.121408,
-        crossover_rad_s: 0.917475}
-      q_rps: {gain_increase_db: 19.196503, gain_reduction_db: inf, phase_margin_deg: 87.079035, crossover_rad_s: 1.850076}
-      theta_rad: {gain_increase_db: 52.021463, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 15.052482, gain_reduction_db: inf, phase_margin_deg: 72.951423, crossover_rad_s: 0.262439}
+        crossover_rad_s: 0.917475, delay_margin_s: 1.20077}
+      q_rps: {gain_increase_db: 19.196503, gain_reduction_db: inf, phase_margin_deg: 87.079035, crossover_rad_s: 1.850076,
+        delay_margin_s: 0.821488}
+      theta_rad: {gain_increase_db: 52.021463, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 15.052482, gain_reduction_db: inf, phase_margin_deg: 72.951423, crossover_rad_s: 0.262439,
+        delay_margin_s: 4.851574}
     disk_gain_margin_db: 8.490771
     disk_phase_margin_deg: 48.763691
     omega_sp_rad_s: 1.98453
@@ -5266,12 +5645,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 24.298316, gain_reduction_db: inf, phase_margin_deg: 94.338543, crossover_rad_s: 0.278698}
-      vt_mps: {gain_increase_db: 24.044284, gain_reduction_db: inf, phase_margin_deg: 67.349737, crossover_rad_s: 0.009124}
-      alpha_rad: {gain_increase_db: 23.333033, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 24.727434, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 56.593409, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 15.006786, gain_reduction_db: inf, phase_margin_deg: 78.991716, crossover_rad_s: 0.220173}
+      actuator: {gain_increase_db: 24.298316, gain_reduction_db: inf, phase_margin_deg: 94.338543, crossover_rad_s: 0.278698,
+        delay_margin_s: 5.907901}
+      vt_mps: {gain_increase_db: 24.044284, gain_reduction_db: inf, phase_margin_deg: 67.349737, crossover_rad_s: 0.009124,
+        delay_margin_s: 128.829209}
+      alpha_rad: {gain_increase_db: 23.333033, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 24.727434, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 56.593409, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 15.006786, gain_reduction_db: inf, phase_margin_deg: 78.991716, crossover_rad_s: 0.220173,
+        delay_margin_s: 6.261743}
     disk_gain_margin_db: 19.942104
     disk_phase_margin_deg: 78.502941
     omega_sp_rad_s: 2.674163
@@ -5292,12 +5677,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 25.981842, gain_reduction_db: inf, phase_margin_deg: 93.679095, crossover_rad_s: 0.242805}
-      vt_mps: {gain_increase_db: 30.939328, gain_reduction_db: inf, phase_margin_deg: 69.209975, crossover_rad_s: 0.008824}
-      alpha_rad: {gain_increase_db: 24.424296, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 26.314376, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 66.141132, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 15.327927, gain_reduction_db: inf, phase_margin_deg: 79.987416, crossover_rad_s: 0.201843}
+      actuator: {gain_increase_db: 25.981842, gain_reduction_db: inf, phase_margin_deg: 93.679095, crossover_rad_s: 0.242805,
+        delay_margin_s: 6.733848}
+      vt_mps: {gain_increase_db: 30.939328, gain_reduction_db: inf, phase_margin_deg: 69.209975, crossover_rad_s: 0.008824,
+        delay_margin_s: 136.8989}
+      alpha_rad: {gain_increase_db: 24.424296, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 26.314376, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 66.141132, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 15.327927, gain_reduction_db: inf, phase_margin_deg: 79.987416, crossover_rad_s: 0.201843,
+        delay_margin_s: 6.916493}
     disk_gain_margin_db: 21.201819
     disk_phase_margin_deg: 80.046689
     omega_sp_rad_s: 2.407357
@@ -5318,12 +5709,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 20.638261, gain_reduction_db: inf, phase_margin_deg: 109.997572, crossover_rad_s: 0.557876}
-      vt_mps: {gain_increase_db: 64.616683, gain_reduction_db: inf, phase_margin_deg: 65.411851, crossover_rad_s: 0.011248}
-      alpha_rad: {gain_increase_db: 20.569761, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 21.212552, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 49.288879, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 12.810428, gain_reduction_db: inf, phase_margin_deg: 74.533322, crossover_rad_s: 0.268621}
+      actuator: {gain_increase_db: 20.638261, gain_reduction_db: inf, phase_margin_deg: 109.997572, crossover_rad_s: 0.557876,
+        delay_margin_s: 3.441302}
+      vt_mps: {gain_increase_db: 64.616683, gain_reduction_db: inf, phase_margin_deg: 65.411851, crossover_rad_s: 0.011248,
+        delay_margin_s: 101.496169}
+      alpha_rad: {gain_increase_db: 20.569761, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 21.212552, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 49.288879, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 12.810428, gain_reduction_db: inf, phase_margin_deg: 74.533322, crossover_rad_s: 0.268621,
+        delay_margin_s: 4.842711}
     disk_gain_margin_db: 16.103188
     disk_phase_margin_deg: 72.197563
     omega_sp_rad_s: 2.300234
@@ -5344,12 +5741,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 22.080029, gain_reduction_db: inf, phase_margin_deg: 106.850402, crossover_rad_s: 0.461186}
-      vt_mps: {gain_increase_db: 58.497515, gain_reduction_db: inf, phase_margin_deg: 66.044061, crossover_rad_s: 0.011505}
-      alpha_rad: {gain_increase_db: 21.675462, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 22.554682, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 50.349642, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 12.741829, gain_reduction_db: inf, phase_margin_deg: 73.397607, crossover_rad_s: 0.027726}
+      actuator: {gain_increase_db: 22.080029, gain_reduction_db: inf, phase_margin_deg: 106.850402, crossover_rad_s: 0.461186,
+        delay_margin_s: 4.043689}
+      vt_mps: {gain_increase_db: 58.497515, gain_reduction_db: inf, phase_margin_deg: 66.044061, crossover_rad_s: 0.011505,
+        delay_margin_s: 100.190667}
+      alpha_rad: {gain_increase_db: 21.675462, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 22.554682, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 50.349642, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 12.741829, gain_reduction_db: inf, phase_margin_deg: 73.397607, crossover_rad_s: 0.027726,
+        delay_margin_s: 5.19137}
     disk_gain_margin_db: 17.167171
     disk_phase_margin_deg: 74.222522
     omega_sp_rad_s: 1.995205
@@ -5371,12 +5774,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 16.693036, gain_reduction_db: 30.951245, phase_margin_deg: 61.90861,
-        crossover_rad_s: 1.990642}
-      vt_mps: {gain_increase_db: 54.000463, gain_reduction_db: inf, phase_margin_deg: 65.858861, crossover_rad_s: 0.013008}
-      alpha_rad: {gain_increase_db: 17.074849, gain_reduction_db: inf, phase_margin_deg: 71.383755, crossover_rad_s: 1.269005}
-      q_rps: {gain_increase_db: 17.457555, gain_reduction_db: inf, phase_margin_deg: 90.20444, crossover_rad_s: 2.511635}
-      theta_rad: {gain_increase_db: 48.711987, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 12.35015, gain_reduction_db: inf, phase_margin_deg: 71.371738, crossover_rad_s: 0.294731}
+        crossover_rad_s: 1.990642, delay_margin_s: 0.542794}
+      vt_mps: {gain_increase_db: 54.000463, gain_reduction_db: inf, phase_margin_deg: 65.858861, crossover_rad_s: 0.013008,
+        delay_margin_s: 88.364582}
+      alpha_rad: {gain_increase_db: 17.074849, gain_reduction_db: inf, phase_margin_deg: 71.383755, crossover_rad_s: 1.269005,
+        delay_margin_s: 0.981778}
+      q_rps: {gain_increase_db: 17.457555, gain_reduction_db: inf, phase_margin_deg: 90.20444, crossover_rad_s: 2.511635,
+        delay_margin_s: 0.626829}
+      theta_rad: {gain_increase_db: 48.711987, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 12.35015, gain_reduction_db: inf, phase_margin_deg: 71.371738, crossover_rad_s: 0.294731,
+        delay_margin_s: 4.226469}
     disk_gain_margin_db: 11.553757
     disk_phase_margin_deg: 60.376493
     omega_sp_rad_s: 2.946926
@@ -5398,12 +5806,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 17.697269, gain_reduction_db: 29.434558, phase_margin_deg: 61.979391,
-        crossover_rad_s: 1.772522}
-      vt_mps: {gain_increase_db: 50.051723, gain_reduction_db: inf, phase_margin_deg: 65.494841, crossover_rad_s: 0.013789}
-      alpha_rad: {gain_increase_db: 17.903878, gain_reduction_db: inf, phase_margin_deg: 69.440278, crossover_rad_s: 1.135388}
-      q_rps: {gain_increase_db: 18.373455, gain_reduction_db: inf, phase_margin_deg: 90.958534, crossover_rad_s: 2.248992}
-      theta_rad: {gain_increase_db: 49.293024, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 12.184151, gain_reduction_db: inf, phase_margin_deg: 70.115066, crossover_rad_s: 0.026011}
+        crossover_rad_s: 1.772522, delay_margin_s: 0.610286}
+      vt_mps: {gain_increase_db: 50.051723, gain_reduction_db: inf, phase_margin_deg: 65.494841, crossover_rad_s: 0.013789,
+        delay_margin_s: 82.901831}
+      alpha_rad: {gain_increase_db: 17.903878, gain_reduction_db: inf, phase_margin_deg: 69.440278, crossover_rad_s: 1.135388,
+        delay_margin_s: 1.067443}
+      q_rps: {gain_increase_db: 18.373455, gain_reduction_db: inf, phase_margin_deg: 90.958534, crossover_rad_s: 2.248992,
+        delay_margin_s: 0.705883}
+      theta_rad: {gain_increase_db: 49.293024, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 12.184151, gain_reduction_db: inf, phase_margin_deg: 70.115066, crossover_rad_s: 0.026011,
+        delay_margin_s: 4.414833}
     disk_gain_margin_db: 11.929938
     disk_phase_margin_deg: 61.580176
     omega_sp_rad_s: 2.716715
@@ -5425,13 +5838,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 14.356987, gain_reduction_db: 10.312396, phase_margin_deg: 49.381201,
-        crossover_rad_s: 2.292312}
-      vt_mps: {gain_increase_db: 50.458639, gain_reduction_db: inf, phase_margin_deg: 68.572211, crossover_rad_s: 0.013799}
+        crossover_rad_s: 2.292312, delay_margin_s: 0.375981}
+      vt_mps: {gain_increase_db: 50.458639, gain_reduction_db: inf, phase_margin_deg: 68.572211, crossover_rad_s: 0.013799,
+        delay_margin_s: 86.730132}
       alpha_rad: {gain_increase_db: 15.180984, gain_reduction_db: 16.493448, phase_margin_deg: 56.453366,
-        crossover_rad_s: 1.402382}
-      q_rps: {gain_increase_db: 15.243708, gain_reduction_db: inf, phase_margin_deg: 74.470269, crossover_rad_s: 2.936876}
-      theta_rad: {gain_increase_db: 50.195071, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 13.30759, gain_reduction_db: inf, phase_margin_deg: 72.515642, crossover_rad_s: 0.284574}
+        crossover_rad_s: 1.402382, delay_margin_s: 0.702588}
+      q_rps: {gain_increase_db: 15.243708, gain_reduction_db: inf, phase_margin_deg: 74.470269, crossover_rad_s: 2.936876,
+        delay_margin_s: 0.442563}
+      theta_rad: {gain_increase_db: 50.195071, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 13.30759, gain_reduction_db: inf, phase_margin_deg: 72.515642, crossover_rad_s: 0.284574,
+        delay_margin_s: 4.447482}
     disk_gain_margin_db: 8.281617
     disk_phase_margin_deg: 47.846018
     omega_sp_rad_s: 2.756389
@@ -5453,13 +5870,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 15.492546, gain_reduction_db: 9.624525, phase_margin_deg: 48.017518,
-        crossover_rad_s: 1.999179}
-      vt_mps: {gain_increase_db: 44.865166, gain_reduction_db: inf, phase_margin_deg: 70.18073, crossover_rad_s: 0.016317}
+        crossover_rad_s: 1.999179, delay_margin_s: 0.419204}
+      vt_mps: {gain_increase_db: 44.865166, gain_reduction_db: inf, phase_margin_deg: 70.18073, crossover_rad_s: 0.016317,
+        delay_margin_s: 75.069847}
       alpha_rad: {gain_increase_db: 16.353368, gain_reduction_db: 18.363745, phase_margin_deg: 57.348809,
-        crossover_rad_s: 1.250521}
-      q_rps: {gain_increase_db: 16.357295, gain_reduction_db: inf, phase_margin_deg: 75.884221, crossover_rad_s: 2.597102}
-      theta_rad: {gain_increase_db: 51.082122, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 16.469357, gain_reduction_db: inf, phase_margin_deg: 71.155081, crossover_rad_s: 0.027299}
+        crossover_rad_s: 1.250521, delay_margin_s: 0.800407}
+      q_rps: {gain_increase_db: 16.357295, gain_reduction_db: inf, phase_margin_deg: 75.884221, crossover_rad_s: 2.597102,
+        delay_margin_s: 0.509964}
+      theta_rad: {gain_increase_db: 51.082122, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 16.469357, gain_reduction_db: inf, phase_margin_deg: 71.155081, crossover_rad_s: 0.027299,
+        delay_margin_s: 4.380623}
     disk_gain_margin_db: 7.685369
     disk_phase_margin_deg: 45.139089
     omega_sp_rad_s: 3.110501
@@ -5480,12 +5901,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 19.204676, gain_reduction_db: inf, phase_margin_deg: 97.210086, crossover_rad_s: 0.361039}
-      vt_mps: {gain_increase_db: 22.105828, gain_reduction_db: inf, phase_margin_deg: 65.176563, crossover_rad_s: 0.009614}
-      alpha_rad: {gain_increase_db: 19.101453, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 19.640996, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 52.393137, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 12.717546, gain_reduction_db: inf, phase_margin_deg: 74.984672, crossover_rad_s: 0.247344}
+      actuator: {gain_increase_db: 19.204676, gain_reduction_db: inf, phase_margin_deg: 97.210086, crossover_rad_s: 0.361039,
+        delay_margin_s: 4.699314}
+      vt_mps: {gain_increase_db: 22.105828, gain_reduction_db: inf, phase_margin_deg: 65.176563, crossover_rad_s: 0.009614,
+        delay_margin_s: 118.323629}
+      alpha_rad: {gain_increase_db: 19.101453, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 19.640996, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 52.393137, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 12.717546, gain_reduction_db: inf, phase_margin_deg: 74.984672, crossover_rad_s: 0.247344,
+        delay_margin_s: 5.291128}
     disk_gain_margin_db: 15.484906
     disk_phase_margin_deg: 70.907517
     omega_sp_rad_s: 3.299241
@@ -5506,12 +5933,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 20.656399, gain_reduction_db: inf, phase_margin_deg: 95.530848, crossover_rad_s: 0.314648}
-      vt_mps: {gain_increase_db: 25.642968, gain_reduction_db: inf, phase_margin_deg: 65.152383, crossover_rad_s: 0.009814}
-      alpha_rad: {gain_increase_db: 20.005184, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 21.01116, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 53.414113, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 12.779876, gain_reduction_db: inf, phase_margin_deg: 75.354796, crossover_rad_s: 0.227599}
+      actuator: {gain_increase_db: 20.656399, gain_reduction_db: inf, phase_margin_deg: 95.530848, crossover_rad_s: 0.314648,
+        delay_margin_s: 5.29902}
+      vt_mps: {gain_increase_db: 25.642968, gain_reduction_db: inf, phase_margin_deg: 65.152383, crossover_rad_s: 0.009814,
+        delay_margin_s: 115.870674}
+      alpha_rad: {gain_increase_db: 20.005184, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 21.01116, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 53.414113, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 12.779876, gain_reduction_db: inf, phase_margin_deg: 75.354796, crossover_rad_s: 0.227599,
+        delay_margin_s: 5.778526}
     disk_gain_margin_db: 16.469278
     disk_phase_margin_deg: 72.921242
     omega_sp_rad_s: 2.971524
@@ -5532,12 +5965,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 16.355536, gain_reduction_db: inf, phase_margin_deg: 98.897428, crossover_rad_s: 2.3284}
-      vt_mps: {gain_increase_db: 36.651853, gain_reduction_db: inf, phase_margin_deg: 64.808611, crossover_rad_s: 0.010577}
-      alpha_rad: {gain_increase_db: 16.728616, gain_reduction_db: inf, phase_margin_deg: 113.392115, crossover_rad_s: 1.306522}
-      q_rps: {gain_increase_db: 16.999946, gain_reduction_db: inf, phase_margin_deg: 108.876934, crossover_rad_s: 3.061918}
-      theta_rad: {gain_increase_db: 49.627841, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 11.471901, gain_reduction_db: inf, phase_margin_deg: 71.916802, crossover_rad_s: 0.284802}
+      actuator: {gain_increase_db: 16.355536, gain_reduction_db: inf, phase_margin_deg: 98.897428, crossover_rad_s: 2.3284,
+        delay_margin_s: 0.741318}
+      vt_mps: {gain_increase_db: 36.651853, gain_reduction_db: inf, phase_margin_deg: 64.808611, crossover_rad_s: 0.010577,
+        delay_margin_s: 106.936899}
+      alpha_rad: {gain_increase_db: 16.728616, gain_reduction_db: inf, phase_margin_deg: 113.392115, crossover_rad_s: 1.306522,
+        delay_margin_s: 1.514759}
+      q_rps: {gain_increase_db: 16.999946, gain_reduction_db: inf, phase_margin_deg: 108.876934, crossover_rad_s: 3.061918,
+        delay_margin_s: 0.620611}
+      theta_rad: {gain_increase_db: 49.627841, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 11.471901, gain_reduction_db: inf, phase_margin_deg: 71.916802, crossover_rad_s: 0.284802,
+        delay_margin_s: 4.407216}
     disk_gain_margin_db: 12.528496
     disk_phase_margin_deg: 63.403181
     omega_sp_rad_s: 4.585517
@@ -5558,12 +5997,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 17.611135, gain_reduction_db: inf, phase_margin_deg: 102.217317, crossover_rad_s: 2.075228}
-      vt_mps: {gain_increase_db: 69.036995, gain_reduction_db: inf, phase_margin_deg: 63.901741, crossover_rad_s: 0.011113}
-      alpha_rad: {gain_increase_db: 17.616869, gain_reduction_db: inf, phase_margin_deg: 114.460007, crossover_rad_s: 1.176813}
-      q_rps: {gain_increase_db: 18.171003, gain_reduction_db: inf, phase_margin_deg: 110.99408, crossover_rad_s: 2.728224}
-      theta_rad: {gain_increase_db: 49.719563, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 11.247298, gain_reduction_db: inf, phase_margin_deg: 71.538271, crossover_rad_s: 0.268425}
+      actuator: {gain_increase_db: 17.611135, gain_reduction_db: inf, phase_margin_deg: 102.217317, crossover_rad_s: 2.075228,
+        delay_margin_s: 0.859678}
+      vt_mps: {gain_increase_db: 69.036995, gain_reduction_db: inf, phase_margin_deg: 63.901741, crossover_rad_s: 0.011113,
+        delay_margin_s: 100.356909}
+      alpha_rad: {gain_increase_db: 17.616869, gain_reduction_db: inf, phase_margin_deg: 114.460007, crossover_rad_s: 1.176813,
+        delay_margin_s: 1.697555}
+      q_rps: {gain_increase_db: 18.171003, gain_reduction_db: inf, phase_margin_deg: 110.99408, crossover_rad_s: 2.728224,
+        delay_margin_s: 0.710063}
+      theta_rad: {gain_increase_db: 49.719563, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 11.247298, gain_reduction_db: inf, phase_margin_deg: 71.538271, crossover_rad_s: 0.268425,
+        delay_margin_s: 4.6515}
     disk_gain_margin_db: 13.341205
     disk_phase_margin_deg: 65.705043
     omega_sp_rad_s: 3.602984
@@ -5585,13 +6030,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 11.608964, gain_reduction_db: 39.227604, phase_margin_deg: 48.34827,
-        crossover_rad_s: 3.581604}
-      vt_mps: {gain_increase_db: 68.239156, gain_reduction_db: inf, phase_margin_deg: 65.632447, crossover_rad_s: 0.011427}
+        crossover_rad_s: 3.581604, delay_margin_s: 0.235603}
+      vt_mps: {gain_increase_db: 68.239156, gain_reduction_db: inf, phase_margin_deg: 65.632447, crossover_rad_s: 0.011427,
+        delay_margin_s: 100.246003}
       alpha_rad: {gain_increase_db: 11.663121, gain_reduction_db: 33.349822, phase_margin_deg: 59.591498,
-        crossover_rad_s: 2.141397}
-      q_rps: {gain_increase_db: 12.505133, gain_reduction_db: inf, phase_margin_deg: 60.982008, crossover_rad_s: 4.465367}
-      theta_rad: {gain_increase_db: 46.824033, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 11.432491, gain_reduction_db: inf, phase_margin_deg: 71.843374, crossover_rad_s: 0.32535}
+        crossover_rad_s: 2.141397, delay_margin_s: 0.485696}
+      q_rps: {gain_increase_db: 12.505133, gain_reduction_db: inf, phase_margin_deg: 60.982008, crossover_rad_s: 4.465367,
+        delay_margin_s: 0.238354}
+      theta_rad: {gain_increase_db: 46.824033, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 11.432491, gain_reduction_db: inf, phase_margin_deg: 71.843374, crossover_rad_s: 0.32535,
+        delay_margin_s: 3.854017}
     disk_gain_margin_db: 7.729527
     disk_phase_margin_deg: 45.344186
     omega_sp_rad_s: 4.371171
@@ -5613,13 +6062,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 14.511493, gain_reduction_db: 29.54715, phase_margin_deg: 57.753645,
-        crossover_rad_s: 2.52688}
-      vt_mps: {gain_increase_db: 61.017571, gain_reduction_db: inf, phase_margin_deg: 63.891546, crossover_rad_s: 0.01195}
+        crossover_rad_s: 2.52688, delay_margin_s: 0.398908}
+      vt_mps: {gain_increase_db: 61.017571, gain_reduction_db: inf, phase_margin_deg: 63.891546, crossover_rad_s: 0.01195,
+        delay_margin_s: 93.312473}
       alpha_rad: {gain_increase_db: 14.78397, gain_reduction_db: 32.701905, phase_margin_deg: 63.114036,
-        crossover_rad_s: 1.501539}
-      q_rps: {gain_increase_db: 15.285992, gain_reduction_db: inf, phase_margin_deg: 78.272969, crossover_rad_s: 3.171933}
-      theta_rad: {gain_increase_db: 49.353647, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 11.116701, gain_reduction_db: inf, phase_margin_deg: 69.803881, crossover_rad_s: 0.285655}
+        crossover_rad_s: 1.501539, delay_margin_s: 0.733613}
+      q_rps: {gain_increase_db: 15.285992, gain_reduction_db: inf, phase_margin_deg: 78.272969, crossover_rad_s: 3.171933,
+        delay_margin_s: 0.43069}
+      theta_rad: {gain_increase_db: 49.353647, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 11.116701, gain_reduction_db: inf, phase_margin_deg: 69.803881, crossover_rad_s: 0.285655,
+        delay_margin_s: 4.264958}
     disk_gain_margin_db: 9.985962
     disk_phase_margin_deg: 54.849921
     omega_sp_rad_s: 2.975996
@@ -5641,13 +6094,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 11.848288, gain_reduction_db: 10.435551, phase_margin_deg: 45.894774,
-        crossover_rad_s: 3.075857}
-      vt_mps: {gain_increase_db: 65.096883, gain_reduction_db: inf, phase_margin_deg: 65.257526, crossover_rad_s: 0.011169}
+        crossover_rad_s: 3.075857, delay_margin_s: 0.26042}
+      vt_mps: {gain_increase_db: 65.096883, gain_reduction_db: inf, phase_margin_deg: 65.257526, crossover_rad_s: 0.011169,
+        delay_margin_s: 101.976643}
       alpha_rad: {gain_increase_db: 12.267149, gain_reduction_db: 12.460511, phase_margin_deg: 51.022092,
-        crossover_rad_s: 1.827103}
-      q_rps: {gain_increase_db: 12.663389, gain_reduction_db: inf, phase_margin_deg: 62.145256, crossover_rad_s: 3.934636}
-      theta_rad: {gain_increase_db: 50.390892, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 10.560325, gain_reduction_db: inf, phase_margin_deg: 69.171499, crossover_rad_s: 0.277495}
+        crossover_rad_s: 1.827103, delay_margin_s: 0.487385}
+      q_rps: {gain_increase_db: 12.663389, gain_reduction_db: inf, phase_margin_deg: 62.145256, crossover_rad_s: 3.934636,
+        delay_margin_s: 0.275664}
+      theta_rad: {gain_increase_db: 50.390892, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 10.560325, gain_reduction_db: inf, phase_margin_deg: 69.171499, crossover_rad_s: 0.277495,
+        delay_margin_s: 4.350604}
     disk_gain_margin_db: 7.748188
     disk_phase_margin_deg: 45.430639
     omega_sp_rad_s: 4.362198
@@ -5669,13 +6126,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 11.392229, gain_reduction_db: 10.375351, phase_margin_deg: 49.286216,
-        crossover_rad_s: 3.474715}
-      vt_mps: {gain_increase_db: 15.388472, gain_reduction_db: inf, phase_margin_deg: 59.830637, crossover_rad_s: 0.009784}
+        crossover_rad_s: 3.474715, delay_margin_s: 0.247562}
+      vt_mps: {gain_increase_db: 15.388472, gain_reduction_db: inf, phase_margin_deg: 59.830637, crossover_rad_s: 0.009784,
+        delay_margin_s: 106.732774}
       alpha_rad: {gain_increase_db: 11.977902, gain_reduction_db: 8.512449, phase_margin_deg: 48.600242,
-        crossover_rad_s: 1.608346}
-      q_rps: {gain_increase_db: 12.253644, gain_reduction_db: inf, phase_margin_deg: 63.866484, crossover_rad_s: 4.194551}
-      theta_rad: {gain_increase_db: 50.953451, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 7.690672, gain_reduction_db: 48.920791, phase_margin_deg: 62.100215, crossover_rad_s: 0.202078}
+        crossover_rad_s: 1.608346, delay_margin_s: 0.527396}
+      q_rps: {gain_increase_db: 12.253644, gain_reduction_db: inf, phase_margin_deg: 63.866484, crossover_rad_s: 4.194551,
+        delay_margin_s: 0.265745}
+      theta_rad: {gain_increase_db: 50.953451, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 7.690672, gain_reduction_db: 48.920791, phase_margin_deg: 62.100215, crossover_rad_s: 0.202078,
+        delay_margin_s: 5.363547}
     disk_gain_margin_db: 7.583396
     disk_phase_margin_deg: 44.662629
     omega_sp_rad_s: 4.852556
@@ -5760,12 +6221,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 38.212564, gain_reduction_db: inf, phase_margin_deg: 91.276351, crossover_rad_s: 0.001736}
-      vt_mps: {gain_increase_db: 35.646382, gain_reduction_db: inf, phase_margin_deg: 56.056067, crossover_rad_s: 0.003179}
-      alpha_rad: {gain_increase_db: 35.732782, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 39.355749, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 22.276653, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 24.123977, gain_reduction_db: inf, phase_margin_deg: 89.993979, crossover_rad_s: 0.088519}
+      actuator: {gain_increase_db: 38.212564, gain_reduction_db: inf, phase_margin_deg: 91.276351, crossover_rad_s: 0.001736,
+        delay_margin_s: 9.688596}
+      vt_mps: {gain_increase_db: 35.646382, gain_reduction_db: inf, phase_margin_deg: 56.056067, crossover_rad_s: 0.003179,
+        delay_margin_s: 307.729601}
+      alpha_rad: {gain_increase_db: 35.732782, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 39.355749, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 22.276653, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 24.123977, gain_reduction_db: inf, phase_margin_deg: 89.993979, crossover_rad_s: 0.088519,
+        delay_margin_s: 8.579836}
     disk_gain_margin_db: 33.279809
     disk_phase_margin_deg: 87.516328
     omega_sp_rad_s: 1.842481
@@ -5786,12 +6253,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 25.686221, gain_reduction_db: inf, phase_margin_deg: 79.598607, crossover_rad_s: 0.759084}
-      vt_mps: {gain_increase_db: 38.372969, gain_reduction_db: inf, phase_margin_deg: 43.288249, crossover_rad_s: 0.009656}
-      alpha_rad: {gain_increase_db: 26.03893, gain_reduction_db: inf, phase_margin_deg: 114.185033, crossover_rad_s: 0.004376}
-      q_rps: {gain_increase_db: 26.669317, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 49.475565, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 17.929239, gain_reduction_db: inf, phase_margin_deg: 70.194024, crossover_rad_s: 0.04236}
+      actuator: {gain_increase_db: 25.686221, gain_reduction_db: inf, phase_margin_deg: 79.598607, crossover_rad_s: 0.759084,
+        delay_margin_s: 1.830176}
+      vt_mps: {gain_increase_db: 38.372969, gain_reduction_db: inf, phase_margin_deg: 43.288249, crossover_rad_s: 0.009656,
+        delay_margin_s: 78.246888}
+      alpha_rad: {gain_increase_db: 26.03893, gain_reduction_db: inf, phase_margin_deg: 114.185033, crossover_rad_s: 0.004376,
+        delay_margin_s: 4.602152}
+      q_rps: {gain_increase_db: 26.669317, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 49.475565, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 17.929239, gain_reduction_db: inf, phase_margin_deg: 70.194024, crossover_rad_s: 0.04236,
+        delay_margin_s: 4.525139}
     disk_gain_margin_db: 18.438944
     disk_phase_margin_deg: 76.349631
     omega_sp_rad_s: 1.571496
@@ -5812,12 +6285,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 33.304745, gain_reduction_db: inf, phase_margin_deg: 95.121653, crossover_rad_s: 0.23925}
-      vt_mps: {gain_increase_db: 57.424595, gain_reduction_db: inf, phase_margin_deg: 59.260896, crossover_rad_s: 0.005743}
-      alpha_rad: {gain_increase_db: 33.78958, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 34.070545, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 67.282889, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 19.611007, gain_reduction_db: inf, phase_margin_deg: 84.920852, crossover_rad_s: 0.068487}
+      actuator: {gain_increase_db: 33.304745, gain_reduction_db: inf, phase_margin_deg: 95.121653, crossover_rad_s: 0.23925,
+        delay_margin_s: 6.939121}
+      vt_mps: {gain_increase_db: 57.424595, gain_reduction_db: inf, phase_margin_deg: 59.260896, crossover_rad_s: 0.005743,
+        delay_margin_s: 180.084495}
+      alpha_rad: {gain_increase_db: 33.78958, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 34.070545, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 67.282889, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 19.611007, gain_reduction_db: inf, phase_margin_deg: 84.920852, crossover_rad_s: 0.068487,
+        delay_margin_s: 7.005365}
     disk_gain_margin_db: 28.308506
     disk_phase_margin_deg: 85.599381
     omega_sp_rad_s: 1.449469
@@ -5839,13 +6318,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 22.918035, gain_reduction_db: 6.928379, phase_margin_deg: 57.307389,
-        crossover_rad_s: 0.878258}
-      vt_mps: {gain_increase_db: 28.519741, gain_reduction_db: inf, phase_margin_deg: 89.078507, crossover_rad_s: 0.036232}
+        crossover_rad_s: 0.878258, delay_margin_s: 1.138849}
+      vt_mps: {gain_increase_db: 28.519741, gain_reduction_db: inf, phase_margin_deg: 89.078507, crossover_rad_s: 0.036232,
+        delay_margin_s: 42.90983}
       alpha_rad: {gain_increase_db: 23.460945, gain_reduction_db: 14.486655, phase_margin_deg: 70.88631,
-        crossover_rad_s: 0.654407}
-      q_rps: {gain_increase_db: 23.723421, gain_reduction_db: inf, phase_margin_deg: 115.921312, crossover_rad_s: 0.364925}
-      theta_rad: {gain_increase_db: 51.384006, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 18.031104, gain_reduction_db: inf, phase_margin_deg: 74.154461, crossover_rad_s: 0.247823}
+        crossover_rad_s: 0.654407, delay_margin_s: 1.890566}
+      q_rps: {gain_increase_db: 23.723421, gain_reduction_db: inf, phase_margin_deg: 115.921312, crossover_rad_s: 0.364925,
+        delay_margin_s: 2.070877}
+      theta_rad: {gain_increase_db: 51.384006, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 18.031104, gain_reduction_db: inf, phase_margin_deg: 74.154461, crossover_rad_s: 0.247823,
+        delay_margin_s: 5.222435}
     disk_gain_margin_db: 6.926522
     disk_phase_margin_deg: 41.498937
     omega_sp_rad_s: 1.792097
@@ -5866,12 +6349,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 26.301682, gain_reduction_db: inf, phase_margin_deg: 81.802122, crossover_rad_s: 0.687726}
-      vt_mps: {gain_increase_db: 38.989323, gain_reduction_db: inf, phase_margin_deg: 62.662337, crossover_rad_s: 0.013587}
-      alpha_rad: {gain_increase_db: 27.977294, gain_reduction_db: inf, phase_margin_deg: 116.065982, crossover_rad_s: 0.034917}
-      q_rps: {gain_increase_db: 26.969041, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 47.13217, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 16.145337, gain_reduction_db: inf, phase_margin_deg: 72.868709, crossover_rad_s: 0.044491}
+      actuator: {gain_increase_db: 26.301682, gain_reduction_db: inf, phase_margin_deg: 81.802122, crossover_rad_s: 0.687726,
+        delay_margin_s: 2.075996}
+      vt_mps: {gain_increase_db: 38.989323, gain_reduction_db: inf, phase_margin_deg: 62.662337, crossover_rad_s: 0.013587,
+        delay_margin_s: 80.491306}
+      alpha_rad: {gain_increase_db: 27.977294, gain_reduction_db: inf, phase_margin_deg: 116.065982, crossover_rad_s: 0.034917,
+        delay_margin_s: 58.016036}
+      q_rps: {gain_increase_db: 26.969041, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 47.13217, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 16.145337, gain_reduction_db: inf, phase_margin_deg: 72.868709, crossover_rad_s: 0.044491,
+        delay_margin_s: 4.969593}
     disk_gain_margin_db: 19.525519
     disk_phase_margin_deg: 77.942156
     omega_sp_rad_s: 3.734178
@@ -5892,12 +6381,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 27.668118, gain_reduction_db: inf, phase_margin_deg: 83.752755, crossover_rad_s: 0.588786}
-      vt_mps: {gain_increase_db: 37.4687, gain_reduction_db: inf, phase_margin_deg: 58.903673, crossover_rad_s: 0.012268}
-      alpha_rad: {gain_increase_db: 29.350311, gain_reduction_db: inf, phase_margin_deg: 118.324526, crossover_rad_s: 0.033521}
-      q_rps: {gain_increase_db: 28.266943, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 48.187551, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 16.07709, gain_reduction_db: inf, phase_margin_deg: 71.136293, crossover_rad_s: 0.047392}
+      actuator: {gain_increase_db: 27.668118, gain_reduction_db: inf, phase_margin_deg: 83.752755, crossover_rad_s: 0.588786,
+        delay_margin_s: 2.482671}
+      vt_mps: {gain_increase_db: 37.4687, gain_reduction_db: inf, phase_margin_deg: 58.903673, crossover_rad_s: 0.012268,
+        delay_margin_s: 83.803661}
+      alpha_rad: {gain_increase_db: 29.350311, gain_reduction_db: inf, phase_margin_deg: 118.324526, crossover_rad_s: 0.033521,
+        delay_margin_s: 61.607977}
+      q_rps: {gain_increase_db: 28.266943, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 48.187551, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 16.07709, gain_reduction_db: inf, phase_margin_deg: 71.136293, crossover_rad_s: 0.047392,
+        delay_margin_s: 5.300887}
     disk_gain_margin_db: 20.622493
     disk_phase_margin_deg: 79.364
     omega_sp_rad_s: 3.643062
@@ -5919,13 +6414,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 21.331558, gain_reduction_db: 8.146031, phase_margin_deg: 57.297604,
-        crossover_rad_s: 1.073648}
-      vt_mps: {gain_increase_db: 31.223718, gain_reduction_db: inf, phase_margin_deg: 85.313145, crossover_rad_s: 0.027667}
+        crossover_rad_s: 1.073648, delay_margin_s: 0.931434}
+      vt_mps: {gain_increase_db: 31.223718, gain_reduction_db: inf, phase_margin_deg: 85.313145, crossover_rad_s: 0.027667,
+        delay_margin_s: 53.818091}
       alpha_rad: {gain_increase_db: 23.082545, gain_reduction_db: 18.139668, phase_margin_deg: 77.2455,
-        crossover_rad_s: 0.735657}
-      q_rps: {gain_increase_db: 22.048713, gain_reduction_db: inf, phase_margin_deg: 101.745585, crossover_rad_s: 1.329793}
-      theta_rad: {gain_increase_db: 49.033424, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 16.889335, gain_reduction_db: inf, phase_margin_deg: 73.793012, crossover_rad_s: 0.273541}
+        crossover_rad_s: 0.735657, delay_margin_s: 1.832632}
+      q_rps: {gain_increase_db: 22.048713, gain_reduction_db: inf, phase_margin_deg: 101.745585, crossover_rad_s: 1.329793,
+        delay_margin_s: 1.335393}
+      theta_rad: {gain_increase_db: 49.033424, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 16.889335, gain_reduction_db: inf, phase_margin_deg: 73.793012, crossover_rad_s: 0.273541,
+        delay_margin_s: 4.708357}
     disk_gain_margin_db: 8.14399
     disk_phase_margin_deg: 47.233157
     omega_sp_rad_s: 1.813734
@@ -5947,13 +6446,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 22.273597, gain_reduction_db: 8.029968, phase_margin_deg: 57.450085,
-        crossover_rad_s: 0.961807}
-      vt_mps: {gain_increase_db: 29.668678, gain_reduction_db: inf, phase_margin_deg: 85.701716, crossover_rad_s: 0.028383}
+        crossover_rad_s: 0.961807, delay_margin_s: 1.04251}
+      vt_mps: {gain_increase_db: 29.668678, gain_reduction_db: inf, phase_margin_deg: 85.701716, crossover_rad_s: 0.028383,
+        delay_margin_s: 52.699227}
       alpha_rad: {gain_increase_db: 23.724589, gain_reduction_db: 15.157233, phase_margin_deg: 75.540198,
-        crossover_rad_s: 0.661648}
-      q_rps: {gain_increase_db: 22.904626, gain_reduction_db: inf, phase_margin_deg: 102.438599, crossover_rad_s: 1.207426}
-      theta_rad: {gain_increase_db: 50.484907, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 16.963204, gain_reduction_db: inf, phase_margin_deg: 73.798607, crossover_rad_s: 0.257997}
+        crossover_rad_s: 0.661648, delay_margin_s: 1.992639}
+      q_rps: {gain_increase_db: 22.904626, gain_reduction_db: inf, phase_margin_deg: 102.438599, crossover_rad_s: 1.207426,
+        delay_margin_s: 1.480746}
+      theta_rad: {gain_increase_db: 50.484907, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 16.963204, gain_reduction_db: inf, phase_margin_deg: 73.798607, crossover_rad_s: 0.257997,
+        delay_margin_s: 4.99242}
     disk_gain_margin_db: 8.027834
     disk_phase_margin_deg: 46.71033
     omega_sp_rad_s: 1.634558
@@ -5974,12 +6477,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 29.05511, gain_reduction_db: inf, phase_margin_deg: 94.395913, crossover_rad_s: 0.234861}
-      vt_mps: {gain_increase_db: 23.081489, gain_reduction_db: inf, phase_margin_deg: 68.25263, crossover_rad_s: 0.007367}
-      alpha_rad: {gain_increase_db: 27.815864, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 29.651808, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 47.926429, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 17.994582, gain_reduction_db: inf, phase_margin_deg: 82.842006, crossover_rad_s: 0.205569}
+      actuator: {gain_increase_db: 29.05511, gain_reduction_db: inf, phase_margin_deg: 94.395913, crossover_rad_s: 0.234861,
+        delay_margin_s: 7.014872}
+      vt_mps: {gain_increase_db: 23.081489, gain_reduction_db: inf, phase_margin_deg: 68.25263, crossover_rad_s: 0.007367,
+        delay_margin_s: 161.700547}
+      alpha_rad: {gain_increase_db: 27.815864, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 29.651808, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 47.926429, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 17.994582, gain_reduction_db: inf, phase_margin_deg: 82.842006, crossover_rad_s: 0.205569,
+        delay_margin_s: 7.033469}
     disk_gain_margin_db: 24.469189
     disk_phase_margin_deg: 83.158101
     omega_sp_rad_s: 2.326918
@@ -6000,12 +6509,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 31.105836, gain_reduction_db: inf, phase_margin_deg: 94.813755, crossover_rad_s: 0.203335}
-      vt_mps: {gain_increase_db: 27.483884, gain_reduction_db: inf, phase_margin_deg: 69.404858, crossover_rad_s: 0.006463}
-      alpha_rad: {gain_increase_db: 29.356385, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 31.653055, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 34.083103, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 18.939268, gain_reduction_db: inf, phase_margin_deg: 84.572609, crossover_rad_s: 0.188205}
+      actuator: {gain_increase_db: 31.105836, gain_reduction_db: inf, phase_margin_deg: 94.813755, crossover_rad_s: 0.203335,
+        delay_margin_s: 8.138336}
+      vt_mps: {gain_increase_db: 27.483884, gain_reduction_db: inf, phase_margin_deg: 69.404858, crossover_rad_s: 0.006463,
+        delay_margin_s: 187.430881}
+      alpha_rad: {gain_increase_db: 29.356385, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 31.653055, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 34.083103, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 18.939268, gain_reduction_db: inf, phase_margin_deg: 84.572609, crossover_rad_s: 0.188205,
+        delay_margin_s: 7.842898}
     disk_gain_margin_db: 26.24
     disk_phase_margin_deg: 84.417755
     omega_sp_rad_s: 2.178677
@@ -6026,12 +6541,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 24.724362, gain_reduction_db: inf, phase_margin_deg: 100.523132, crossover_rad_s: 0.406791}
-      vt_mps: {gain_increase_db: 63.115249, gain_reduction_db: inf, phase_margin_deg: 65.672683, crossover_rad_s: 0.010441}
-      alpha_rad: {gain_increase_db: 24.713401, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 25.338116, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 50.404453, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 14.866428, gain_reduction_db: inf, phase_margin_deg: 77.983966, crossover_rad_s: 0.256053}
+      actuator: {gain_increase_db: 24.724362, gain_reduction_db: inf, phase_margin_deg: 100.523132, crossover_rad_s: 0.406791,
+        delay_margin_s: 4.312931}
+      vt_mps: {gain_increase_db: 63.115249, gain_reduction_db: inf, phase_margin_deg: 65.672683, crossover_rad_s: 0.010441,
+        delay_margin_s: 109.778458}
+      alpha_rad: {gain_increase_db: 24.713401, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 25.338116, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 50.404453, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 14.866428, gain_reduction_db: inf, phase_margin_deg: 77.983966, crossover_rad_s: 0.256053,
+        delay_margin_s: 5.315607}
     disk_gain_margin_db: 19.927849
     disk_phase_margin_deg: 78.484184
     omega_sp_rad_s: 1.883556
@@ -6052,12 +6573,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 26.688396, gain_reduction_db: inf, phase_margin_deg: 97.555204, crossover_rad_s: 0.321756}
-      vt_mps: {gain_increase_db: 58.888905, gain_reduction_db: inf, phase_margin_deg: 67.401631, crossover_rad_s: 0.009752}
-      alpha_rad: {gain_increase_db: 26.622842, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 27.213424, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 53.654326, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 15.441601, gain_reduction_db: inf, phase_margin_deg: 79.29668, crossover_rad_s: 0.038328}
+      actuator: {gain_increase_db: 26.688396, gain_reduction_db: inf, phase_margin_deg: 97.555204, crossover_rad_s: 0.321756,
+        delay_margin_s: 5.291777}
+      vt_mps: {gain_increase_db: 58.888905, gain_reduction_db: inf, phase_margin_deg: 67.401631, crossover_rad_s: 0.009752,
+        delay_margin_s: 120.635408}
+      alpha_rad: {gain_increase_db: 26.622842, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 27.213424, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 53.654326, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 15.441601, gain_reduction_db: inf, phase_margin_deg: 79.29668, crossover_rad_s: 0.038328,
+        delay_margin_s: 5.909028}
     disk_gain_margin_db: 21.71526
     disk_phase_margin_deg: 80.61537
     omega_sp_rad_s: 1.742013
@@ -6079,12 +6606,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 19.613031, gain_reduction_db: 23.201421, phase_margin_deg: 66.511738,
-        crossover_rad_s: 1.448091}
-      vt_mps: {gain_increase_db: 47.019892, gain_reduction_db: inf, phase_margin_deg: 67.217195, crossover_rad_s: 0.014156}
-      alpha_rad: {gain_increase_db: 20.235621, gain_reduction_db: inf, phase_margin_deg: 84.331686, crossover_rad_s: 0.994449}
-      q_rps: {gain_increase_db: 20.353762, gain_reduction_db: inf, phase_margin_deg: 106.74057, crossover_rad_s: 1.810967}
-      theta_rad: {gain_increase_db: 48.267745, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 13.751265, gain_reduction_db: inf, phase_margin_deg: 72.543564, crossover_rad_s: 0.295387}
+        crossover_rad_s: 1.448091, delay_margin_s: 0.801641}
+      vt_mps: {gain_increase_db: 47.019892, gain_reduction_db: inf, phase_margin_deg: 67.217195, crossover_rad_s: 0.014156,
+        delay_margin_s: 82.874969}
+      alpha_rad: {gain_increase_db: 20.235621, gain_reduction_db: inf, phase_margin_deg: 84.331686, crossover_rad_s: 0.994449,
+        delay_margin_s: 1.480082}
+      q_rps: {gain_increase_db: 20.353762, gain_reduction_db: inf, phase_margin_deg: 106.74057, crossover_rad_s: 1.810967,
+        delay_margin_s: 1.028718}
+      theta_rad: {gain_increase_db: 48.267745, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 13.751265, gain_reduction_db: inf, phase_margin_deg: 72.543564, crossover_rad_s: 0.295387,
+        delay_margin_s: 4.28633}
     disk_gain_margin_db: 13.452666
     disk_phase_margin_deg: 66.005786
     omega_sp_rad_s: 1.769067
@@ -6105,12 +6637,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 17.871943, gain_reduction_db: inf, phase_margin_deg: 65.251489, crossover_rad_s: 1.830116}
-      vt_mps: {gain_increase_db: 49.70644, gain_reduction_db: inf, phase_margin_deg: 65.115175, crossover_rad_s: 0.013533}
-      alpha_rad: {gain_increase_db: 18.165771, gain_reduction_db: inf, phase_margin_deg: 75.082408, crossover_rad_s: 1.160368}
-      q_rps: {gain_increase_db: 18.533282, gain_reduction_db: inf, phase_margin_deg: 92.084654, crossover_rad_s: 2.290285}
-      theta_rad: {gain_increase_db: 47.60339, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 11.934755, gain_reduction_db: inf, phase_margin_deg: 71.686732, crossover_rad_s: 0.292579}
+      actuator: {gain_increase_db: 17.871943, gain_reduction_db: inf, phase_margin_deg: 65.251489, crossover_rad_s: 1.830116,
+        delay_margin_s: 0.622285}
+      vt_mps: {gain_increase_db: 49.70644, gain_reduction_db: inf, phase_margin_deg: 65.115175, crossover_rad_s: 0.013533,
+        delay_margin_s: 83.979719}
+      alpha_rad: {gain_increase_db: 18.165771, gain_reduction_db: inf, phase_margin_deg: 75.082408, crossover_rad_s: 1.160368,
+        delay_margin_s: 1.129328}
+      q_rps: {gain_increase_db: 18.533282, gain_reduction_db: inf, phase_margin_deg: 92.084654, crossover_rad_s: 2.290285,
+        delay_margin_s: 0.701738}
+      theta_rad: {gain_increase_db: 47.60339, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 11.934755, gain_reduction_db: inf, phase_margin_deg: 71.686732, crossover_rad_s: 0.292579,
+        delay_margin_s: 4.276352}
     disk_gain_margin_db: 12.236311
     disk_phase_margin_deg: 62.527202
     omega_sp_rad_s: 3.03855
@@ -6132,13 +6670,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 15.47093, gain_reduction_db: 9.713335, phase_margin_deg: 57.585265,
-        crossover_rad_s: 2.070762}
-      vt_mps: {gain_increase_db: 55.569288, gain_reduction_db: inf, phase_margin_deg: 66.220094, crossover_rad_s: 0.011637}
+        crossover_rad_s: 2.070762, delay_margin_s: 0.485354}
+      vt_mps: {gain_increase_db: 55.569288, gain_reduction_db: inf, phase_margin_deg: 66.220094, crossover_rad_s: 0.011637,
+        delay_margin_s: 99.319828}
       alpha_rad: {gain_increase_db: 16.625286, gain_reduction_db: 12.843816, phase_margin_deg: 58.302979,
-        crossover_rad_s: 1.160503}
-      q_rps: {gain_increase_db: 16.291651, gain_reduction_db: inf, phase_margin_deg: 84.69482, crossover_rad_s: 2.531465}
-      theta_rad: {gain_increase_db: 49.957568, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 10.394563, gain_reduction_db: inf, phase_margin_deg: 68.05991, crossover_rad_s: 0.227837}
+        crossover_rad_s: 1.160503, delay_margin_s: 0.876843}
+      q_rps: {gain_increase_db: 16.291651, gain_reduction_db: inf, phase_margin_deg: 84.69482, crossover_rad_s: 2.531465,
+        delay_margin_s: 0.583932}
+      theta_rad: {gain_increase_db: 49.957568, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 10.394563, gain_reduction_db: inf, phase_margin_deg: 68.05991, crossover_rad_s: 0.227837,
+        delay_margin_s: 5.21368}
     disk_gain_margin_db: 9.557892
     disk_phase_margin_deg: 53.191275
     omega_sp_rad_s: 3.207108
@@ -6160,13 +6702,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 17.263742, gain_reduction_db: 9.465319, phase_margin_deg: 52.31993,
-        crossover_rad_s: 1.638575}
-      vt_mps: {gain_increase_db: 40.844527, gain_reduction_db: inf, phase_margin_deg: 75.181523, crossover_rad_s: 0.017236}
+        crossover_rad_s: 1.638575, delay_margin_s: 0.557286}
+      vt_mps: {gain_increase_db: 40.844527, gain_reduction_db: inf, phase_margin_deg: 75.181523, crossover_rad_s: 0.017236,
+        delay_margin_s: 76.129033}
       alpha_rad: {gain_increase_db: 18.479356, gain_reduction_db: 21.835394, phase_margin_deg: 60.926212,
-        crossover_rad_s: 1.033547}
-      q_rps: {gain_increase_db: 18.049729, gain_reduction_db: inf, phase_margin_deg: 84.128635, crossover_rad_s: 2.102642}
-      theta_rad: {gain_increase_db: 51.462521, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 14.845926, gain_reduction_db: inf, phase_margin_deg: 73.189098, crossover_rad_s: 0.269978}
+        crossover_rad_s: 1.033547, delay_margin_s: 1.028848}
+      q_rps: {gain_increase_db: 18.049729, gain_reduction_db: inf, phase_margin_deg: 84.128635, crossover_rad_s: 2.102642,
+        delay_margin_s: 0.698322}
+      theta_rad: {gain_increase_db: 51.462521, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 14.845926, gain_reduction_db: inf, phase_margin_deg: 73.189098, crossover_rad_s: 0.269978,
+        delay_margin_s: 4.731468}
     disk_gain_margin_db: 8.247278
     disk_phase_margin_deg: 47.693775
     omega_sp_rad_s: 2.20755
@@ -6187,12 +6733,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 22.436433, gain_reduction_db: inf, phase_margin_deg: 95.549796, crossover_rad_s: 0.32024}
-      vt_mps: {gain_increase_db: 20.073964, gain_reduction_db: inf, phase_margin_deg: 65.833183, crossover_rad_s: 0.009134}
-      alpha_rad: {gain_increase_db: 22.009328, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 22.943446, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 54.771355, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 14.615369, gain_reduction_db: inf, phase_margin_deg: 77.986142, crossover_rad_s: 0.238899}
+      actuator: {gain_increase_db: 22.436433, gain_reduction_db: inf, phase_margin_deg: 95.549796, crossover_rad_s: 0.32024,
+        delay_margin_s: 5.207522}
+      vt_mps: {gain_increase_db: 20.073964, gain_reduction_db: inf, phase_margin_deg: 65.833183, crossover_rad_s: 0.009134,
+        delay_margin_s: 125.788618}
+      alpha_rad: {gain_increase_db: 22.009328, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 22.943446, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 54.771355, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 14.615369, gain_reduction_db: inf, phase_margin_deg: 77.986142, crossover_rad_s: 0.238899,
+        delay_margin_s: 5.697455}
     disk_gain_margin_db: 18.509826
     disk_phase_margin_deg: 76.45954
     omega_sp_rad_s: 2.988745
@@ -6213,12 +6765,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 24.025079, gain_reduction_db: inf, phase_margin_deg: 94.46857, crossover_rad_s: 0.279435}
-      vt_mps: {gain_increase_db: 22.892346, gain_reduction_db: inf, phase_margin_deg: 66.637799, crossover_rad_s: 0.009081}
-      alpha_rad: {gain_increase_db: 23.034062, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 24.43799, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 57.602112, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 14.787458, gain_reduction_db: inf, phase_margin_deg: 78.627326, crossover_rad_s: 0.219504}
+      actuator: {gain_increase_db: 24.025079, gain_reduction_db: inf, phase_margin_deg: 94.46857, crossover_rad_s: 0.279435,
+        delay_margin_s: 5.900429}
+      vt_mps: {gain_increase_db: 22.892346, gain_reduction_db: inf, phase_margin_deg: 66.637799, crossover_rad_s: 0.009081,
+        delay_margin_s: 128.076076}
+      alpha_rad: {gain_increase_db: 23.034062, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 24.43799, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 57.602112, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 14.787458, gain_reduction_db: inf, phase_margin_deg: 78.627326, crossover_rad_s: 0.219504,
+        delay_margin_s: 6.251854}
     disk_gain_margin_db: 19.659916
     disk_phase_margin_deg: 78.125959
     omega_sp_rad_s: 2.686874
@@ -6239,12 +6797,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 19.052683, gain_reduction_db: inf, phase_margin_deg: 114.091848, crossover_rad_s: 0.694812}
-      vt_mps: {gain_increase_db: 35.098846, gain_reduction_db: inf, phase_margin_deg: 65.229425, crossover_rad_s: 0.010679}
-      alpha_rad: {gain_increase_db: 19.311367, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 19.716089, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 49.434993, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 12.813927, gain_reduction_db: inf, phase_margin_deg: 74.300636, crossover_rad_s: 0.284445}
+      actuator: {gain_increase_db: 19.052683, gain_reduction_db: inf, phase_margin_deg: 114.091848, crossover_rad_s: 0.694812,
+        delay_margin_s: 2.865924}
+      vt_mps: {gain_increase_db: 35.098846, gain_reduction_db: inf, phase_margin_deg: 65.229425, crossover_rad_s: 0.010679,
+        delay_margin_s: 106.608619}
+      alpha_rad: {gain_increase_db: 19.311367, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 19.716089, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 49.434993, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 12.813927, gain_reduction_db: inf, phase_margin_deg: 74.300636, crossover_rad_s: 0.284445,
+        delay_margin_s: 4.559017}
     disk_gain_margin_db: 14.923779
     disk_phase_margin_deg: 69.65918
     omega_sp_rad_s: 2.672843
@@ -6265,12 +6829,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 20.409627, gain_reduction_db: inf, phase_margin_deg: 110.885802, crossover_rad_s: 0.565814}
-      vt_mps: {gain_increase_db: 66.319029, gain_reduction_db: inf, phase_margin_deg: 64.866533, crossover_rad_s: 0.011097}
-      alpha_rad: {gain_increase_db: 20.315929, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 20.975062, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 49.671152, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 12.639478, gain_reduction_db: inf, phase_margin_deg: 74.207835, crossover_rad_s: 0.267488}
+      actuator: {gain_increase_db: 20.409627, gain_reduction_db: inf, phase_margin_deg: 110.885802, crossover_rad_s: 0.565814,
+        delay_margin_s: 3.420419}
+      vt_mps: {gain_increase_db: 66.319029, gain_reduction_db: inf, phase_margin_deg: 64.866533, crossover_rad_s: 0.011097,
+        delay_margin_s: 102.025141}
+      alpha_rad: {gain_increase_db: 20.315929, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 20.975062, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 49.671152, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 12.639478, gain_reduction_db: inf, phase_margin_deg: 74.207835, crossover_rad_s: 0.267488,
+        delay_margin_s: 4.841983}
     disk_gain_margin_db: 15.875252
     disk_phase_margin_deg: 71.732084
     omega_sp_rad_s: 2.319418
@@ -6292,12 +6862,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 15.550495, gain_reduction_db: 34.256679, phase_margin_deg: 61.521021,
-        crossover_rad_s: 2.272141}
-      vt_mps: {gain_increase_db: 59.299881, gain_reduction_db: inf, phase_margin_deg: 66.350012, crossover_rad_s: 0.011926}
-      alpha_rad: {gain_increase_db: 16.115125, gain_reduction_db: inf, phase_margin_deg: 72.814091, crossover_rad_s: 1.429646}
-      q_rps: {gain_increase_db: 16.398458, gain_reduction_db: inf, phase_margin_deg: 88.147177, crossover_rad_s: 2.851317}
-      theta_rad: {gain_increase_db: 48.914019, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 12.451487, gain_reduction_db: inf, phase_margin_deg: 71.957374, crossover_rad_s: 0.30791}
+        crossover_rad_s: 2.272141, delay_margin_s: 0.472569}
+      vt_mps: {gain_increase_db: 59.299881, gain_reduction_db: inf, phase_margin_deg: 66.350012, crossover_rad_s: 0.011926,
+        delay_margin_s: 97.099059}
+      alpha_rad: {gain_increase_db: 16.115125, gain_reduction_db: inf, phase_margin_deg: 72.814091, crossover_rad_s: 1.429646,
+        delay_margin_s: 0.888923}
+      q_rps: {gain_increase_db: 16.398458, gain_reduction_db: inf, phase_margin_deg: 88.147177, crossover_rad_s: 2.851317,
+        delay_margin_s: 0.539561}
+      theta_rad: {gain_increase_db: 48.914019, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 12.451487, gain_reduction_db: inf, phase_margin_deg: 71.957374, crossover_rad_s: 0.30791,
+        delay_margin_s: 4.078765}
     disk_gain_margin_db: 10.959605
     disk_phase_margin_deg: 58.38084
     omega_sp_rad_s: 3.193262
@@ -6319,12 +6894,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 16.528796, gain_reduction_db: 31.252642, phase_margin_deg: 61.53714,
-        crossover_rad_s: 2.026101}
-      vt_mps: {gain_increase_db: 54.981486, gain_reduction_db: inf, phase_margin_deg: 65.38033, crossover_rad_s: 0.012732}
-      alpha_rad: {gain_increase_db: 16.880829, gain_reduction_db: inf, phase_margin_deg: 70.343471, crossover_rad_s: 1.283193}
-      q_rps: {gain_increase_db: 17.288804, gain_reduction_db: inf, phase_margin_deg: 89.013548, crossover_rad_s: 2.556795}
-      theta_rad: {gain_increase_db: 49.022628, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 12.212954, gain_reduction_db: inf, phase_margin_deg: 71.168079, crossover_rad_s: 0.292787}
+        crossover_rad_s: 2.026101, delay_margin_s: 0.530095}
+      vt_mps: {gain_increase_db: 54.981486, gain_reduction_db: inf, phase_margin_deg: 65.38033, crossover_rad_s: 0.012732,
+        delay_margin_s: 89.624503}
+      alpha_rad: {gain_increase_db: 16.880829, gain_reduction_db: inf, phase_margin_deg: 70.343471, crossover_rad_s: 1.283193,
+        delay_margin_s: 0.956773}
+      q_rps: {gain_increase_db: 17.288804, gain_reduction_db: inf, phase_margin_deg: 89.013548, crossover_rad_s: 2.556795,
+        delay_margin_s: 0.607628}
+      theta_rad: {gain_increase_db: 49.022628, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 12.212954, gain_reduction_db: inf, phase_margin_deg: 71.168079, crossover_rad_s: 0.292787,
+        delay_margin_s: 4.242386}
     disk_gain_margin_db: 11.423619
     disk_phase_margin_deg: 59.949393
     omega_sp_rad_s: 2.933367
@@ -6346,13 +6926,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 13.481073, gain_reduction_db: 10.936768, phase_margin_deg: 48.788616,
-        crossover_rad_s: 2.559677}
-      vt_mps: {gain_increase_db: 54.270421, gain_reduction_db: inf, phase_margin_deg: 68.461863, crossover_rad_s: 0.012624}
+        crossover_rad_s: 2.559677, delay_margin_s: 0.332668}
+      vt_mps: {gain_increase_db: 54.270421, gain_reduction_db: inf, phase_margin_deg: 68.461863, crossover_rad_s: 0.012624,
+        delay_margin_s: 94.653792}
       alpha_rad: {gain_increase_db: 14.359804, gain_reduction_db: 18.391185, phase_margin_deg: 57.546627,
-        crossover_rad_s: 1.572139}
-      q_rps: {gain_increase_db: 14.44018, gain_reduction_db: inf, phase_margin_deg: 72.605968, crossover_rad_s: 3.253474}
-      theta_rad: {gain_increase_db: 50.132961, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 13.23509, gain_reduction_db: inf, phase_margin_deg: 72.830061, crossover_rad_s: 0.299716}
+        crossover_rad_s: 1.572139, delay_margin_s: 0.638861}
+      q_rps: {gain_increase_db: 14.44018, gain_reduction_db: inf, phase_margin_deg: 72.605968, crossover_rad_s: 3.253474,
+        delay_margin_s: 0.389495}
+      theta_rad: {gain_increase_db: 50.132961, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 13.23509, gain_reduction_db: inf, phase_margin_deg: 72.830061, crossover_rad_s: 0.299716,
+        delay_margin_s: 4.241096}
     disk_gain_margin_db: 8.442016
     disk_phase_margin_deg: 48.55125
     omega_sp_rad_s: 3.016945
@@ -6374,13 +6958,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 14.230797, gain_reduction_db: 10.228404, phase_margin_deg: 49.174343,
-        crossover_rad_s: 2.323386}
-      vt_mps: {gain_increase_db: 51.331884, gain_reduction_db: inf, phase_margin_deg: 67.95064, crossover_rad_s: 0.013456}
+        crossover_rad_s: 2.323386, delay_margin_s: 0.369398}
+      vt_mps: {gain_increase_db: 51.331884, gain_reduction_db: inf, phase_margin_deg: 67.95064, crossover_rad_s: 0.013456,
+        delay_margin_s: 88.135552}
       alpha_rad: {gain_increase_db: 15.020085, gain_reduction_db: 15.910421, phase_margin_deg: 55.858942,
-        crossover_rad_s: 1.414904}
-      q_rps: {gain_increase_db: 15.113671, gain_reduction_db: inf, phase_margin_deg: 73.739952, crossover_rad_s: 2.978745}
-      theta_rad: {gain_increase_db: 50.532448, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 13.170068, gain_reduction_db: inf, phase_margin_deg: 72.340483, crossover_rad_s: 0.282608}
+        crossover_rad_s: 1.414904, delay_margin_s: 0.689038}
+      q_rps: {gain_increase_db: 15.113671, gain_reduction_db: inf, phase_margin_deg: 73.739952, crossover_rad_s: 2.978745,
+        delay_margin_s: 0.432063}
+      theta_rad: {gain_increase_db: 50.532448, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 13.170068, gain_reduction_db: inf, phase_margin_deg: 72.340483, crossover_rad_s: 0.282608,
+        delay_margin_s: 4.467604}
     disk_gain_margin_db: 8.251626
     disk_phase_margin_deg: 47.713074
     omega_sp_rad_s: 2.757463
@@ -6401,12 +6989,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 17.620106, gain_reduction_db: inf, phase_margin_deg: 99.370194, crossover_rad_s: 0.413213}
-      vt_mps: {gain_increase_db: 19.534455, gain_reduction_db: inf, phase_margin_deg: 65.957417, crossover_rad_s: 0.009102}
-      alpha_rad: {gain_increase_db: 18.068895, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 18.11211, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 52.826796, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 12.613846, gain_reduction_db: inf, phase_margin_deg: 74.601821, crossover_rad_s: 0.266318}
+      actuator: {gain_increase_db: 17.620106, gain_reduction_db: inf, phase_margin_deg: 99.370194, crossover_rad_s: 0.413213,
+        delay_margin_s: 4.197199}
+      vt_mps: {gain_increase_db: 19.534455, gain_reduction_db: inf, phase_margin_deg: 65.957417, crossover_rad_s: 0.009102,
+        delay_margin_s: 126.468138}
+      alpha_rad: {gain_increase_db: 18.068895, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 18.11211, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 52.826796, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 12.613846, gain_reduction_db: inf, phase_margin_deg: 74.601821, crossover_rad_s: 0.266318,
+        delay_margin_s: 4.889075}
     disk_gain_margin_db: 14.365736
     disk_phase_margin_deg: 68.340408
     omega_sp_rad_s: 3.676783
@@ -6427,12 +7021,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 18.953652, gain_reduction_db: inf, phase_margin_deg: 97.364453, crossover_rad_s: 0.361865}
-      vt_mps: {gain_increase_db: 21.29324, gain_reduction_db: inf, phase_margin_deg: 64.859458, crossover_rad_s: 0.009489}
-      alpha_rad: {gain_increase_db: 18.855638, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      q_rps: {gain_increase_db: 19.380887, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      theta_rad: {gain_increase_db: 52.881275, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 12.527822, gain_reduction_db: inf, phase_margin_deg: 74.621319, crossover_rad_s: 0.246368}
+      actuator: {gain_increase_db: 18.953652, gain_reduction_db: inf, phase_margin_deg: 97.364453, crossover_rad_s: 0.361865,
+        delay_margin_s: 4.696028}
+      vt_mps: {gain_increase_db: 21.29324, gain_reduction_db: inf, phase_margin_deg: 64.859458, crossover_rad_s: 0.009489,
+        delay_margin_s: 119.299665}
+      alpha_rad: {gain_increase_db: 18.855638, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      q_rps: {gain_increase_db: 19.380887, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      theta_rad: {gain_increase_db: 52.881275, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 12.527822, gain_reduction_db: inf, phase_margin_deg: 74.621319, crossover_rad_s: 0.246368,
+        delay_margin_s: 5.286344}
     disk_gain_margin_db: 15.233108
     disk_phase_margin_deg: 70.356724
     omega_sp_rad_s: 3.314662
@@ -6453,12 +7053,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 14.991265, gain_reduction_db: inf, phase_margin_deg: 94.192947, crossover_rad_s: 2.695716}
-      vt_mps: {gain_increase_db: 24.687729, gain_reduction_db: inf, phase_margin_deg: 66.269518, crossover_rad_s: 0.009754}
-      alpha_rad: {gain_increase_db: 15.745375, gain_reduction_db: inf, phase_margin_deg: 111.613851, crossover_rad_s: 1.464424}
-      q_rps: {gain_increase_db: 15.700286, gain_reduction_db: inf, phase_margin_deg: 104.312667, crossover_rad_s: 3.503182}
-      theta_rad: {gain_increase_db: 50.389791, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 11.643374, gain_reduction_db: inf, phase_margin_deg: 72.251189, crossover_rad_s: 0.29936}
+      actuator: {gain_increase_db: 14.991265, gain_reduction_db: inf, phase_margin_deg: 94.192947, crossover_rad_s: 2.695716,
+        delay_margin_s: 0.609848}
+      vt_mps: {gain_increase_db: 24.687729, gain_reduction_db: inf, phase_margin_deg: 66.269518, crossover_rad_s: 0.009754,
+        delay_margin_s: 118.57601}
+      alpha_rad: {gain_increase_db: 15.745375, gain_reduction_db: inf, phase_margin_deg: 111.613851, crossover_rad_s: 1.464424,
+        delay_margin_s: 1.330236}
+      q_rps: {gain_increase_db: 15.700286, gain_reduction_db: inf, phase_margin_deg: 104.312667, crossover_rad_s: 3.503182,
+        delay_margin_s: 0.519699}
+      theta_rad: {gain_increase_db: 50.389791, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 11.643374, gain_reduction_db: inf, phase_margin_deg: 72.251189, crossover_rad_s: 0.29936,
+        delay_margin_s: 4.21239}
     disk_gain_margin_db: 11.617107
     disk_phase_margin_deg: 60.582397
     omega_sp_rad_s: 4.785322
@@ -6479,12 +7085,18 @@ points:
     speed_max_mps: 4.0}
   achieved:
     margins:
-      actuator: {gain_increase_db: 16.151174, gain_reduction_db: inf, phase_margin_deg: 96.173341, crossover_rad_s: 2.431088}
-      vt_mps: {gain_increase_db: 31.984867, gain_reduction_db: inf, phase_margin_deg: 64.602463, crossover_rad_s: 0.010396}
-      alpha_rad: {gain_increase_db: 16.518765, gain_reduction_db: inf, phase_margin_deg: 110.226948, crossover_rad_s: 1.339875}
-      q_rps: {gain_increase_db: 16.78992, gain_reduction_db: inf, phase_margin_deg: 106.169063, crossover_rad_s: 3.134635}
-      theta_rad: {gain_increase_db: 49.973144, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 11.319636, gain_reduction_db: inf, phase_margin_deg: 71.60329, crossover_rad_s: 0.283132}
+      actuator: {gain_increase_db: 16.151174, gain_reduction_db: inf, phase_margin_deg: 96.173341, crossover_rad_s: 2.431088,
+        delay_margin_s: 0.690449}
+      vt_mps: {gain_increase_db: 31.984867, gain_reduction_db: inf, phase_margin_deg: 64.602463, crossover_rad_s: 0.010396,
+        delay_margin_s: 108.458858}
+      alpha_rad: {gain_increase_db: 16.518765, gain_reduction_db: inf, phase_margin_deg: 110.226948, crossover_rad_s: 1.339875,
+        delay_margin_s: 1.435822}
+      q_rps: {gain_increase_db: 16.78992, gain_reduction_db: inf, phase_margin_deg: 106.169063, crossover_rad_s: 3.134635,
+        delay_margin_s: 0.591137}
+      theta_rad: {gain_increase_db: 49.973144, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 11.319636, gain_reduction_db: inf, phase_margin_deg: 71.60329, crossover_rad_s: 0.283132,
+        delay_margin_s: 4.413894}
     disk_gain_margin_db: 12.33674
     disk_phase_margin_deg: 62.831256
     omega_sp_rad_s: 4.549753
@@ -6506,12 +7118,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 12.475553, gain_reduction_db: 42.664454, phase_margin_deg: 56.204523,
-        crossover_rad_s: 3.216602}
-      vt_mps: {gain_increase_db: 34.641856, gain_reduction_db: inf, phase_margin_deg: 66.935566, crossover_rad_s: 0.01019}
-      alpha_rad: {gain_increase_db: 13.24099, gain_reduction_db: inf, phase_margin_deg: 66.878284, crossover_rad_s: 1.881576}
-      q_rps: {gain_increase_db: 13.387748, gain_reduction_db: inf, phase_margin_deg: 73.46882, crossover_rad_s: 3.994532}
-      theta_rad: {gain_increase_db: 49.961727, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 11.583794, gain_reduction_db: inf, phase_margin_deg: 71.375564, crossover_rad_s: 0.313449}
+        crossover_rad_s: 3.216602, delay_margin_s: 0.304966}
+      vt_mps: {gain_increase_db: 34.641856, gain_reduction_db: inf, phase_margin_deg: 66.935566, crossover_rad_s: 0.01019,
+        delay_margin_s: 114.651545}
+      alpha_rad: {gain_increase_db: 13.24099, gain_reduction_db: inf, phase_margin_deg: 66.878284, crossover_rad_s: 1.881576,
+        delay_margin_s: 0.620356}
+      q_rps: {gain_increase_db: 13.387748, gain_reduction_db: inf, phase_margin_deg: 73.46882, crossover_rad_s: 3.994532,
+        delay_margin_s: 0.321007}
+      theta_rad: {gain_increase_db: 49.961727, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 11.583794, gain_reduction_db: inf, phase_margin_deg: 71.375564, crossover_rad_s: 0.313449,
+        delay_margin_s: 3.974293}
     disk_gain_margin_db: 8.915853
     disk_phase_margin_deg: 50.5781
     omega_sp_rad_s: 4.556434
@@ -6533,13 +7150,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 13.25956, gain_reduction_db: 34.092661, phase_margin_deg: 56.361987,
-        crossover_rad_s: 2.908618}
-      vt_mps: {gain_increase_db: 31.938214, gain_reduction_db: inf, phase_margin_deg: 64.135881, crossover_rad_s: 0.010568}
+        crossover_rad_s: 2.908618, delay_margin_s: 0.338203}
+      vt_mps: {gain_increase_db: 31.938214, gain_reduction_db: inf, phase_margin_deg: 64.135881, crossover_rad_s: 0.010568,
+        delay_margin_s: 105.926521}
       alpha_rad: {gain_increase_db: 13.305683, gain_reduction_db: 22.360082, phase_margin_deg: 60.150308,
-        crossover_rad_s: 1.729364}
-      q_rps: {gain_increase_db: 13.947809, gain_reduction_db: inf, phase_margin_deg: 71.424752, crossover_rad_s: 3.686809}
-      theta_rad: {gain_increase_db: 49.636308, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 9.692348, gain_reduction_db: inf, phase_margin_deg: 67.576187, crossover_rad_s: 0.279665}
+        crossover_rad_s: 1.729364, delay_margin_s: 0.607056}
+      q_rps: {gain_increase_db: 13.947809, gain_reduction_db: inf, phase_margin_deg: 71.424752, crossover_rad_s: 3.686809,
+        delay_margin_s: 0.338124}
+      theta_rad: {gain_increase_db: 49.636308, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 9.692348, gain_reduction_db: inf, phase_margin_deg: 67.576187, crossover_rad_s: 0.279665,
+        delay_margin_s: 4.21729}
     disk_gain_margin_db: 9.302381
     disk_phase_margin_deg: 52.169509
     omega_sp_rad_s: 4.199196
@@ -6561,13 +7182,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 9.830093, gain_reduction_db: 11.337538, phase_margin_deg: 49.724825,
-        crossover_rad_s: 4.033918}
-      vt_mps: {gain_increase_db: 11.430822, gain_reduction_db: inf, phase_margin_deg: 60.897919, crossover_rad_s: 0.008163}
+        crossover_rad_s: 4.033918, delay_margin_s: 0.215141}
+      vt_mps: {gain_increase_db: 11.430822, gain_reduction_db: inf, phase_margin_deg: 60.897919, crossover_rad_s: 0.008163,
+        delay_margin_s: 130.203585}
       alpha_rad: {gain_increase_db: 10.365937, gain_reduction_db: 7.71508, phase_margin_deg: 45.470109,
-        crossover_rad_s: 2.026168}
-      q_rps: {gain_increase_db: 10.543645, gain_reduction_db: inf, phase_margin_deg: 59.024281, crossover_rad_s: 4.942655}
-      theta_rad: {gain_increase_db: 52.472305, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 6.308051, gain_reduction_db: 42.136852, phase_margin_deg: 58.164838, crossover_rad_s: 0.207762}
+        crossover_rad_s: 2.026168, delay_margin_s: 0.391677}
+      q_rps: {gain_increase_db: 10.543645, gain_reduction_db: inf, phase_margin_deg: 59.024281, crossover_rad_s: 4.942655,
+        delay_margin_s: 0.208424}
+      theta_rad: {gain_increase_db: 52.472305, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 6.308051, gain_reduction_db: 42.136852, phase_margin_deg: 58.164838, crossover_rad_s: 0.207762,
+        delay_margin_s: 4.886206}
     disk_gain_margin_db: 7.079478
     disk_phase_margin_deg: 42.250205
     omega_sp_rad_s: 6.660085
@@ -6589,13 +7214,17 @@ points:
   achieved:
     margins:
       actuator: {gain_increase_db: 10.527853, gain_reduction_db: 10.779446, phase_margin_deg: 48.050138,
-        crossover_rad_s: 3.859976}
-      vt_mps: {gain_increase_db: 14.405082, gain_reduction_db: inf, phase_margin_deg: 60.889429, crossover_rad_s: 0.009281}
+        crossover_rad_s: 3.859976, delay_margin_s: 0.217264}
+      vt_mps: {gain_increase_db: 14.405082, gain_reduction_db: inf, phase_margin_deg: 60.889429, crossover_rad_s: 0.009281,
+        delay_margin_s: 114.499977}
       alpha_rad: {gain_increase_db: 11.241105, gain_reduction_db: 8.736611, phase_margin_deg: 48.998917,
-        crossover_rad_s: 1.786385}
-      q_rps: {gain_increase_db: 11.438189, gain_reduction_db: inf, phase_margin_deg: 61.20617, crossover_rad_s: 4.630321}
-      theta_rad: {gain_increase_db: 51.573686, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan}
-      nz_g: {gain_increase_db: 7.562807, gain_reduction_db: 45.874229, phase_margin_deg: 61.91951, crossover_rad_s: 0.21251}
+        crossover_rad_s: 1.786385, delay_margin_s: 0.478728}
+      q_rps: {gain_increase_db: 11.438189, gain_reduction_db: inf, phase_margin_deg: 61.20617, crossover_rad_s: 4.630321,
+        delay_margin_s: 0.230707}
+      theta_rad: {gain_increase_db: 51.573686, gain_reduction_db: inf, phase_margin_deg: inf, crossover_rad_s: nan,
+        delay_margin_s: inf}
+      nz_g: {gain_increase_db: 7.562807, gain_reduction_db: 45.874229, phase_margin_deg: 61.91951, crossover_rad_s: 0.21251,
+        delay_margin_s: 5.085416}
     disk_gain_margin_db: 7.145107
     disk_phase_margin_deg: 42.569842
     omega_sp_rad_s: 5.433416

@@ -1,0 +1,180 @@
+"""The flight control law: realisation, interpolation, discrete vs continuous, bumpless
+rescheduling, anti-windup, input rejection, lateral SAS stability."""
+
+import math
+
+import numpy as np
+import pytest
+import scipy.linalg
+import scipy.signal
+from f16_fcs.fcs import INPUTS, FlightControlSystem, PilotInput
+from f16_fcs.law_linear import LawPoint, linear_controller, realise_matrices
+from f16_fcs.longitudinal import LongitudinalLaw, LongitudinalSettings
+from f16_fcs.schedule import POINT_FIELDS
+from scipy.interpolate import RegularGridInterpolator
+
+from f16_fcs import load_schedule
+
+PS, M = 57196.0, 0.4730        # 15 000 ft, 500 ft/s
+
+
+@pytest.fixture(scope="module")
+def gs():
+    return load_schedule()
+
+
+def test_realisation_equals_scipy_tf2ss():
+    rng = np.random.default_rng(2)
+    den = np.real(np.poly(-rng.uniform(0.05, 20.0, 7)))
+    num = rng.normal(size=(6, 7))
+    for a, b in zip(realise_matrices(num, den), scipy.signal.tf2ss(num, den)):
+        np.testing.assert_allclose(a, b, rtol=1e-12, atol=1e-12)
+
+
+def test_interpolation_equals_regular_grid_interpolator(gs):
+    axes = [gs.breakpoints[n] for n in gs.breakpoints]
+    rng = np.random.default_rng(4)
+    for _ in range(5):
+        q = [rng.uniform(a[0], a[-1]) for a in axes]
+        got = gs.at(*q)
+        for name in ("k_plant", "generator_den", "alpha_trim_rad"):
+            rgi = RegularGridInterpolator(axes, gs.fields[name], method="linear")
+            np.testing.assert_allclose(got[name], rgi(q)[0], rtol=1e-10, atol=1e-14)
+    assert len(got) == len(POINT_FIELDS)
+
+
+def law_and_engage(gs, **kw):
+    f = gs.at(PS, M, 0.30, 1.0)
+    law = LongitudinalLaw(gs, LongitudinalSettings(**kw))
+    y0 = np.array([152.4, f["alpha_trim_rad"], 0.0, 0.08, 1.0, PS, M])
+    law.engage(y0, f["elevator_trim_rad"])
+    return law, y0, f
+
+
+def test_discrete_law_matches_the_continuous_controller(gs):
+    """Command step of 0.1 g with the measurements at trim: the 100 Hz law (ZOH-exact blocks)
+    gives the continuous law's elevator command within 1 % of its peak. The input filters see
+    constant inputs here, so they do not enter."""
+    law, y0, f = law_and_engage(gs, reschedule_s=1e9)
+    u_d = np.array([law.step(y0, 0.1 if k >= 10 else 0.0) - f["elevator_trim_rad"] for k in range(300)])
+    k = linear_controller(LawPoint.from_schedule(f, gs.constants))
+    n = k.a.shape[0]
+    e = scipy.linalg.expm(np.block([[k.a, k.b_r], [np.zeros((1, n + 1))]]) * 0.01)
+    x, u_c = np.zeros(n), []
+    for j in range(300):
+        r = 0.1 if j >= 10 else 0.0
+        u_c.append(float((k.c @ x)[0]) + float(k.d_r[0, 0]) * r)
+        x = e[:n, :n] @ x + e[:n, n] * r
+    u_c = np.array(u_c)
+    assert np.max(np.abs(u_d - u_c)) < 0.01 * np.max(np.abs(u_c))
+
+
+def test_rescheduling_does_not_jump_the_elevator(gs):
+    """Velocity-form integral: a copy of the schedule whose integral gain doubles from the Mach
+    0.5 node on; Mach swept 0.47 -> 0.55 in 4 s with alpha on the scheduled trim and the
+    integral holding a 1.5 deg trim offset. A positional integral K_I(rho) x_I would move the
+    elevator by up to 1.5 deg as K_I doubles; the velocity form moves it by at most 0.1 deg per
+    frame (what is left is the 5 Hz staircase of the scheduled trim elevator, 0.06 deg per
+    reschedule at this fast sweep)."""
+    import copy
+    gs2 = copy.deepcopy(gs)
+    gs2.fields["k_integral"][:, 3:] *= 2.0
+    gs2._flat = None
+    law, y0, f = law_and_engage(gs2, reschedule_s=0.2)
+    law.engage(y0, f["elevator_trim_rad"] + math.radians(1.5))     # the real trim differs
+    out = []
+    for k in range(400):
+        m = 0.473 + (0.55 - 0.473) * k / 400
+        y = y0.copy()
+        y[6] = m
+        y[1] = gs2.at(PS, m, 0.30, 1.0)["alpha_trim_rad"]
+        out.append(law.step(y, 0.0))
+    assert abs(law.u_i) > math.radians(1.0)          # the integral does hold the offset
+    assert law.law.k_integral == pytest.approx(2.0 * gs.at(PS, 0.55, 0.3, 1.0)["k_integral"], rel=1e-9)
+    assert np.max(np.abs(np.diff(out))) < math.radians(0.1)
+
+
+def test_anti_windup_releases_the_elevator_quickly(gs):
+    """A 10 g command with the measurements frozen drives the elevator to its stop; after the
+    command is removed the elevator leaves the stop within 0.5 s (a wound-up integral would
+    hold it there for the whole saturation time, 5 s)."""
+    law, y0, f = law_and_engage(gs)
+    for _ in range(500):
+        law.step(y0, 10.0)
+    assert law.saturated and law.cmd == pytest.approx(law.de_min)
+    t_off = next(k for k in range(200) if law.step(y0, 0.0) > law.de_min + math.radians(0.5))
+    assert t_off * 0.01 < 0.5
+
+
+def sample(**over):
+    d = {"vt_mps": 152.4, "alpha_rad": 0.0791, "q_rps": 0.0, "theta_rad": 0.0791, "nz_g": 0.995,
+         "ps_pa": PS, "mach": M, "p_rps": 0.0, "r_rps": 0.0, "phi_rad": 0.0}
+    d.update(over)
+    return d
+
+
+@pytest.mark.parametrize(("channel", "bad"), [("alpha_rad", math.nan), ("q_rps", math.inf),
+                                              ("nz_g", 40.0), ("vt_mps", -3.0), ("mach", math.nan)])
+def test_bad_inputs_are_rejected_and_the_last_good_value_is_held(gs, channel, bad):
+    """The frame with the bad value gives exactly the command of a frame with the last good
+    value, the channel's fault bit is set and counted, and nothing non-finite comes out."""
+    a, b = FlightControlSystem(gs), FlightControlSystem(gs)
+    for f in (a, b):
+        f.engage(sample(), elevator_rad=-0.0392, throttle=0.2)
+    p = PilotInput(nz_cmd_g=0.2, throttle=0.2)
+    for _ in range(20):
+        a.step(sample(), p)
+        b.step(sample(), p)
+    ca = a.step(sample(**{channel: bad}), p)
+    cb = b.step(sample(), p)
+    assert np.all(np.isfinite(ca)) and np.array_equal(ca, cb)
+    assert a.status.faulted() == [channel] and a.status.rejected_total[channel] == 1
+    ca2, cb2 = a.step(sample(), p), b.step(sample(), p)
+    assert np.array_equal(ca2, cb2) and a.status.input_faults == 0
+    assert INPUTS.index(channel) >= 0
+
+
+def test_engage_refuses_without_valid_data(gs):
+    f = FlightControlSystem(gs)
+    with pytest.raises(ValueError, match="no valid value yet"):
+        f.engage(sample(alpha_rad=math.nan), elevator_rad=-0.04, throttle=0.2)
+
+
+def test_lateral_sas_is_stable_over_the_grid():
+    """Lateral model (beta, p, r, phi) + aileron / rudder actuators (20.2 rad/s) + a 1st-order
+    Pade of 80 ms + the SAS (yaw-rate washout included): every closed-loop eigenvalue in the left
+    half-plane at 12 envelope points, nominal and aft CG; Dutch roll damping at least 0.2."""
+    from f16_fcs.lateral import LateralGains
+
+    from f16_plant import linearize, nominal, trim
+    g = LateralGains()
+    for h in (1524.0, 6096.0, 12192.0):
+        for v in (150.0, 200.0):
+            for xcg in (0.30, 0.38):
+                p = nominal().with_xcg(xcg)
+                try:
+                    tr = trim(p, altitude_m=h, airspeed_mps=v)
+                except ValueError:
+                    continue
+                lat = linearize(tr, p).lateral()
+                a, b = np.asarray(lat.A), np.asarray(lat.B)
+                # states: beta, p, r, phi, da, dr, pade_a, pade_r, r_lp
+                w, tau = 20.2, 0.08
+                A = np.zeros((9, 9))
+                A[:4, :4], A[:4, 4:6] = a, b
+                A[4, 4], A[5, 5] = -w, -w
+                A[6, 6] = A[7, 7] = -2 / tau
+                # commands: da_c = k_p p + k_phi phi, dr_c = k_r (r - r_lp); through Pade, then actuator
+                ca = np.zeros(9)
+                ca[1], ca[3] = g.k_p, g.k_phi
+                cr = np.zeros(9)
+                cr[2], cr[8] = g.k_r, -g.k_r
+                for i, cmd in ((6, ca), (7, cr)):
+                    A[i] += 2 / tau * cmd
+                A[4] += w * (2 * np.eye(9)[6] - ca)
+                A[5] += w * (2 * np.eye(9)[7] - cr)
+                A[8, 2], A[8, 8] = 1 / g.washout_s, -1 / g.washout_s
+                ev = np.linalg.eigvals(A)
+                assert np.max(ev.real) < 0, (h, v, xcg, ev)
+                osc = [e for e in ev if 1.0 < abs(e) < 6.0 and e.imag > 0.5]
+                assert all(-e.real / abs(e) > 0.2 for e in osc), (h, v, xcg, osc)

@@ -1,0 +1,133 @@
+"""The scheduled law on the nonlinear aircraft, with sensors and the 80 ms loop delay."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+from f16_sim.metrics import oscillation_growth, run_metrics, step_metrics
+from f16_sim.runner import run
+from f16_sim.scenario import load_scenario, parse
+
+from f16_fcs import load_schedule
+from f16_plant import nominal
+
+RATE = nominal().elevator.rate_rad_s
+
+
+@pytest.fixture(scope="module")
+def gs():
+    return load_schedule()
+
+
+def scenario(h, v, inputs, duration=12.0, **kw):
+    d = {"schema_version": 1, "name": "t", "duration_s": duration,
+         "initial": {"altitude_m": h, "airspeed_mps": v, "xcg": kw.pop("xcg", 0.30)}, "inputs": inputs}
+    d.update(kw)
+    return parse(d)
+
+
+def test_nz_step_error_and_overshoot(gs):
+    """0.5 g step at 15 000 ft / 500 ft/s, sensor noise on: error <= 0.01 g 5 s after the step
+    (mean over 0.1 s), overshoot <= 15 %."""
+    r = run(load_scenario("nz_step_15kft_500fps"), gs)
+    m = step_metrics(r, 1.0, 0.5)
+    assert not r.aborted
+    assert abs(m["error_at_5s_g"]) <= 0.01, m
+    assert m["overshoot_pct"] <= 15.0, m
+    assert m["rise_time_s"] < 1.0, m
+
+
+def test_speed_sweep_stick_free(gs):
+    """Throttle ramp at 3 km from 120 m/s, stick free: |Nz - 1| < 0.2 g, no growing
+    oscillation, and no transient above 0.05 g (Nz high-passed by a 2 s moving average) within
+    1.5 s of each Mach node of the schedule crossed. With the designed speed stability the
+    aircraft climbs as well as accelerates (the speed term asks 0.066 g per 100 m/s)."""
+    r = run(load_scenario("speed_sweep_3km"), gs)
+    assert not r.aborted
+    t, nz, mach = r["t_s"], r["nz_g"], r["mach"]
+    assert np.max(np.abs(nz[t > 2] - 1.0)) < 0.2
+    assert oscillation_growth(nz, 0.01) <= 1.5
+    k = 200
+    hp = nz - np.convolve(nz, np.ones(k) / k, mode="same")
+    crossed = [m for m in gs.breakpoints["mach"] if mach.min() < m < mach.max()]
+    assert crossed, "the sweep must cross a Mach node"
+    for node in crossed:
+        tc = t[np.argmax(mach >= node)]
+        win = (t > tc - 1.5) & (t < tc + 1.5) & (t > 2) & (t < t[-1] - 2)
+        assert np.max(np.abs(hp[win])) < 0.05, node
+
+
+def nearest_margin(gs, h, mach):
+    pts = [p for p in gs.points
+           if p["status"] == "designed" and p["xcg"] == 0.30 and p["weight_factor"] == 1.0]
+    p = min(pts, key=lambda p: abs(p["altitude_m"] - h) / 3000 + abs(p["mach"] - mach) / 0.1)
+    return float(p["achieved"]["margins"]["actuator"]["delay_margin_s"])
+
+
+@pytest.mark.parametrize(("h", "v"), [(1524.0, 134.2), (4572.0, 152.4), (9144.0, 181.9)])
+@pytest.mark.parametrize("case", ["gain_x2", "gain_x0.5", "half_delay_margin"])
+def test_margins_hold_on_the_nonlinear_loop(gs, h, v, case):
+    """The loop stays stable with the feedback gain doubled or halved (6 dB) and with extra delay
+    of half the delay margin at the actuator input (min over the crossings of PM_i / w_i, from
+    the nearest design node; 2-3 s at these points, where the feedback crosses over at
+    0.2-0.4 rad/s and the response speed comes from the command path): a 0.3 g doublet, then no
+    growing oscillation and Nz back within 0.1 g of 1 g over the last 3 s of 25 s."""
+    from f16_plant.atmosphere import isa1976
+    dm = nearest_margin(gs, h, v / float(isa1976(h)[3]))
+    assert 0.05 < dm < 10.0
+    test = {"gain_x2": {"gain_scale": 2.0}, "gain_x0.5": {"gain_scale": 0.5},
+            "half_delay_margin": {"extra_delay_s": 0.5 * dm}}[case]
+    sc = scenario(h, v, [{"channel": "nz_cmd_g", "kind": "doublet", "start_s": 1.0, "duration_s": 1.0,
+                          "amplitude": 0.3}], duration=25.0, test=test)
+    r = run(sc, gs)
+    assert not r.aborted
+    t, nz = r["t_s"], r["nz_g"]
+    assert oscillation_growth(nz, 0.01) <= 1.2
+    assert np.max(np.abs(nz[t > 22] - 1.0)) < 0.1
+
+
+@pytest.mark.parametrize("name", ["pullup_5g_low_qbar", "pullup_5g_high_qbar"])
+def test_5g_pullup(gs, name):
+    """4 g command for 3 s: peak 4.5-5.6 g; the 60 deg/s rate limit acts for under 0.3 s at a
+    time; 2-4 s after the release (at 4 s) Nz is within 0.3 g of 1 g (no wound-up integral) and
+    does not oscillate (no limit cycle). Later, at low qbar, Nz sags below 1 g as the speed bled
+    in the pull (180 -> 95 m/s) puts the aircraft on the back side of the drag curve."""
+    r = run(load_scenario(name), gs)
+    m = run_metrics(r, RATE)
+    assert not r.aborted
+    assert 4.5 <= m["nz_max_g"] <= 5.6, m
+    assert m["elevator_rate_limited_longest_s"] < 0.3, m
+    t, nz = r["t_s"], r["nz_g"]
+    assert np.max(np.abs(nz[(t > 6.0) & (t < 8.0)] - 1.0)) < 0.3
+    assert np.min(nz[t > 4.0]) > 0.0
+    assert oscillation_growth(nz[t > 5.0], 0.01) <= 1.2
+
+
+@pytest.mark.parametrize("name", ["nz_step_aft_cg", "nz_step_heavy"])
+def test_off_nominal_cg_and_weight_fly_stable(gs, name):
+    """Aft CG 0.38 (open-loop unstable) and +20 % weight with the scheduled gains: no
+    divergence, no growing oscillation, the 0.5 g step reached within 0.06 g at 5 s."""
+    r = run(load_scenario(name), gs)
+    assert not r.aborted
+    m = step_metrics(r, 1.0, 0.5)
+    assert abs(m["error_at_5s_g"]) < 0.06, m
+    assert oscillation_growth(r["nz_g"], 0.01) <= 1.2
+
+
+def test_vane_dropout_is_rejected(gs):
+    sc = scenario(4572.0, 152.4, [{"channel": "nz_cmd_g", "kind": "step", "start_s": 1.0, "amplitude": 0.3}],
+                  faults=[{"channel": "alpha_rad", "kind": "dropout", "start_s": 3.0, "duration_s": 0.5}])
+    r = run(sc, gs)
+    assert not r.aborted
+    assert np.all(np.isfinite(r["elevator_cmd_rad"]))
+    bad = r["input_faults"] > 0
+    assert 45 <= np.count_nonzero(bad) <= 55                  # 0.5 s at 100 Hz
+    assert abs(step_metrics(r, 1.0, 0.3)["error_at_5s_g"]) < 0.02
+
+
+def test_runs_are_reproducible(gs):
+    sc = load_scenario("nz_step_15kft_500fps")
+    a, b = run(sc, gs), run(sc, gs)
+    assert np.array_equal(a["nz_g"], b["nz_g"])
+    c = run(dataclasses.replace(sc, seed=5), gs)
+    assert not np.array_equal(a["meas_q_rps"], c["meas_q_rps"])
