@@ -45,8 +45,8 @@ class Check:
 def check_point(an: PointAnalysis, req: Requirements, *, buffer_gm_db: float = 0.0,
                 buffer_pm_deg: float = 0.0, include_disk: bool = True) -> list[Check]:
     """Every requirement of issue 3 at one point (buffers raise the margin limits, for tuning)."""
-    checks = [Check("closed loop stable (max real part)", -float(max(an.closed_loop_eigenvalues.real)),
-                    0.0, ">=", "1/s")]
+    checks = [Check("closed-loop stability (minus the largest real part)",
+                    -float(max(an.closed_loop_eigenvalues.real)), 0.0, ">=", "1/s")]
     gm, pm = req.gain_margin_db + buffer_gm_db, req.phase_margin_deg + buffer_pm_deg
     for loop, m in an.margins.items():
         where = "actuator input" if loop == "actuator" else f"{loop} sensor"

@@ -14,8 +14,10 @@ def parser() -> argparse.ArgumentParser:
     from f16_sim.scenario import shipped
     p = argparse.ArgumentParser(prog="f16-scenario", description=__doc__,
                                 epilog=f"Shipped scenarios: {', '.join(shipped())}")
-    p.add_argument("scenarios", nargs="*", help="scenario names (shipped) or YAML paths")
-    p.add_argument("--all", action="store_true", help="fly every shipped scenario")
+    p.add_argument("scenarios", nargs="*",
+                   help="scenario names (shipped) or YAML paths (default: all shipped)")
+    p.add_argument("--all", action="store_true",
+                   help="fly every shipped scenario (the default when no name is given)")
     p.add_argument("--out", type=Path, default=Path("out/scenarios"),
                    help="output directory (default: %(default)s)")
     p.add_argument("--schedule", type=Path, default=None,
@@ -37,9 +39,7 @@ def main(argv: list[str] | None = None) -> int:
     from f16_sim.runner import run
     from f16_sim.scenario import ScenarioError, load_scenario, shipped
 
-    names = shipped() if args.all else args.scenarios
-    if not names:
-        parser().error("name at least one scenario, or --all")
+    names = shipped() if (args.all or not args.scenarios) else args.scenarios
     try:
         scenarios = [load_scenario(n) for n in names]
         schedule = load_schedule(args.schedule or DEFAULT_SCHEDULE)

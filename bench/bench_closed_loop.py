@@ -1,0 +1,71 @@
+"""Benchmark of the offline closed loop: plant 5 ms RK4 + sensors + 100 Hz flight control.
+
+Run from the repository root::
+
+    .venv/bin/python bench/bench_closed_loop.py [--duration-s 60]
+
+Prints the real-time factor of a stick-input flight at 15 000 ft / 500 ft/s (target >= 100)
+and the per-call cost of its parts, measured after a warm-up run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+from f16_fcs.fcs import FlightControlSystem, PilotInput
+from f16_plant.plant import evaluate, rk4_step
+from f16_plant.sensors import SensorSuite
+from f16_sim.runner import run
+from f16_sim.scenario import parse
+
+from f16_fcs import load_schedule
+from f16_plant import nominal, trim
+
+TARGET = 100.0
+
+
+def per_call_us(fn, n: int) -> float:
+    t0 = time.perf_counter()
+    for _ in range(n):
+        fn()
+    return (time.perf_counter() - t0) / n * 1e6
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--duration-s", type=float, default=60.0, help="simulated time per run (default 60)")
+    args = ap.parse_args()
+    gs = load_schedule()
+    sc = parse({"schema_version": 1, "name": "bench", "duration_s": args.duration_s,
+                "initial": {"altitude_m": 4572.0, "airspeed_mps": 152.4},
+                "inputs": [{"channel": "nz_cmd_g", "kind": "doublet", "start_s": 1.0, "duration_s": 1.0,
+                            "amplitude": 0.5}]})
+    run(sc, gs)
+    walls = [run(sc, gs).wall_time_s for _ in range(3)]
+    w = min(walls)
+    print(f"closed loop, {args.duration_s:.0f} s flight (plant 5 ms RK4, sensors, law 100 Hz): "
+          f"wall {w:.3f} s (best of 3), real-time factor {args.duration_s / w:.0f} "
+          f"(target {TARGET:.0f}, ratio {args.duration_s / w / TARGET:.2f})")
+    p = nominal()
+    tr = trim(p, altitude_m=4572.0, airspeed_mps=152.4)
+    prm = p.packed
+    _, _, y = evaluate(tr.x, tr.u, prm, np.nan)
+    s = SensorSuite(0.005)
+    for k in range(10):
+        s.update(k * 0.005, y)
+    f = FlightControlSystem(gs)
+    f.engage(s.sample(), elevator_rad=tr.elevator_rad, throttle=tr.throttle)
+    pilot = PilotInput(nz_cmd_g=0.1, throttle=tr.throttle)
+    smp = s.sample()
+    rk4_us = per_call_us(lambda: rk4_step(tr.x, tr.u, prm, 0.005, np.nan), 20000)
+    print(f"per call: RK4 step {rk4_us:.1f} us, "
+          f"outputs {per_call_us(lambda: evaluate(tr.x, tr.u, prm, np.nan), 20000):.1f} us, "
+          f"sensor update {per_call_us(lambda: s.update(0.0, y), 20000):.1f} us, "
+          f"sensor sample {per_call_us(s.sample, 20000):.1f} us, "
+          f"FCS frame {per_call_us(lambda: f.step(smp, pilot), 5000):.1f} us (incl. rescheduling at 5 Hz)")
+
+
+if __name__ == "__main__":
+    main()
