@@ -5,7 +5,7 @@ import re
 from pathlib import Path
 
 SRC = Path(__file__).resolve().parents[1] / "src"
-CORES = ("f16_plant", "f16_design", "f16_fcs")
+CORES = ("f16_plant", "f16_design", "f16_fcs", "f16_estimator", "f16_sim")
 
 
 def sources(pkg):
@@ -23,9 +23,12 @@ def test_cores_never_import_rclpy():
 
 def test_dependencies_point_one_way():
     """f16_design -> f16_fcs (the law and the schedule contract) and f16_plant; f16_fcs ->
-    f16_plant only for the sensor-sample contract; f16_plant -> nothing of ours."""
+    f16_plant only for the sensor-sample contract; f16_estimator -> f16_plant (aero database,
+    sensor sample); f16_sim -> the flight cores; f16_plant -> nothing of ours."""
     allowed = {"f16_plant": {"f16_plant"}, "f16_fcs": {"f16_fcs", "f16_plant"},
-               "f16_design": {"f16_design", "f16_fcs", "f16_plant"}}
+               "f16_design": {"f16_design", "f16_fcs", "f16_plant"},
+               "f16_estimator": {"f16_estimator", "f16_plant"},
+               "f16_sim": {"f16_sim", "f16_plant", "f16_fcs", "f16_estimator"}}
     for pkg in CORES:
         for p in sources(pkg):
             ours = {m for m in imports(p) if m.startswith("f16_")}

@@ -9,6 +9,7 @@
 
   <exec_depend>f16_plant</exec_depend>
   <exec_depend>f16_fcs</exec_depend>
+  <exec_depend>f16_estimator</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-scipy</exec_depend>

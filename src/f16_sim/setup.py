@@ -20,5 +20,6 @@ setup(
     description="F-16 SIL offline closed-loop scenario runner",
     license="Apache-2.0",
     tests_require=["pytest"],
-    entry_points={"console_scripts": ["f16-scenario = f16_sim.cli.scenario_cli:main"]},
+    entry_points={"console_scripts": ["f16-scenario = f16_sim.cli.scenario_cli:main",
+                                      "f16-aoa-eval = f16_sim.cli.aoa_eval_cli:main"]},
 )

@@ -66,7 +66,7 @@ DT_MIN_S, DT_MAX_S = 1.0e-3, 20.0e-3
 OUTPUT_NAMES = ("vt_mps", "alpha_rad", "beta_rad", "mach", "qbar_pa", "ps_pa", "alt_m",
                 "p_rps", "q_rps", "r_rps", "phi_rad", "theta_rad", "psi_rad",
                 "fx_acc_mps2", "fy_acc_mps2", "fz_acc_mps2", "nx_g", "ny_g", "nz_g",
-                "thrust_n", "lef_cmd_rad", "gravity_mps2")
+                "thrust_n", "lef_cmd_rad", "gravity_mps2", "elevator_pos_rad", "lef_pos_rad")
 N_OUTPUT = len(OUTPUT_NAMES)
 IY = {n: i for i, n in enumerate(OUTPUT_NAMES)}
 
@@ -151,6 +151,7 @@ def evaluate(x, u, prm, thrust_override_n):
     y[13], y[14], y[15] = f_acc[0], f_acc[1], f_acc[2]
     y[16], y[17], y[18] = f_acc[0] / G0_MPS2, f_acc[1] / G0_MPS2, -f_acc[2] / G0_MPS2
     y[19], y[20], y[21] = thrust_n, lef_cmd, g
+    y[22], y[23] = x[14], x[17]                  # surface positions (position transducers)
     for i in range(N_STATE):
         if not math.isfinite(xdot[i]):
             flags |= status.NONFINITE
@@ -238,6 +239,8 @@ class Outputs:
     thrust_n: float
     lef_cmd_rad: float
     gravity_mps2: float
+    elevator_pos_rad: float
+    lef_pos_rad: float
     flags: int
 
 

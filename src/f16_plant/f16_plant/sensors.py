@@ -14,7 +14,8 @@ noise of the others.
 Defaults (``config/sensors_default.yaml`` in spirit, here as ``DEFAULT_CHANNELS``): tactical-grade
 IMU (gyro angle random walk 0.3 deg/sqrt(h) = 8.7e-5 rad/s/sqrt(Hz), bias 5 deg/h; accelerometer
 velocity random walk 0.05 m/s/sqrt(h) = 8.3e-4 m/s^2/sqrt(Hz), bias 1 mg), air data and vanes at
-100 Hz with 0.05 deg / 0.1 m/s class noise, INS attitude 1e-4 rad. Every channel has 20 ms of
+100 Hz with 0.05 deg / 0.1 m/s class noise, INS attitude 1e-4 rad, surface position transducers
+(elevator, LEF) 0.03 deg. Every channel has 20 ms of
 latency: with one 10 ms controller frame, 45 ms of transport delay and the 5 ms mean age of a
 100 Hz zero-order hold, the loop delay totals the thesis' 80 ms. The lags default to zero: the
 sensor and anti-alias dynamics are the control law's input filters, which are the analysis
@@ -34,12 +35,13 @@ from f16_plant.units import G0_MPS2
 
 SAMPLE_NAMES = ("p_rps", "q_rps", "r_rps", "fx_mps2", "fy_mps2", "fz_mps2", "nz_g", "vt_mps",
                 "qbar_pa", "ps_pa", "mach", "alt_m", "alpha_rad", "beta_rad", "phi_rad",
-                "theta_rad", "psi_rad")
+                "theta_rad", "psi_rad", "elevator_rad", "lef_rad")
 IS = {n: i for i, n in enumerate(SAMPLE_NAMES)}
 SAMPLE_UNITS = {"p_rps": "rad/s", "q_rps": "rad/s", "r_rps": "rad/s", "fx_mps2": "m/s^2",
                 "fy_mps2": "m/s^2", "fz_mps2": "m/s^2", "nz_g": "g", "vt_mps": "m/s",
                 "qbar_pa": "Pa", "ps_pa": "Pa", "mach": "1", "alt_m": "m", "alpha_rad": "rad",
-                "beta_rad": "rad", "phi_rad": "rad", "theta_rad": "rad", "psi_rad": "rad"}
+                "beta_rad": "rad", "phi_rad": "rad", "theta_rad": "rad", "psi_rad": "rad",
+                "elevator_rad": "rad", "lef_rad": "rad"}
 FAULT_KINDS = ("stuck", "bias", "runaway", "noise", "dropout")
 
 
@@ -83,6 +85,8 @@ DEFAULT_CHANNELS: tuple[ChannelSpec, ...] = (
     ChannelSpec("phi_rad", "phi_rad", 100.0, _D, 1.4e-5, 0.0, 1e-5),
     ChannelSpec("theta_rad", "theta_rad", 100.0, _D, 1.4e-5, 0.0, 1e-5),
     ChannelSpec("psi_rad", "psi_rad", 100.0, _D, 1.4e-5, 0.0, 1e-5),
+    ChannelSpec("elevator_rad", "elevator_pos_rad", 100.0, _D, 3e-5, 0.0, 1e-4),
+    ChannelSpec("lef_rad", "lef_pos_rad", 100.0, _D, 3e-5, 0.0, 1e-4),
 )
 
 

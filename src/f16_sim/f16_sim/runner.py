@@ -19,7 +19,7 @@ import numpy as np
 from f16_fcs.fcs import FlightControlSystem, PilotInput
 from f16_fcs.schedule import GainSchedule
 from f16_plant.plant import OUTPUT_NAMES, evaluate, rk4_step
-from f16_plant.sensors import SAMPLE_NAMES, SensorSuite
+from f16_plant.sensors import IS, SAMPLE_NAMES, SensorSuite
 from f16_plant.state import STATE_NAMES
 
 from f16_plant import nominal, status, trim
@@ -28,7 +28,8 @@ from f16_sim.scenario import Scenario
 CONTROL_DT_S = 0.01
 TRANSPORT_S = 0.010 + 0.045
 RECORD_EXTRA = ("t_s", "nz_cmd_g", "nz_target_g", "throttle_cmd", "elevator_cmd_rad", "aileron_cmd_rad",
-                "rudder_cmd_rad", "input_faults", "elevator_saturated", "autothrottle_on")
+                "rudder_cmd_rad", "input_faults", "elevator_saturated", "autothrottle_on", "alpha_hat_rad",
+                "alpha_used_rad", "alpha_model_rad", "aoa_residual_rad", "vane_failed")
 
 
 @dataclass
@@ -65,6 +66,11 @@ def run(sc: Scenario, schedule: GainSchedule | None = None, *, progress=None) ->
         sensors.update(k * dt, y)
     fcs = FlightControlSystem(schedule, xcg=sc.xcg, weight_factor=sc.weight_factor)
     fcs.lon.gain_scale = sc.gain_scale
+    est = None
+    if sc.estimator is not None:
+        from f16_estimator.estimator import AoaEstimator, load_estimator_settings
+        est = AoaEstimator(load_estimator_settings(**sc.estimator), CONTROL_DT_S,
+                           nominal().with_weight_factor(sc.weight_factor).with_xcg(sc.xcg))
     fcs.engage(sensors.sample(), elevator_rad=tr.elevator_rad, throttle=tr.throttle)
     t_grid = np.arange(0, n_steps, ratio) * dt
     nz_cmd = sc.channel("nz_cmd_g", t_grid)
@@ -85,6 +91,11 @@ def run(sc: Scenario, schedule: GainSchedule | None = None, *, progress=None) ->
         t = i * dt
         if i % ratio == 0:
             sample = sensors.sample()
+            eo = None
+            if est is not None:
+                eo = est.step(sample)
+                sample = sample.copy()
+                sample[IS["alpha_rad"]] = eo.alpha_used_rad
             at_on = t >= sc.autothrottle_on_s
             pilot = PilotInput(nz_cmd_g=float(nz_cmd[j]),
                                stick_force_n=None if force is None else float(force[j]),
@@ -96,8 +107,10 @@ def run(sc: Scenario, schedule: GainSchedule | None = None, *, progress=None) ->
             rec_y[j], rec_x[j], rec_s[j] = y, x, sample
             n_c = pilot.nz_cmd_g if force is None else fcs.lon.stick_to_nz(force[j])
             g_out = fcs.lon.gen.output(np.zeros(1))     # the target of the next frame
+            aoa = ((eo.alpha_hat_rad, eo.alpha_used_rad, eo.alpha_model_rad, eo.residual_rad, eo.vane_failed)
+                   if eo is not None else (np.nan,) * 5)
             rec_e[j] = (t, n_c, float(g_out[5]), cmd[0], cmd[1], cmd[2], cmd[3],
-                        fcs.status.input_faults, fcs.lon.saturated, at_on)
+                        fcs.status.input_faults, fcs.lon.saturated, at_on, *aoa)
             j += 1
             if progress is not None and j % 500 == 0:
                 progress(j / n_rec)

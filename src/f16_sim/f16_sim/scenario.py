@@ -13,6 +13,7 @@ ROS scenario node.
     faults: [{channel (a sensor channel), kind: stuck|bias|runaway|noise|dropout, start_s,
               duration_s (omit: to the end), value}]
     sensors: {seed (0), noise (true)}
+    estimator: true | {cz_scale, tau_s, order, ...}  fly the AoA estimator's output instead of the vane
     plant_dt_s (0.005)
     test: {gain_scale (1), extra_delay_s (0)}   hooks for the margin checks on the nonlinear loop
 Loading validates every field and raises ``ScenarioError`` naming it.
@@ -78,6 +79,7 @@ class Scenario:
     extra_delay_s: float = 0.0
     source: str = ""
     tags: tuple[str, ...] = field(default=())
+    estimator: dict | None = None          # None: the law flies the vane; else AoaEstimator overrides
 
     def channel(self, name: str, t) -> np.ndarray:
         out = np.zeros_like(np.asarray(t, dtype=float))
@@ -160,7 +162,21 @@ def parse(d: dict, source: str = "") -> Scenario:
                     bool(sens.get("noise", True)),
                     dt, _num(test, "gain_scale", "test.", default=1.0, positive=True),
                     _num(test, "extra_delay_s", "test.", default=0.0), source,
-                    tuple(str(t) for t in d.get("tags", []) or []))
+                    tuple(str(t) for t in d.get("tags", []) or []), _estimator(d.get("estimator")))
+
+
+def _estimator(e) -> dict | None:
+    if e is None or e is False:
+        return None
+    if e is True:
+        return {}
+    if not isinstance(e, dict):
+        raise ScenarioError(f"'estimator' must be true, false or a mapping of settings, got {e!r}")
+    allowed = {"order", "tau_s", "zeta", "cz_scale", "bias_time_s", "fade_s", "lookback_s"}
+    bad = set(e) - allowed
+    if bad:
+        raise ScenarioError(f"'estimator' has unknown settings {sorted(bad)} (allowed: {sorted(allowed)})")
+    return {k: (int(v) if k == "order" else _num(e, k, "estimator.", positive=True)) for k, v in e.items()}
 
 
 def load_scenario(path: str | Path) -> Scenario:

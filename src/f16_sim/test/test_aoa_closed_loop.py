@@ -1,0 +1,73 @@
+"""The AoA estimator in the nonlinear closed loop: 5 % Z-force model error, sensor noise and
+biases (f16_plant.sensors defaults), vane faults injected mid-manoeuvre."""
+
+import math
+
+import pytest
+from f16_sim.aoa_eval import FAULTS, aoa_metrics, manoeuvres, nominal_flights, with_fault
+from f16_sim.metrics import step_metrics
+from f16_sim.runner import run
+from f16_sim.scenario import parse
+
+from f16_fcs import load_schedule
+
+
+@pytest.fixture(scope="module")
+def gs():
+    return load_schedule()
+
+
+@pytest.fixture(scope="module")
+def pullup(gs):
+    sc = manoeuvres()["pullup_1to5g"]
+    return sc, run(sc, gs)
+
+
+def test_estimate_through_a_vane_failure_in_the_pullup(gs, pullup):
+    """10 deg vane bias step at 4 s in the 1 -> 5 g pull-up: the estimate's error over the run
+    RMS <= 1.0 deg and peak <= 2.5 deg; the stretch goal 0.5 / 1.5 deg is met too."""
+    sc, ref = pullup
+    r = run(with_fault(sc, "bias"), gs)
+    m = aoa_metrics(r, ref, 4.0)
+    assert not r.aborted and m["alpha_max_deg"] > 10.0            # it is a real 5 g pull-up
+    assert m["est_rms_deg"] <= 0.5 and m["est_peak_deg"] <= 1.5, m
+    assert m["used_peak_after_detection_deg"] <= 1.5, m
+
+
+@pytest.mark.parametrize("kind", list(FAULTS))
+def test_each_fault_is_detected_within_half_a_second(gs, pullup, kind):
+    """Detection latency from the injection (4 s, during the g ramp); Nz transient at the
+    switchover, against the same flight without fault, below 0.3 g."""
+    sc, ref = pullup
+    r = run(with_fault(sc, kind), gs)
+    m = aoa_metrics(r, ref, 4.0)
+    assert 0.0 < m["detection_latency_s"] <= 0.5, m
+    assert m["nz_transient_g"] < 0.3, m
+
+
+def test_no_false_alarm_in_30_min_of_manoeuvring(gs):
+    """45 flights of 40 s (doublets, 30 deg turns, 1 g pulses, three conditions, own seeds):
+    the monitor never trips; the largest residual stays well below the 3 deg threshold."""
+    flown, worst = 0.0, 0.0
+    for sc in nominal_flights():
+        r = run(sc, gs)
+        m = aoa_metrics(r)
+        assert not r.aborted and not m["false_alarm"], sc.name
+        flown += r["t_s"][-1] + 0.01
+        worst = max(worst, float(abs(r["aoa_residual_rad"][r["t_s"] > 0.5]).max()))
+    assert flown >= 1799.0
+    assert math.degrees(worst) < 1.5
+
+
+def test_the_law_keeps_its_step_response_on_the_estimate(gs):
+    """Vane dropout before a 0.5 g step at 15 000 ft / 500 ft/s: flying on the estimate, the step
+    error at 5 s stays within 0.02 g and the overshoot within 15 %."""
+    sc = parse({"schema_version": 1, "name": "step_on_estimate", "duration_s": 9.0,
+                "initial": {"altitude_m": 4572.0, "airspeed_mps": 152.4},
+                "inputs": [{"channel": "nz_cmd_g", "kind": "step", "start_s": 2.0, "amplitude": 0.5}],
+                "faults": [{"channel": "alpha_rad", "kind": "dropout", "start_s": 0.5}],
+                "estimator": {"cz_scale": 1.05}})
+    r = run(sc, gs)
+    assert r["vane_failed"][-1] > 0
+    m = step_metrics(r, 2.0, 0.5)
+    assert abs(m["error_at_5s_g"]) <= 0.02 and m["overshoot_pct"] <= 15.0, m
