@@ -7,6 +7,7 @@
   <maintainer email="f16-sil@example.org">F-16 SIL maintainers</maintainer>
   <license>Apache-2.0</license>
 
+  <exec_depend>f16_plant</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
