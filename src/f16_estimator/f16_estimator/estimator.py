@@ -101,10 +101,10 @@ class AoaEstimator:
                 self._good[n] = v
         g = self._good
         omega = np.array([g["p_rps"], g["q_rps"], g["r_rps"]])
-        if self._omega_prev is not None:
+        if self._omega_prev is not None and np.all(np.isfinite(np.r_[omega, self._omega_prev])):
             k = self.dt / (self.st.rate_filter_s + self.dt)
             self._omega_dot += k * ((omega - self._omega_prev) / self.dt - self._omega_dot)
-        self._omega_prev = omega
+        self._omega_prev = omega          # (no gyro sample yet: the derivative waits for two)
         f_cg = cg_specific_force(np.array([g["fx_mps2"], g["fy_mps2"], g["fz_mps2"]]), omega,
                                  self._omega_dot, self.r_acc)
         guess = self.filter.alpha if self.filter.initialised else s[IS["alpha_rad"]]

@@ -64,8 +64,11 @@ class ComplementaryFilter:
         return float(self.x[1]) if self.order == 2 else 0.0
 
     def step(self, alpha_model: float, alpha_rate: float) -> float:
-        """Advance one frame; a non-finite model AoA is skipped (the filter coasts on the rate)."""
+        """Advance one frame; a non-finite model AoA is skipped (the filter coasts on the rate).
+        The filter starts at the first finite model AoA (NaN until then)."""
         if not self.initialised:
+            if not math.isfinite(alpha_model):
+                return math.nan
             self.reset(alpha_model)
             return self.alpha
         if not math.isfinite(alpha_model):

@@ -146,3 +146,9 @@ def test_monitor_rate_check_and_latch():
         m.update(k * 0.01, x, x)
     assert m.failed and m.cause == "rate"
     assert m.update(1.0, 0.1, 0.1)                         # latched
+
+
+def test_filter_waits_for_a_finite_model_aoa():
+    f = ComplementaryFilter(3.0, 0.01)
+    assert math.isnan(f.step(math.nan, 0.0)) and not f.initialised
+    assert f.step(0.1, 0.0) == pytest.approx(0.1)
