@@ -131,3 +131,18 @@ def test_runs_are_reproducible(gs):
     assert np.array_equal(a["nz_g"], b["nz_g"])
     c = run(dataclasses.replace(sc, seed=5), gs)
     assert not np.array_equal(a["meas_q_rps"], c["meas_q_rps"])
+
+
+def test_climb_through_cells_on_the_autothrottle(gs):
+    """Climb from 5 000 ft on the autothrottle (180 m/s): it passes the 10 000 and 20 000 ft
+    schedule nodes, the speed stays within 5 m/s of the reference, and Nz (high-passed by a 2 s
+    moving average) moves by less than 0.05 g within 1.5 s of each node."""
+    r = run(load_scenario("climb_through_cells"), gs)
+    assert not r.aborted
+    t, nz, alt = r["t_s"], r["nz_g"], r["alt_m"]
+    assert np.max(np.abs(r["vt_mps"][t > 10] - 180.0)) < 5.0
+    hp = nz - np.convolve(nz, np.ones(200) / 200, mode="same")
+    for node in (3048.0, 6096.0):
+        assert alt.max() > node, node
+        tc = t[np.argmax(alt >= node)]
+        assert np.max(np.abs(hp[(t > tc - 1.5) & (t < tc + 1.5)])) < 0.05, node
