@@ -48,6 +48,16 @@ def _loop_response(d: PointDesign, st: AnalysisSettings, w: np.ndarray) -> np.nd
     return -(kc * g).sum(axis=1)
 
 
+def _save(fig, axes, out: Path, name: str) -> str:
+    """Grid the axes, write the figure as ``out/name`` and close it; returns ``name``."""
+    for a in axes:
+        a.grid(True, which="both", alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(out / name, dpi=110)
+    plt.close(fig)
+    return name
+
+
 def _fig_bode_nichols(run: DesignRun, picks: list[PointDesign], out: Path) -> str:
     w = np.logspace(-2, 2, 800)
     fig, ax = plt.subplots(1, 3, figsize=(16, 4.8))
@@ -69,12 +79,7 @@ def _fig_bode_nichols(run: DesignRun, picks: list[PointDesign], out: Path) -> st
         ax[2].plot(-180 + 360 * k, 0, "r+", ms=12)
     ax[2].set(xlabel="phase (deg)", ylabel="gain (dB)", title="Nichols (exact 80 ms delay)", ylim=(-40, 40))
     ax[0].legend(fontsize=7)
-    for a in ax:
-        a.grid(True, which="both", alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(out / "bode_nichols.png", dpi=110)
-    plt.close(fig)
-    return "bode_nichols.png"
+    return _save(fig, ax, out, "bode_nichols.png")
 
 
 def _fig_maps(run: DesignRun, out: Path) -> str:
@@ -102,10 +107,7 @@ def _fig_maps(run: DesignRun, out: Path) -> str:
         a.set_yticks(range(len(g.altitude_m)), [f"{h / FT:,.0f}" for h in g.altitude_m])
         a.set(xlabel="Mach", ylabel="altitude (ft)", title=f"{title}, xcg {xcg}, W x{wf}")
         fig.colorbar(im, ax=a)
-    fig.tight_layout()
-    fig.savefig(out / "maps.png", dpi=110)
-    plt.close(fig)
-    return "maps.png"
+    return _save(fig, [], out, "maps.png")
 
 
 def _fig_steps(picks: list[PointDesign], out: Path) -> str:
@@ -121,12 +123,7 @@ def _fig_steps(picks: list[PointDesign], out: Path) -> str:
     ax[1].set(xlabel="time (s)", ylabel="q (deg/s)")
     ax[2].set(xlabel="time (s)", ylabel="elevator (deg)")
     ax[0].legend(fontsize=7)
-    for a in ax:
-        a.grid(True, alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(out / "steps.png", dpi=110)
-    plt.close(fig)
-    return "steps.png"
+    return _save(fig, ax, out, "steps.png")
 
 
 def _fig_zeros(d: PointDesign, out: Path) -> str:
@@ -149,12 +146,7 @@ def _fig_zeros(d: PointDesign, out: Path) -> str:
     ax[1].set(xlabel="long-period zero a_z * T_theta2", ylabel="worst gain margin (dB)",
               title=f"chosen: CAP target {ch.cap_target}, a_z T_theta2 {ch.a_over_theta2}")
     ax[0].legend(fontsize=7)
-    for a in ax:
-        a.grid(True, alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(out / "target_zeros.png", dpi=110)
-    plt.close(fig)
-    return "target_zeros.png"
+    return _save(fig, ax, out, "target_zeros.png")
 
 
 def _picks(run: DesignRun) -> list[PointDesign]:

@@ -30,7 +30,6 @@ from __future__ import annotations
 import dataclasses
 from dataclasses import dataclass
 
-import control as ct
 import numpy as np
 
 from f16_fcs.schedule import MEASUREMENTS
@@ -115,13 +114,6 @@ class Controller:
         ix = np.ix_(keep, keep)
         return Controller(self.a[ix], self.b_y[keep], self.b_r[keep], self.c[:, keep], self.d_y,
                           self.d_r, tuple(self.state_names[i] for i in keep))
-
-    def ss(self, *, with_command: bool = False) -> ct.StateSpace:
-        b = np.hstack([self.b_y, self.b_r]) if with_command else self.b_y
-        d = np.hstack([self.d_y, self.d_r]) if with_command else self.d_y
-        inputs = list(MEASUREMENTS) + (["nz_cmd_g"] if with_command else [])
-        return ct.ss(self.a, b, self.c, d, states=list(self.state_names), inputs=inputs,
-                     outputs=["elevator_cmd_rad"], name="emf_controller")
 
 
 def linear_controller(p: LawPoint) -> Controller:

@@ -139,6 +139,7 @@ class SensorSuite:
         self._rng = np.random.default_rng(seed)
         self._fault_rng = np.random.default_rng(seed + 1_000_003)   # fault noise: own stream
         self.faults = tuple(faults)
+        self._fault_ch = [[ch.name for ch in self.channels].index(f.channel) for f in self.faults]
         self._stuck = {}
 
     def update(self, t_s: float, truth: np.ndarray) -> None:
@@ -155,8 +156,7 @@ class SensorSuite:
         self._lagged += self._alpha * (x - self._lagged)
         due = (self._k % self._period) == 0
         meas = self._lagged + self._bias + self._sigma * noise
-        for f in self.faults:
-            j = self._index(f.channel)
+        for f, j in zip(self.faults, self._fault_ch):
             if not f.start_s <= t_s < f.start_s + f.duration_s:
                 continue
             if f.kind == "stuck":
@@ -173,9 +173,6 @@ class SensorSuite:
         meas = np.where(q > 0, np.round(meas / np.where(q > 0, q, 1.0)) * q, meas)
         self._held = np.where(due, meas, self._held)
         self._ring[self._k % self._n] = self._held
-
-    def _index(self, name: str) -> int:
-        return [c.name for c in self.channels].index(name)
 
     def sample(self) -> np.ndarray:
         """The latest delivered measurements (NaN until the first sample has aged its latency)."""

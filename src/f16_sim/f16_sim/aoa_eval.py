@@ -139,7 +139,8 @@ def evaluate(schedule: GainSchedule | None = None, *, long: bool = True, progres
             progress(name)
     if long:
         alarms, flown, worst = 0, 0.0, 0.0
-        for sc in nominal_flights():
+        flights = nominal_flights()
+        for sc in flights:
             r = run(sc, schedule)
             m = aoa_metrics(r)
             alarms += int(m["false_alarm"])
@@ -147,7 +148,7 @@ def evaluate(schedule: GainSchedule | None = None, *, long: bool = True, progres
             worst = max(worst, float(np.nanmax(np.abs(r["aoa_residual_rad"]))))
             if progress:
                 progress(sc.name)
-        out["nominal_30min"] = {"flights": len(nominal_flights()), "flown_s": flown, "false_alarms": alarms,
+        out["nominal_30min"] = {"flights": len(flights), "flown_s": flown, "false_alarms": alarms,
                                 "max_abs_residual_deg": math.degrees(worst), "false_alarm": alarms > 0}
     return {"metrics": out, "runs": runs}
 

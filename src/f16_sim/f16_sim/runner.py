@@ -1,9 +1,9 @@
 """The offline closed-loop runner: plant (RK4) + sensors + flight control system in lockstep.
 
 Order in each plant step of ``plant_dt_s`` (default 5 ms), the same order the ROS graph keeps:
-on a controller frame (every 10 ms) the FCS reads the sensor sample delivered now and computes
-its commands, which reach the actuators ``TRANSPORT_S`` later (one 10 ms computation frame plus
-45 ms of transport); then the plant advances one step with the commands that have arrived and
+on a controller frame (every ``FcsConfig.dt_s``, 10 ms by default) the FCS reads the sensor
+sample delivered now and computes its commands, which reach the actuators one frame plus
+``TRANSPORT_S`` (45 ms) later; then the plant advances one step with the commands that have arrived and
 the sensors sample the new outputs. With the sensors' 20 ms latency and the 5 ms mean age of the
 100 Hz hold, the loop delay is the design's 80 ms (``extra_delay_s`` adds to the elevator's, for
 the margin tests of the longitudinal loop).
@@ -25,8 +25,7 @@ from f16_plant.state import STATE_NAMES
 from f16_plant import nominal, status, trim
 from f16_sim.scenario import Scenario
 
-CONTROL_DT_S = 0.01
-TRANSPORT_S = 0.010 + 0.045
+TRANSPORT_S = 0.045             # after the one-frame computation delay
 RECORD_EXTRA = ("t_s", "nz_cmd_g", "nz_target_g", "throttle_cmd", "elevator_cmd_rad", "aileron_cmd_rad",
                 "rudder_cmd_rad", "input_faults", "elevator_saturated", "autothrottle_on", "alpha_hat_rad",
                 "alpha_used_rad", "alpha_model_rad", "aoa_residual_rad", "vane_failed")
@@ -55,8 +54,13 @@ def run(sc: Scenario, schedule: GainSchedule | None = None, *, progress=None) ->
     params = nominal().with_weight_factor(sc.weight_factor).with_xcg(sc.xcg)
     prm = params.packed
     tr = trim(params, altitude_m=sc.altitude_m, airspeed_mps=sc.airspeed_mps, gamma_rad=sc.gamma_rad)
+    fcs = FlightControlSystem(schedule, xcg=sc.xcg, weight_factor=sc.weight_factor)
+    fcs.lon.gain_scale = sc.gain_scale
+    frame = fcs.cfg.dt_s
     dt = sc.plant_dt_s
-    ratio = int(round(CONTROL_DT_S / dt))
+    ratio = int(round(frame / dt))
+    if ratio < 1 or abs(ratio * dt - frame) > 1e-12:
+        raise ValueError(f"plant step {dt} s must divide the controller frame {frame} s")
     n_steps = int(round(sc.duration_s / dt))
     x, applied = tr.x.copy(), tr.u.copy()
     _, _, y = evaluate(x, applied, prm, math.nan)
@@ -64,12 +68,10 @@ def run(sc: Scenario, schedule: GainSchedule | None = None, *, progress=None) ->
     n_pre = int(round(0.1 / dt))
     for k in range(-n_pre, 0):                      # 100 ms of sensor history at the trim
         sensors.update(k * dt, y)
-    fcs = FlightControlSystem(schedule, xcg=sc.xcg, weight_factor=sc.weight_factor)
-    fcs.lon.gain_scale = sc.gain_scale
     est = None
     if sc.estimator is not None:
         from f16_estimator.estimator import AoaEstimator, load_estimator_settings
-        est = AoaEstimator(load_estimator_settings(**sc.estimator), CONTROL_DT_S,
+        est = AoaEstimator(load_estimator_settings(**sc.estimator), frame,
                            nominal().with_weight_factor(sc.weight_factor).with_xcg(sc.xcg))
     fcs.engage(sensors.sample(), elevator_rad=tr.elevator_rad, throttle=tr.throttle)
     t_grid = np.arange(0, n_steps, ratio) * dt
@@ -84,7 +86,7 @@ def run(sc: Scenario, schedule: GainSchedule | None = None, *, progress=None) ->
     rec_e = np.full((n_rec, len(RECORD_EXTRA)), np.nan)
     queue: deque = deque()
     elev_queue: deque = deque()                     # the elevator's own extra delay (margin tests)
-    delay = TRANSPORT_S
+    delay = frame + TRANSPORT_S
     aborted = ""
     j = 0
     for i in range(n_steps):
