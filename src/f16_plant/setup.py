@@ -28,6 +28,7 @@ setup(
             "f16-trim = f16_plant.cli.trim_cli:main",
             "f16-linearize = f16_plant.cli.linearize_cli:main",
             "f16-open-loop = f16_plant.cli.open_loop:main",
+            "plant_node = f16_plant.ros.plant_node:run",
         ],
     },
 )

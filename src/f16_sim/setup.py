@@ -21,5 +21,6 @@ setup(
     license="Apache-2.0",
     tests_require=["pytest"],
     entry_points={"console_scripts": ["f16-scenario = f16_sim.cli.scenario_cli:main",
-                                      "f16-aoa-eval = f16_sim.cli.aoa_eval_cli:main"]},
+                                      "f16-aoa-eval = f16_sim.cli.aoa_eval_cli:main",
+                                      "scenario_node = f16_sim.ros.scenario_node:run"]},
 )

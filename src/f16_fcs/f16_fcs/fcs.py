@@ -173,3 +173,13 @@ class FlightControlSystem:
         self.status.scheduling_clamped = self.schedule.clamped(d["ps_pa"], d["mach"], st.xcg,
                                                                st.weight_factor)
         return np.array([self.throttle, de, da, dr])
+
+    def frame_record(self, pilot: PilotInput, cmd: np.ndarray) -> tuple:
+        """What a frame logs after ``step``: (Nz command g, command-model target of the next frame g,
+        throttle, elevator rad, aileron rad, rudder rad, input-fault bits, elevator saturated,
+        autothrottle on)."""
+        n_c = pilot.nz_cmd_g if pilot.stick_force_n is None else self.lon.stick_to_nz(pilot.stick_force_n)
+        g_out = self.lon.gen.output(np.zeros(1))
+        return (n_c, float(g_out[5]), cmd[0], cmd[1], cmd[2], cmd[3], self.status.input_faults,
+                self.lon.saturated, pilot.autothrottle)
+

@@ -138,9 +138,8 @@ class SensorSuite:
         self._k = -1
         self._rng = np.random.default_rng(seed)
         self._fault_rng = np.random.default_rng(seed + 1_000_003)   # fault noise: own stream
-        self.faults = tuple(faults)
-        self._fault_ch = [[ch.name for ch in self.channels].index(f.channel) for f in self.faults]
-        self._stuck = {}
+        self._stuck: dict = {}
+        self.set_faults(tuple(faults))
 
     def update(self, t_s: float, truth: np.ndarray) -> None:
         """Feed the plant outputs (``plant.OUTPUT_NAMES`` order) at time ``t_s``."""
@@ -174,18 +173,44 @@ class SensorSuite:
         self._held = np.where(due, meas, self._held)
         self._ring[self._k % self._n] = self._held
 
-    def sample(self) -> np.ndarray:
-        """The latest delivered measurements (NaN until the first sample has aged its latency)."""
+    def set_faults(self, faults: tuple[Fault, ...]) -> None:
+        """Replace the fault list (times in the suite's time base, s); a fault already active
+        keeps its stuck value only if the same ``Fault`` object stays in the list."""
+        self.faults = tuple(faults)
+        self._fault_ch = [[ch.name for ch in self.channels].index(f.channel) for f in self.faults]
+        self._stuck = {k: v for k, v in self._stuck.items() if k in {id(f) for f in self.faults}}
+
+    def channel_values(self) -> np.ndarray:
+        """The delivered value of each channel now (``CHANNEL_NAMES`` order; NaN before the first)."""
         rows = (self._k - self._lat) % self._n
         vals = self._ring[rows, self._cols]
-        vals = np.where(self._k - self._lat >= 0, vals, np.nan)
-        out = np.empty(len(SAMPLE_NAMES))
-        out[_CH_POS] = vals
-        out[IS["nz_g"]] = -vals[IS_CH["fz_mps2"]] / G0_MPS2
-        return out
+        return np.where(self._k - self._lat >= 0, vals, np.nan)
+
+    def delivered(self) -> tuple[np.ndarray, np.ndarray]:
+        """Which channels delivered a new sample at the latest ``update`` (bool, ``CHANNEL_NAMES``
+        order) and how many plant steps ago each delivered value was measured (its latency)."""
+        age = self._k - self._lat
+        return (age >= 0) & (age % self._period == 0), self._lat.copy()
+
+    def sample(self) -> np.ndarray:
+        """The latest delivered measurements (NaN until the first sample has aged its latency)."""
+        return assemble_sample(self.channel_values())
 
 
-IS_CH = {n: i for i, n in enumerate(n for n in SAMPLE_NAMES if n != "nz_g")}
+CHANNEL_NAMES = tuple(n for n in SAMPLE_NAMES if n != "nz_g")     # the measured channels
+
+
+def assemble_sample(channel_values: np.ndarray) -> np.ndarray:
+    """The sensor sample (``SAMPLE_NAMES`` order) from the channel values (``CHANNEL_NAMES``
+    order): nz_g = -fz / g0 from the accelerometer."""
+    vals = np.asarray(channel_values, dtype=float)
+    out = np.empty(len(SAMPLE_NAMES))
+    out[_CH_POS] = vals
+    out[IS["nz_g"]] = -vals[IS_CH["fz_mps2"]] / G0_MPS2
+    return out
+
+
+IS_CH = {n: i for i, n in enumerate(CHANNEL_NAMES)}
 _CH_POS = np.array([IS[n] for n in IS_CH])          # channel j -> its place in the sample
 
 
@@ -212,3 +237,17 @@ def channels_with(**changes: dict) -> tuple[ChannelSpec, ...]:
     if unknown:
         raise ValueError(f"unknown sensor channels {sorted(unknown)}")
     return tuple(out)
+
+
+def fault_from_dict(d: dict) -> Fault:
+    """A ``Fault`` from its scenario-file form {channel, kind, start_s, duration_s (omit: to the
+    end), value (0)}; raises ValueError naming the bad field."""
+    if not isinstance(d, dict):
+        raise ValueError(f"a fault must be a mapping, got {d!r}")
+    unknown = set(d) - {"channel", "kind", "start_s", "duration_s", "value"}
+    if unknown or "start_s" not in d:
+        raise ValueError(f"fault {d!r}: needs channel, kind, start_s (unknown keys {sorted(unknown)})")
+    vals = {k: float(d[k]) for k in ("start_s", "duration_s", "value") if k in d}
+    if any(math.isnan(v) for v in vals.values()) or math.isinf(vals["start_s"]):
+        raise ValueError(f"fault {d!r}: times and value must be numbers")
+    return Fault(str(d.get("channel")), str(d.get("kind")), **vals)

@@ -12,20 +12,19 @@ the margin tests of the longitudinal loop).
 from __future__ import annotations
 
 import math
-from collections import deque
 from dataclasses import dataclass, field
 
 import numpy as np
 from f16_fcs.fcs import FlightControlSystem, PilotInput
 from f16_fcs.schedule import GainSchedule
-from f16_plant.plant import OUTPUT_NAMES, evaluate, rk4_step
-from f16_plant.sensors import IS, SAMPLE_NAMES, SensorSuite
+from f16_plant.plant import OUTPUT_NAMES
+from f16_plant.sensors import IS, SAMPLE_NAMES
+from f16_plant.simulation import TRANSPORT_S, PlantSimulation
 from f16_plant.state import STATE_NAMES
 
-from f16_plant import nominal, status, trim
 from f16_sim.scenario import Scenario
 
-TRANSPORT_S = 0.045             # after the one-frame computation delay
+__all__ = ["RECORD_EXTRA", "TRANSPORT_S", "RunResult", "run", "pilot_inputs"]
 RECORD_EXTRA = ("t_s", "nz_cmd_g", "nz_target_g", "throttle_cmd", "elevator_cmd_rad", "aileron_cmd_rad",
                 "rudder_cmd_rad", "input_faults", "elevator_saturated", "autothrottle_on", "alpha_hat_rad",
                 "alpha_used_rad", "alpha_model_rad", "aoa_residual_rad", "vane_failed")
@@ -51,84 +50,47 @@ def run(sc: Scenario, schedule: GainSchedule | None = None, *, progress=None) ->
     """Fly ``sc``; ``progress`` is an optional callable(fraction) for a progress bar."""
     import time
     t_wall = time.perf_counter()
-    params = nominal().with_weight_factor(sc.weight_factor).with_xcg(sc.xcg)
-    prm = params.packed
-    tr = trim(params, altitude_m=sc.altitude_m, airspeed_mps=sc.airspeed_mps, gamma_rad=sc.gamma_rad)
     fcs = FlightControlSystem(schedule, xcg=sc.xcg, weight_factor=sc.weight_factor)
     fcs.lon.gain_scale = sc.gain_scale
     frame = fcs.cfg.dt_s
     dt = sc.plant_dt_s
-    ratio = int(round(frame / dt))
-    if ratio < 1 or abs(ratio * dt - frame) > 1e-12:
-        raise ValueError(f"plant step {dt} s must divide the controller frame {frame} s")
+    sim = PlantSimulation(altitude_m=sc.altitude_m, airspeed_mps=sc.airspeed_mps, gamma_rad=sc.gamma_rad,
+                          xcg=sc.xcg, weight_factor=sc.weight_factor, dt_s=dt, frame_s=frame, seed=sc.seed,
+                          faults=sc.faults, noise=sc.noise, extra_elevator_delay_s=sc.extra_delay_s)
+    tr, ratio = sim.trim, sim.ratio
     n_steps = int(round(sc.duration_s / dt))
-    x, applied = tr.x.copy(), tr.u.copy()
-    _, _, y = evaluate(x, applied, prm, math.nan)
-    sensors = SensorSuite(dt, seed=sc.seed, faults=sc.faults, noise=sc.noise)
-    n_pre = int(round(0.1 / dt))
-    for k in range(-n_pre, 0):                      # 100 ms of sensor history at the trim
-        sensors.update(k * dt, y)
     est = None
     if sc.estimator is not None:
         from f16_estimator.estimator import AoaEstimator, load_estimator_settings
-        est = AoaEstimator(load_estimator_settings(**sc.estimator), frame,
-                           nominal().with_weight_factor(sc.weight_factor).with_xcg(sc.xcg))
-    fcs.engage(sensors.sample(), elevator_rad=tr.elevator_rad, throttle=tr.throttle)
+        est = AoaEstimator(load_estimator_settings(**sc.estimator), frame, sim.params)
+    fcs.engage(sim.sensors.sample(), elevator_rad=tr.elevator_rad, throttle=tr.throttle)
     t_grid = np.arange(0, n_steps, ratio) * dt
-    nz_cmd = sc.channel("nz_cmd_g", t_grid)
-    force = sc.channel("stick_force_n", t_grid) if sc.uses("stick_force_n") else None
-    roll = sc.channel("roll_rate_cmd_rps", t_grid)
-    thr = tr.throttle + sc.channel("throttle", t_grid)
+    pilots = pilot_inputs(sc, t_grid, tr.throttle)
     n_rec = len(t_grid)
     rec_y = np.full((n_rec, len(OUTPUT_NAMES)), np.nan)
     rec_x = np.full((n_rec, len(STATE_NAMES)), np.nan)
     rec_s = np.full((n_rec, len(SAMPLE_NAMES)), np.nan)
     rec_e = np.full((n_rec, len(RECORD_EXTRA)), np.nan)
-    queue: deque = deque()
-    elev_queue: deque = deque()                     # the elevator's own extra delay (margin tests)
-    delay = frame + TRANSPORT_S
-    aborted = ""
     j = 0
     for i in range(n_steps):
         t = i * dt
         if i % ratio == 0:
-            sample = sensors.sample()
+            sample = sim.sensors.sample()
             eo = None
             if est is not None:
                 eo = est.step(sample)
                 sample = sample.copy()
                 sample[IS["alpha_rad"]] = eo.alpha_used_rad
-            at_on = t >= sc.autothrottle_on_s
-            pilot = PilotInput(nz_cmd_g=float(nz_cmd[j]),
-                               stick_force_n=None if force is None else float(force[j]),
-                               roll_rate_cmd_rps=float(roll[j]), throttle=float(thr[j]),
-                               autothrottle=at_on, speed_ref_mps=sc.speed_ref_mps)
+            pilot = pilots(j)
             cmd = fcs.step(sample, pilot)
-            queue.append((t + delay - 1e-9, cmd))
-            elev_queue.append((t + delay + sc.extra_delay_s - 1e-9, float(cmd[1])))
-            rec_y[j], rec_x[j], rec_s[j] = y, x, sample
-            n_c = pilot.nz_cmd_g if force is None else fcs.lon.stick_to_nz(force[j])
-            g_out = fcs.lon.gen.output(np.zeros(1))     # the target of the next frame
-            aoa = ((eo.alpha_hat_rad, eo.alpha_used_rad, eo.alpha_model_rad, eo.residual_rad, eo.vane_failed)
-                   if eo is not None else (np.nan,) * 5)
-            rec_e[j] = (t, n_c, float(g_out[5]), cmd[0], cmd[1], cmd[2], cmd[3],
-                        fcs.status.input_faults, fcs.lon.saturated, at_on, *aoa)
+            sim.command(t, cmd)
+            rec_y[j], rec_x[j], rec_s[j] = sim.y, sim.x, sample
+            rec_e[j] = (t, *fcs.frame_record(pilot, cmd), *aoa_record(eo))
             j += 1
             if progress is not None and j % 500 == 0:
                 progress(j / n_rec)
-        while queue and queue[0][0] <= t:
-            de = applied[1]
-            applied = queue.popleft()[1].copy()
-            applied[1] = de
-        while elev_queue and elev_queue[0][0] <= t:
-            applied[1] = elev_queue.popleft()[1]
-        x_new, flags = rk4_step(x, applied, prm, dt, math.nan)
-        if flags & status.HARD:
-            aborted = f"t = {t:.2f} s: {status.describe(flags)}"
+        if not sim.advance():
             break
-        x = x_new
-        _, _, y = evaluate(x, applied, prm, math.nan)
-        sensors.update(t + dt, y)
     signals = {"t_s": t_grid[:j]}
     for k, n in enumerate(OUTPUT_NAMES):
         signals[n] = rec_y[:j, k]
@@ -140,5 +102,29 @@ def run(sc: Scenario, schedule: GainSchedule | None = None, *, progress=None) ->
         signals[n] = rec_e[:j, k]
     trim_info = {"alpha_rad": tr.alpha_rad, "elevator_rad": tr.elevator_rad, "throttle": tr.throttle,
                  "qbar_pa": tr.qbar_pa, "mach": tr.mach}
-    return RunResult(sc, signals, aborted, trim_info, time.perf_counter() - t_wall)
+    return RunResult(sc, signals, sim.aborted, trim_info, time.perf_counter() - t_wall)
 
+
+
+def pilot_inputs(sc: Scenario, t_grid: np.ndarray, trim_throttle: float):
+    """The scenario's pilot inputs on the frame times ``t_grid`` (s): a function frame index ->
+    ``PilotInput`` (the same arithmetic for the whole grid or one frame at a time)."""
+    t_grid = np.atleast_1d(np.asarray(t_grid, dtype=float))
+    nz_cmd = sc.channel("nz_cmd_g", t_grid)
+    force = sc.channel("stick_force_n", t_grid) if sc.uses("stick_force_n") else None
+    roll = sc.channel("roll_rate_cmd_rps", t_grid)
+    thr = trim_throttle + sc.channel("throttle", t_grid)
+
+    def at(j: int) -> PilotInput:
+        return PilotInput(nz_cmd_g=float(nz_cmd[j]), stick_force_n=None if force is None else float(force[j]),
+                          roll_rate_cmd_rps=float(roll[j]), throttle=float(thr[j]),
+                          autothrottle=bool(t_grid[j] >= sc.autothrottle_on_s),
+                          speed_ref_mps=sc.speed_ref_mps)
+    return at
+
+
+def aoa_record(eo) -> tuple:
+    """RECORD_EXTRA's estimator entries (NaN when the law flies the vane)."""
+    if eo is None:
+        return (np.nan,) * 5
+    return eo.alpha_hat_rad, eo.alpha_used_rad, eo.alpha_model_rad, eo.residual_rad, eo.vane_failed

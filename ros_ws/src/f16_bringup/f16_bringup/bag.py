@@ -1,0 +1,115 @@
+"""Reading a SIL bag (rosbag2 directory, MCAP or sqlite3) with ``rosbags``: per-topic counts and
+messages, the measured sensor latency (log time - header stamp), and the flight's time
+histories under the offline runner's signal names (``f16_sim.runner.RunResult``).
+
+Signals are aligned on the plant's frame ticks (/plant/frame): truth from /truth/state, the
+sample the law read from the sensor message each tick names (its last stamp per topic), with the
+AoA replaced by the estimator's selection when the law flew it, and the law's commands and
+status at the tick.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from f16_plant.ros.topics import (AOA, COMMAND, FCS_STATUS, FRAME, SENSOR, SENSOR_TOPICS, TRIM, TRUTH)
+from f16_plant.sensors import CHANNEL_NAMES, IS, IS_CH, SAMPLE_NAMES, assemble_sample
+from rosbags.highlevel import AnyReader
+
+
+@dataclass
+class Msg:
+    log_ns: int
+    stamp_ns: int
+    msg: object
+
+
+def _stamp(m) -> int:
+    h = getattr(m, "header", None)
+    if h is not None:
+        return h.stamp.sec * 1_000_000_000 + h.stamp.nanosec
+    c = getattr(m, "clock", None)
+    return c.sec * 1_000_000_000 + c.nanosec if c is not None else -1
+
+
+def read_bag(path: str | Path, topics: list[str] | None = None) -> dict[str, list[Msg]]:
+    """All messages of ``topics`` (None: all) by topic, in log order."""
+    out: dict[str, list[Msg]] = {}
+    with AnyReader([Path(path)]) as r:
+        conns = [c for c in r.connections if topics is None or c.topic in topics]
+        for c in r.connections:
+            out.setdefault(c.topic, [])
+        for conn, t_ns, raw in r.messages(connections=conns):
+            m = r.deserialize(raw, conn.msgtype)
+            out[conn.topic].append(Msg(t_ns, _stamp(m), m))
+    return out
+
+
+def bag_counts(path: str | Path) -> dict[str, int]:
+    """Messages per topic, from the bag's metadata."""
+    with AnyReader([Path(path)]) as r:
+        n: dict[str, int] = {}
+        for c in r.connections:
+            n[c.topic] = n.get(c.topic, 0) + c.msgcount
+        return n
+
+
+def sensor_latency(msgs: dict[str, list[Msg]]) -> dict[str, np.ndarray]:
+    """Log time - stamp (s) of every message on each sensor topic, after flight time 0."""
+    warm = _warm_ns(msgs)
+    return {t: np.array([(m.log_ns - m.stamp_ns) * 1e-9 for m in msgs.get(t, []) if m.stamp_ns >= warm])
+            for t in SENSOR}
+
+
+def _warm_ns(msgs) -> int:
+    tr = msgs[TRIM][0].msg
+    return round(dict(zip(tr.name, tr.position))["warmup_s"] * 1e9)
+
+
+def _named(msgs: list[Msg]) -> tuple[dict[int, dict[str, float]]]:
+    return {m.stamp_ns: dict(zip(m.msg.name, m.msg.position)) for m in msgs}
+
+
+def flight_signals(msgs: dict[str, list[Msg]]) -> dict[str, np.ndarray]:
+    """Time histories at the frame ticks from flight time 0, named as ``RunResult.signals``."""
+    warm = _warm_ns(msgs)
+    ticks = [m for m in msgs[FRAME] if m.stamp_ns >= warm]
+    truth, aoa = _named(msgs[TRUTH]), _named(msgs.get(AOA, []))
+    cmd, st = _named(msgs.get(COMMAND, [])), _named(msgs.get(FCS_STATUS, []))
+    by_stamp = {t.name: {m.stamp_ns: m.msg for m in msgs.get(t.name, [])} for t in SENSOR_TOPICS}
+    tick_ns = [m.stamp_ns for m in ticks if m.stamp_ns in truth]
+    sig: dict[str, list] = {"t_s": [(n - warm) * 1e-9 for n in tick_ns]}
+    from f16_plant.ros.topics import decode
+    vals = np.full(len(CHANNEL_NAMES), np.nan)
+    samples = []
+    for m in ticks:
+        if m.stamp_ns not in truth:
+            continue
+        for name, last_s in zip(m.msg.name, m.msg.position):
+            msg = by_stamp[name].get(round(last_s * 1e9)) if last_s >= 0 else None
+            if msg is not None:
+                vals[[IS_CH[c] for c in SENSOR[name].channels]] = decode(SENSOR[name], msg)
+        samples.append(assemble_sample(vals))
+    s = np.array(samples)
+    for k in truth[tick_ns[0]]:
+        sig[k] = [truth[n][k] for n in tick_ns]
+    nan = math.nan
+    used = np.array([aoa.get(n, {}).get("alpha_used_rad", nan) for n in tick_ns])
+    flew_est = np.any(np.isfinite(used))
+    if flew_est:
+        s[:, IS["alpha_rad"]] = used
+    for k, n in enumerate(SAMPLE_NAMES):
+        sig["meas_" + n] = s[:, k]
+    pairs = {"nz_cmd_g": (st, "nz_cmd_g"), "nz_target_g": (st, "nz_target_g"), "throttle_cmd": (cmd, "throttle"),
+             "elevator_cmd_rad": (cmd, "elevator_rad"), "aileron_cmd_rad": (cmd, "aileron_rad"),
+             "rudder_cmd_rad": (cmd, "rudder_rad"), "input_faults": (st, "input_faults"),
+             "elevator_saturated": (st, "elevator_saturated"), "autothrottle_on": (st, "autothrottle_on"),
+             "failsafe": (st, "failsafe"), "alpha_hat_rad": (aoa, "alpha_hat_rad"),
+             "alpha_used_rad": (aoa, "alpha_used_rad"), "alpha_model_rad": (aoa, "alpha_model_rad"),
+             "aoa_residual_rad": (aoa, "residual_rad"), "vane_failed": (aoa, "vane_failed")}
+    for k, (src, key) in pairs.items():
+        sig[k] = [src.get(n, {}).get(key, nan) for n in tick_ns]
+    return {k: np.asarray(v, dtype=float) for k, v in sig.items()}

@@ -1,0 +1,94 @@
+"""The recorder node: what ``ros2 bag record -a`` does, with ``rosbags`` (no rosbag2_py here).
+
+Every ``poll_s`` of wall time it looks for new topics and subscribes to each with the QoS of its
+publishers (reliable / transient local only if all of them are), taking the serialized CDR
+bytes (no deserialisation) and writing them to a rosbag2 directory (MCAP storage +
+metadata.yaml). The log time of a message is the latest /clock received (sim time). The bag
+is closed on SIGINT / SIGTERM; the per-topic counts go to ``counts_file``.
+"""
+
+from __future__ import annotations
+
+import json
+from collections import Counter
+from pathlib import Path
+
+from f16_plant.ros.node_util import NodeStartError, declare, main
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.serialization import deserialize_message
+from rosbags.rosbag2 import StoragePlugin, Writer
+from rosbags.typesys import Stores, get_typestore
+from rosgraph_msgs.msg import Clock
+
+
+class RecorderNode(Node):
+    def __init__(self, **kw):
+        super().__init__("recorder", **kw)
+        bag = declare(self, "bag_dir", "", "rosbag2 directory to create (must not exist)")
+        self.counts_file = declare(self, "counts_file", "", "JSON file for the per-topic message counts")
+        poll = declare(self, "poll_s", 0.2, "topic discovery period (wall s)", lo=0.01, hi=10.0)
+        if not bag:
+            raise NodeStartError("parameter bag_dir is required")
+        if Path(bag).exists():
+            raise NodeStartError(f"bag_dir {bag} exists; rosbag2 needs a new directory")
+        Path(bag).parent.mkdir(parents=True, exist_ok=True)
+        self.ts = get_typestore(Stores.ROS2_JAZZY)
+        self.writer = Writer(bag, version=9, storage_plugin=StoragePlugin.MCAP)
+        self.writer.open()
+        self.conns, self.subs, self.counts, self.now_ns = {}, {}, Counter(), 0
+        # /clock first: the executor serves subscriptions in creation order, so the log time is current
+        self._subscribe("/clock", "rosgraph_msgs/msg/Clock",
+                        QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE))
+        self.create_timer(poll, self._discover)
+        self._discover()
+
+    def _discover(self) -> None:
+        for topic, types in self.get_topic_names_and_types():
+            if topic in self.subs or not types:
+                continue
+            if types[0] not in self.ts.types:
+                self.get_logger().warning(f"{topic}: type {types[0]} unknown to the typestore, not recorded")
+                self.subs[topic] = None
+                continue
+            pubs = self.get_publishers_info_by_topic(topic)
+            if not pubs:
+                continue
+            rel = all(p.qos_profile.reliability == ReliabilityPolicy.RELIABLE for p in pubs)
+            tl = all(p.qos_profile.durability == DurabilityPolicy.TRANSIENT_LOCAL for p in pubs)
+            self._subscribe(topic, types[0], QoSProfile(
+                history=HistoryPolicy.KEEP_LAST, depth=1000,
+                reliability=ReliabilityPolicy.RELIABLE if rel else ReliabilityPolicy.BEST_EFFORT,
+                durability=DurabilityPolicy.TRANSIENT_LOCAL if tl else DurabilityPolicy.VOLATILE))
+
+    def _subscribe(self, topic: str, type_name: str, qos: QoSProfile) -> None:
+        self.conns[topic] = self.writer.add_connection(topic, type_name, typestore=self.ts)
+        self.subs[topic] = self.create_subscription(
+            self._msg_class(type_name), topic, lambda data, t=topic: self._write(t, data), qos, raw=True)
+
+    @staticmethod
+    def _msg_class(type_name: str):
+        import importlib
+        pkg, _, name = type_name.split("/")
+        return getattr(importlib.import_module(f"{pkg}.msg"), name)
+
+    def _write(self, topic: str, data: bytes) -> None:
+        if topic == "/clock":
+            c = deserialize_message(data, Clock).clock
+            self.now_ns = max(self.now_ns, c.sec * 1_000_000_000 + c.nanosec)
+        self.writer.write(self.conns[topic], self.now_ns, data)
+        self.counts[topic] += 1
+
+    def close(self) -> None:
+        self.writer.close()
+        if self.counts_file:
+            Path(self.counts_file).parent.mkdir(parents=True, exist_ok=True)
+            Path(self.counts_file).write_text(json.dumps(dict(self.counts), indent=1, sort_keys=True))
+
+
+def run(args=None) -> int:
+    return main(RecorderNode, args)
+
+
+if __name__ == "__main__":
+    raise SystemExit(run())

@@ -1,0 +1,90 @@
+"""Helpers shared by the SIL nodes: network-safe start-up, parameters with descriptors, publish
+counters, and the ``main`` that spins a node until SIGINT / SIGTERM."""
+
+from __future__ import annotations
+
+import json
+import os
+import sys
+from collections import Counter
+from pathlib import Path
+
+import rclpy
+from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.node import Node
+
+
+class NodeStartError(RuntimeError):
+    """A node cannot start (bad parameter or file); the message says why."""
+
+
+class FlightDone(Exception):  # noqa: N818 (a control-flow signal, not an error)
+    """Raised out of a callback when the node has finished its job and should exit."""
+
+
+def network_safe_env() -> None:
+    """Loopback-only discovery unless the caller chose otherwise (the project rule)."""
+    os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+
+
+def declare(node: Node, name: str, default, description: str, *, lo: float | None = None,
+            hi: float | None = None, read_only: bool = False):
+    """Declare a parameter with its descriptor (type from ``default``, optional range); return its value."""
+    d = ParameterDescriptor(description=description, read_only=read_only)
+    if lo is not None and isinstance(default, float):
+        d.floating_point_range = [FloatingPointRange(from_value=float(lo), to_value=float(hi), step=0.0)]
+    elif lo is not None and isinstance(default, int) and not isinstance(default, bool):
+        d.integer_range = [IntegerRange(from_value=int(lo), to_value=int(hi), step=1)]
+    return node.declare_parameter(name, default, d).value
+
+
+class CountingNode(Node):
+    """A Node that counts what it publishes per topic (``published``) and writes the counts to
+    the JSON file of its ``counts_file`` parameter when it closes."""
+
+    def __init__(self, name: str, **kw):
+        super().__init__(name, **kw)
+        self.published: Counter = Counter()
+        self._pubs: dict = {}
+        self._counts_file = declare(self, "counts_file", "", "JSON file for the per-topic publish counts at exit")
+
+    def publisher(self, msg_type, topic: str, qos):
+        self._pubs[topic] = self.create_publisher(msg_type, topic, qos)
+        return self._pubs[topic]
+
+    def pub(self, topic: str, msg) -> None:
+        self._pubs[topic].publish(msg)
+        self.published[topic] += 1
+
+    def close(self) -> None:
+        if self._counts_file:
+            Path(self._counts_file).parent.mkdir(parents=True, exist_ok=True)
+            Path(self._counts_file).write_text(json.dumps(dict(self.published), indent=1, sort_keys=True))
+
+
+def main(node_cls, args=None) -> int:
+    """Run ``node_cls()`` on a single-threaded executor until SIGINT / SIGTERM or ``FlightDone``;
+    a ``NodeStartError`` is printed and exits with status 2."""
+    network_safe_env()
+    if "ROS_DOMAIN_ID" not in os.environ:
+        print("warning: ROS_DOMAIN_ID is not set (domain 0); the project's launcher sets one", file=sys.stderr)
+    rclpy.init(args=args)
+    node = None
+    code = 0
+    try:
+        node = node_cls()
+        ex = SingleThreadedExecutor()
+        ex.add_node(node)
+        ex.spin()
+    except NodeStartError as e:
+        print(f"[{node_cls.__name__}] refusing to start: {e}", file=sys.stderr)
+        code = 2
+    except (KeyboardInterrupt, ExternalShutdownException, FlightDone):
+        pass
+    finally:
+        if node is not None:
+            node.close()
+            node.destroy_node()
+        rclpy.try_shutdown()
+    return code

@@ -1,0 +1,233 @@
+"""The plant node: owns simulated time. Integrates the trimmed F-16 (``PlantSimulation``), publishes
+/clock at every plant step, each sensor topic when its sensor delivers (stamp = measurement time),
+and at every control frame the truth state and a frame tick; applies the actuator commands.
+
+``mode`` lockstep: after the frame tick at t it waits for the command stamped t, re-sending /clock
+every ``clock_resend_s`` of wall time (rclpy's /clock subscription is best-effort): deterministic
+and faster than real time. ``mode`` realtime: paced by the wall clock; a command applies when it
+arrives, the last one holds. Faults, settable at run time: ``faults`` (the scenario format, a
+YAML list), message loss and added latency on chosen topics. Flight time 0 is ROS time
+``WARMUP_S``: the sensors first publish that long at the trim.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+import yaml
+from rcl_interfaces.msg import SetParametersResult
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import JointState
+
+from f16_plant.params import nominal
+from f16_plant.ros.node_util import CountingNode, FlightDone, NodeStartError, declare, main
+from f16_plant.ros.topics import (CLOCK, CLOCK_QOS, COMMAND, COMMAND_NAMES, EARTH_FRAME, FRAME, LOG_QOS, MSG_TYPES,
+                                  SENSOR_TOPICS, STREAM_QOS, TRIM, TRIM_NAMES, TRUTH, TRUTH_NAMES, encode, named,
+                                  ns_of, stamp, values_of)
+from f16_plant.sensors import IS_CH, fault_from_dict
+from f16_plant.simulation import WARMUP_S, PlantSimulation
+
+_IC = {"altitude_m": (4572.0, 0.0, 15240.0, "trim altitude (m)"),
+       "airspeed_mps": (152.4, 60.0, 300.0, "trim true airspeed (m/s)"),
+       "gamma_rad": (0.0, -0.5, 0.5, "trim flight-path angle (rad)"),
+       "xcg": (0.30, 0.1, 0.5, "CG position (fraction of c-bar)"),
+       "weight_factor": (1.0, 0.5, 1.5, "weight / nominal weight")}
+_ROS_FAULTS = {"loss_topics": ("", "comma-separated topics whose messages are dropped"),
+               "loss_probability": (0.0, "probability that a message of those topics is dropped"),
+               "loss_start_s": (0.0, "message loss from this flight time (s)"),
+               "loss_end_s": (1e9, "message loss until this flight time (s)"),
+               "delay_topics": ("", "comma-separated topics published late"),
+               "delay_extra_s": (0.0, "added latency of those topics (s)"),
+               "delay_start_s": (0.0, "added latency from this flight time (s)"),
+               "delay_end_s": (1e9, "added latency until this flight time (s)")}
+
+
+def parse_faults(text: str) -> tuple:
+    d = yaml.safe_load(text) if text.strip() else []
+    if not isinstance(d, list):
+        raise ValueError(f"faults must be a YAML list, got {text!r}")
+    return tuple(fault_from_dict(f) for f in d)
+
+
+class PlantNode(CountingNode):
+    def __init__(self, **kw):
+        super().__init__("plant", **kw)
+        self.mode = declare(self, "mode", "lockstep", "lockstep (waits for each command) | realtime (wall clock)")
+        if self.mode not in ("lockstep", "realtime"):
+            raise NodeStartError(f"parameter mode must be 'lockstep' or 'realtime', got {self.mode!r}")
+        # the flight's settings are read when it starts: the scenario node may set them before
+        declare(self, "duration_s", 20.0, "flight duration (s)", lo=0.01, hi=3600.0)
+        for k, (v, lo, hi, desc) in _IC.items():
+            declare(self, k, v, desc, lo=lo, hi=hi)
+        declare(self, "plant_dt_s", 0.005, "integration step (s)", lo=0.001, hi=0.01)
+        self.frame_s = declare(self, "frame_s", 0.01, "control frame (s), the controller's period", lo=0.001, hi=0.1)
+        declare(self, "sensor_seed", 0, "sensor noise seed", lo=0, hi=2**31 - 1)
+        declare(self, "sensor_noise", True, "sensor noise on")
+        self.rf = {k: declare(self, k, v, desc) for k, (v, desc) in _ROS_FAULTS.items()}
+        try:
+            self.faults = parse_faults(declare(self, "faults", "[]", "sensor faults: YAML list, scenario format"))
+        except ValueError as e:
+            raise NodeStartError(f"parameter faults: {e}") from None
+        self.ready = [s.rsplit(":", 1) for s in declare(
+            self, "ready_subscriptions", "", "comma-separated topic:count subscribed before the start").split(",") if s]
+        self.resend_s = declare(self, "clock_resend_s", 0.05, "lockstep /clock re-send (wall s)", lo=0.005, hi=1.0)
+        self.exit_when_done = declare(self, "exit_when_done", False, "exit the process when the flight ends")
+        self.add_on_set_parameters_callback(self._on_set)
+        for t in SENSOR_TOPICS:
+            self.publisher(MSG_TYPES[t.type], t.name, STREAM_QOS)
+        self.publisher(Clock, CLOCK, CLOCK_QOS)
+        for name in (FRAME, TRIM):
+            self.publisher(JointState, name, STREAM_QOS)
+        self.publisher(JointState, TRUTH, LOG_QOS)
+        self.create_subscription(JointState, COMMAND, self._on_command, STREAM_QOS)
+        self.sim, self.done, self.rejected = None, False, 0
+        self.warm_ns = round(WARMUP_S * 1e9)
+        self.pending: dict[int, np.ndarray] = {}
+        self.outbox: list = []
+        self.last = {t.name: [-1, 0] for t in SENSOR_TOPICS}          # last stamp ns, count published
+        self.tick_ns, self.tick_wall, self.ready_wall = -1, 0.0, None
+        self.wall_ticks: list[float] = []
+        self.cmd_latency_s: list[float] = []
+        self.create_timer(0.002 if self.mode == "realtime" else self.resend_s, self._on_timer)
+
+    def _on_set(self, params) -> SetParametersResult:
+        for p in params:
+            if p.name == "faults":
+                try:
+                    self.faults = parse_faults(p.value)
+                except ValueError as e:
+                    return SetParametersResult(successful=False, reason=str(e))
+                if self.sim is not None:
+                    self.sim.sensors.set_faults(self.faults)
+            elif p.name in self.rf:
+                self.rf[p.name] = p.value
+        return SetParametersResult(successful=True)
+
+    def _ns(self, t_s: float) -> int:
+        return round(t_s * 1e9) + self.warm_ns
+
+    def _active(self, kind: str, topic: str, t_s: float) -> bool:
+        rf = self.rf
+        return topic in rf[f"{kind}_topics"].split(",") and rf[f"{kind}_start_s"] <= t_s < rf[f"{kind}_end_s"]
+
+    def _deliver(self, t_s: float, sensors) -> None:
+        """After each sensor update: /clock, then the messages the sensors deliver now."""
+        now = self._ns(t_s)
+        self.pub(CLOCK, Clock(clock=stamp(now)))
+        fresh, lat = sensors.delivered()
+        vals = sensors.channel_values()
+        for t in SENSOR_TOPICS:
+            idx = [IS_CH[c] for c in t.channels]
+            if not fresh[idx].any():
+                continue
+            if self._active("loss", t.name, t_s) and self.rng.random() < self.rf["loss_probability"]:
+                continue
+            extra = round(self.rf["delay_extra_s"] * 1e9) if self._active("delay", t.name, t_s) else 0
+            self.outbox.append((now + extra, t.name, now - int(lat[idx[0]]) * self.dt_ns, vals[idx]))
+        keep = []
+        for item in self.outbox:
+            release, name, meas_ns, v = item
+            if release > now:
+                keep.append(item)
+                continue
+            self.pub(name, encode(next(t for t in SENSOR_TOPICS if t.name == name), meas_ns, v))
+            self.last[name] = [meas_ns, self.last[name][1] + 1]
+        self.outbox = keep
+
+    def _start(self) -> None:
+        g = {k: self.get_parameter(k).value for k in (*_IC, "duration_s", "plant_dt_s", "sensor_seed", "sensor_noise")}
+        self.ic = {k: g[k] for k in _IC}
+        self.duration_s, self.dt_s = g["duration_s"], g["plant_dt_s"]
+        self.dt_ns, self.n_steps = round(self.dt_s * 1e9), int(round(self.duration_s / self.dt_s))
+        self.rng = np.random.default_rng(g["sensor_seed"] + 7)
+        try:
+            self.sim = PlantSimulation(**self.ic, dt_s=self.dt_s, frame_s=self.frame_s, seed=g["sensor_seed"],
+                                       faults=self.faults, noise=g["sensor_noise"], on_update=self._deliver)
+        except ValueError as e:                          # infeasible trim, bad timing
+            raise NodeStartError(str(e)) from None
+        tr = self.sim.trim
+        vals = (*self.ic.values(), tr.alpha_rad, tr.elevator_rad, tr.throttle, tr.qbar_pa, tr.mach, self.dt_s,
+                self.frame_s, WARMUP_S, self.duration_s)
+        self.pub(TRIM, named(0, TRIM_NAMES, vals))
+        self.pub(CLOCK, Clock(clock=stamp(self._ns(0.0))))
+        self.get_logger().info(f"trimmed: alpha {math.degrees(tr.alpha_rad):.3f} deg, elevator "
+                               f"{math.degrees(tr.elevator_rad):.3f} deg, throttle {tr.throttle:.3f}; flying {self.mode}")
+        self._frame_tick()
+
+    def _frame_tick(self) -> None:
+        sim = self.sim
+        if sim.i >= self.n_steps or sim.aborted:
+            self.done = True
+            self.get_logger().info(f"flight done at t = {sim.t_s:.2f} s {sim.aborted}; rejected commands: "
+                                   f"{self.rejected}")
+            if self.exit_when_done:
+                raise FlightDone()
+            return
+        self.tick_ns = self._ns(sim.t_s)
+        self.pub(TRUTH, named(self.tick_ns, TRUTH_NAMES, [*sim.y, *sim.x], EARTH_FRAME))
+        m = named(self.tick_ns, list(self.last), [v[0] * 1e-9 for v in self.last.values()])
+        m.velocity = [float(v[1]) for v in self.last.values()]
+        self.pub(FRAME, m)
+        self.tick_wall = time.monotonic()
+        self.wall_ticks.append(self.tick_wall)
+
+    def _advance_frame(self) -> None:
+        for ns in sorted(k for k in self.pending if k <= self.tick_ns):      # by the frame they answer
+            self.sim.command(round((ns - self.warm_ns) / self.dt_ns) * self.dt_s, self.pending.pop(ns))
+        for _ in range(self.sim.ratio):
+            if not self.sim.advance():
+                break
+        self._frame_tick()
+
+    def _on_command(self, msg: JointState) -> None:
+        ns = ns_of(msg.header.stamp)
+        try:
+            d = values_of(msg)
+            cmd = np.array([d[n] for n in COMMAND_NAMES], dtype=float)
+        except (KeyError, ValueError) as e:
+            cmd, why = None, f"malformed ({e})"
+        else:
+            p = self.sim.params if self.sim else nominal()
+            lim = [(0.0, 1.0)] + [(a.min_rad, a.max_rad) for a in (p.elevator, p.aileron, p.rudder)]
+            bad = [f"{n}={v!r}" for n, v, (lo, hi) in zip(COMMAND_NAMES, cmd, lim) if not lo - 1e-9 <= v <= hi + 1e-9]
+            bad += [f"{n}={v!r}" for n, v in zip(COMMAND_NAMES, cmd) if not math.isfinite(v)]
+            why = ", ".join(dict.fromkeys(bad))
+        if why or self.sim is None or self.done:
+            if why:
+                self.rejected += 1
+                self.get_logger().error(f"rejected command stamped {ns * 1e-9:.3f} s: {why}; the last one holds")
+            return
+        if ns == self.tick_ns:
+            self.cmd_latency_s.append(time.monotonic() - self.tick_wall)
+        if ns > self.tick_ns - round(self.frame_s * 1e9) * 10:      # not history replayed to us
+            self.pending[ns] = cmd
+        if self.mode == "lockstep" and ns == self.tick_ns:
+            self._advance_frame()
+
+    def _on_timer(self) -> None:
+        if self.done:
+            return
+        if self.sim is None:
+            ok = all(self.count_subscribers(t) >= int(n) for t, n in self.ready) and self.count_publishers(COMMAND)
+            if ok and self.ready_wall is None:
+                self.ready_wall = time.monotonic()
+            if self.ready_wall is not None and time.monotonic() - self.ready_wall > 0.3:   # matching settles
+                self.t_wall0 = time.monotonic()
+                self._start()
+            return
+        if self.mode == "lockstep":
+            if time.monotonic() - self.tick_wall > self.resend_s:
+                self.pub(CLOCK, Clock(clock=stamp(self.tick_ns)))
+            return
+        while not self.done and time.monotonic() - self.t_wall0 >= (self.tick_ns - self.warm_ns) * 1e-9 + self.frame_s:
+            self._advance_frame()
+
+
+def run(args=None) -> int:
+    return main(PlantNode, args)
+
+
+if __name__ == "__main__":
+    raise SystemExit(run())

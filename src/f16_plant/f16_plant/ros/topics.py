@@ -1,0 +1,231 @@
+"""The SIL topic contract: names, message types, rates, units, frames and QoS of every topic,
+and the conversions between the sensor-sample contract (``f16_plant.sensors``) and messages.
+
+One source of truth for the nodes, the recorder, the bag reader and the README's topic table
+(``topic_table_markdown``). Units are SI and angles rad (REP-103); the body frame is FRD and the
+earth frame NED, named in the ``frame_id`` with the REP-103 suffixes. ``sensor_msgs/JointState``
+serves as a stamped named vector where no standard message fits: ``name[i]`` carries the unit
+suffix of ``position[i]``. Header stamps are the sample's measurement time, so the latency of a
+message is (time it was logged) - stamp.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from builtin_interfaces.msg import Time
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from sensor_msgs.msg import FluidPressure, Imu, JointState
+
+from f16_plant.plant import OUTPUT_NAMES
+from f16_plant.sensors import CHANNEL_NAMES, DEFAULT_CHANNELS, IS_CH, assemble_sample
+from f16_plant.state import STATE_NAMES
+
+BODY_FRAME = "f16/base_link_frd"
+EARTH_FRAME = "f16/ned"
+WIND_FRAME = "f16/wind"
+
+# Streams: reliable + transient-local (a late or restarted node gets the recent history; tools
+# subscribing best-effort / volatile, like SensorDataQoS, are compatible); depth 100 rides out
+# stalls of a slow subscriber such as the recorder.
+STREAM_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=100, reliability=ReliabilityPolicy.RELIABLE,
+                        durability=DurabilityPolicy.TRANSIENT_LOCAL)
+LOG_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=100, reliability=ReliabilityPolicy.RELIABLE,
+                     durability=DurabilityPolicy.VOLATILE)
+# /clock: reliable so the recorder logs every tick; rclpy's time source subscribes best-effort.
+CLOCK_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=100, reliability=ReliabilityPolicy.RELIABLE,
+                       durability=DurabilityPolicy.VOLATILE)
+
+
+@dataclass(frozen=True)
+class Topic:
+    name: str
+    type: str                       # ROS interface name pkg/msg/Name
+    rate: str
+    units: str
+    frame: str
+    qos: str
+    description: str
+    channels: tuple[str, ...] = ()  # sensor-sample channels carried (sensor topics)
+
+
+_S = "reliable, transient local, depth 100"
+SENSOR_TOPICS: tuple[Topic, ...] = (
+    Topic("/sensors/imu", "sensor_msgs/msg/Imu", "200 Hz", "rad/s; m/s^2 (specific force at the IMU)",
+          BODY_FRAME, _S, "gyros p, q, r and accelerometers fx, fy, fz; no orientation (covariance[0] = -1)",
+          ("p_rps", "q_rps", "r_rps", "fx_mps2", "fy_mps2", "fz_mps2")),
+    Topic("/sensors/attitude", "sensor_msgs/msg/JointState", "100 Hz", "rad", BODY_FRAME, _S,
+          "INS Euler angles of the FRD body frame from NED (3-2-1): phi_rad, theta_rad, psi_rad",
+          ("phi_rad", "theta_rad", "psi_rad")),
+    Topic("/sensors/static_pressure", "sensor_msgs/msg/FluidPressure", "100 Hz", "Pa", BODY_FRAME, _S,
+          "static pressure ps", ("ps_pa",)),
+    Topic("/sensors/dynamic_pressure", "sensor_msgs/msg/FluidPressure", "100 Hz", "Pa", BODY_FRAME, _S,
+          "dynamic pressure qbar", ("qbar_pa",)),
+    Topic("/sensors/air_data", "sensor_msgs/msg/JointState", "100 Hz", "m/s, 1, m", WIND_FRAME, _S,
+          "air-data computer: vt_mps, mach, alt_m (pressure altitude)", ("vt_mps", "mach", "alt_m")),
+    Topic("/sensors/vanes", "sensor_msgs/msg/JointState", "100 Hz", "rad", WIND_FRAME, _S,
+          "AoA and sideslip vanes: alpha_rad, beta_rad", ("alpha_rad", "beta_rad")),
+    Topic("/sensors/surfaces", "sensor_msgs/msg/JointState", "100 Hz", "rad", BODY_FRAME, _S,
+          "surface position transducers: elevator_rad, lef_rad", ("elevator_rad", "lef_rad")),
+)
+SENSOR = {t.name: t for t in SENSOR_TOPICS}
+
+CLOCK = "/clock"
+FRAME = "/plant/frame"
+TRIM = "/plant/trim"
+TRUTH = "/truth/state"
+PILOT = "/pilot/input"
+AOA = "/estimator/aoa"
+COMMAND = "/fcs/actuator_cmd"
+FCS_STATUS = "/fcs/status"
+DIAGNOSTICS = "/diagnostics"
+
+TRIM_NAMES = ("altitude_m", "airspeed_mps", "gamma_rad", "xcg", "weight_factor", "alpha_rad", "elevator_rad",
+              "throttle", "qbar_pa", "mach", "plant_dt_s", "frame_s", "warmup_s", "duration_s")
+TRUTH_NAMES = tuple(OUTPUT_NAMES) + tuple("state_" + n for n in STATE_NAMES)
+AOA_NAMES = ("alpha_hat_rad", "alpha_used_rad", "alpha_model_rad", "residual_rad", "vane_failed", "model_ok")
+COMMAND_NAMES = ("throttle", "elevator_rad", "aileron_rad", "rudder_rad")
+STATUS_NAMES = ("nz_cmd_g", "nz_target_g", "input_faults", "elevator_saturated", "autothrottle_on", "failsafe")
+PILOT_NAMES = ("nz_cmd_g", "stick_force_n", "roll_rate_cmd_rps", "throttle", "autothrottle", "speed_ref_mps")
+
+OTHER_TOPICS: tuple[Topic, ...] = (
+    Topic(CLOCK, "rosgraph_msgs/msg/Clock", "200 Hz sim (every plant step)", "s", "-",
+          "reliable, volatile, depth 100", "simulated time, owned by the plant"),
+    Topic(FRAME, "sensor_msgs/msg/JointState", "100 Hz", "s; count", "-", _S,
+          "frame tick at the stamp: per sensor topic (name) the stamp of the last message published "
+          "(position, s) and the messages published so far (velocity)"),
+    Topic(TRIM, "sensor_msgs/msg/JointState", "once", "SI (names)", "-", _S,
+          "the trim the flight starts from and the timing: " + ", ".join(TRIM_NAMES)),
+    Topic(TRUTH, "sensor_msgs/msg/JointState", "100 Hz", "SI (names)", EARTH_FRAME,
+          "reliable, volatile, depth 100", "true plant outputs and state (for logging only)"),
+    Topic(PILOT, "sensor_msgs/msg/JointState", "100 Hz", "g, N, rad/s, 1, bool, m/s", "-", _S,
+          "pilot inputs of the scenario (stick_force_n / speed_ref_mps only when given): "
+          + ", ".join(PILOT_NAMES)),
+    Topic(AOA, "sensor_msgs/msg/JointState", "100 Hz", "rad; bool", WIND_FRAME, _S,
+          "AoA estimate and the AoA selected for the law: " + ", ".join(AOA_NAMES)),
+    Topic(COMMAND, "sensor_msgs/msg/JointState", "100 Hz", "1, rad", BODY_FRAME, _S,
+          "actuator commands, stamped with the frame they answer: " + ", ".join(COMMAND_NAMES)),
+    Topic(FCS_STATUS, "sensor_msgs/msg/JointState", "100 Hz", "g; bits; bool", "-", _S,
+          "control-law status: " + ", ".join(STATUS_NAMES)),
+    Topic(DIAGNOSTICS, "diagnostic_msgs/msg/DiagnosticArray", "10 Hz and on change", "-", "-",
+          "reliable, volatile, depth 100", "vane health (estimator), failsafe and rejected inputs (controller)"),
+)
+ALL_TOPICS = SENSOR_TOPICS + OTHER_TOPICS
+
+
+def topic_table_markdown() -> str:
+    """The README's topic table."""
+    rows = ["| topic | type | rate | units | frame_id | QoS | content |", "|---|---|---|---|---|---|---|"]
+    for t in ALL_TOPICS:
+        rows.append(f"| `{t.name}` | `{t.type}` | {t.rate} | {t.units} | `{t.frame}` | {t.qos} | {t.description} |")
+    return "\n".join(rows)
+
+
+def stamp(ns: int) -> Time:
+    """builtin_interfaces/Time from integer nanoseconds (>= 0)."""
+    if ns < 0:
+        raise ValueError(f"ROS time must be >= 0 ns, got {ns}")
+    return Time(sec=int(ns // 1_000_000_000), nanosec=int(ns % 1_000_000_000))
+
+
+def ns_of(t: Time) -> int:
+    return int(t.sec) * 1_000_000_000 + int(t.nanosec)
+
+
+def named(ns: int, names, values, frame_id: str = "") -> JointState:
+    """A JointState used as a stamped named vector."""
+    m = JointState()
+    m.header.stamp = stamp(ns)
+    m.header.frame_id = frame_id
+    m.name = list(names)
+    m.position = [float(v) for v in values]
+    return m
+
+
+def values_of(m: JointState) -> dict[str, float]:
+    """name -> position of a named vector; ValueError if the lengths differ."""
+    if len(m.name) != len(m.position):
+        raise ValueError(f"JointState has {len(m.name)} names but {len(m.position)} positions")
+    return dict(zip(m.name, m.position))
+
+
+_SIGMA2 = {c.name: (c.noise_density ** 2) * c.rate_hz / 2.0 for c in DEFAULT_CHANNELS}   # variance, unit^2
+
+
+def encode(topic: Topic, ns: int, values: np.ndarray):
+    """The message of ``topic`` carrying its channel ``values`` (topic.channels order), stamped ``ns``."""
+    if topic.type == "sensor_msgs/msg/Imu":
+        m = Imu()
+        m.orientation_covariance[0] = -1.0
+        m.angular_velocity.x, m.angular_velocity.y, m.angular_velocity.z = (float(v) for v in values[:3])
+        m.linear_acceleration.x, m.linear_acceleration.y, m.linear_acceleration.z = (float(v) for v in values[3:])
+        for k in range(3):
+            m.angular_velocity_covariance[4 * k] = _SIGMA2[topic.channels[k]]
+            m.linear_acceleration_covariance[4 * k] = _SIGMA2[topic.channels[3 + k]]
+    elif topic.type == "sensor_msgs/msg/FluidPressure":
+        m = FluidPressure()
+        m.fluid_pressure = float(values[0])
+        m.variance = _SIGMA2[topic.channels[0]]
+    else:
+        return named(ns, topic.channels, values, topic.frame)
+    m.header.stamp = stamp(ns)
+    m.header.frame_id = topic.frame
+    return m
+
+
+def decode(topic: Topic, m) -> np.ndarray:
+    """The channel values (topic.channels order) of a message of ``topic``."""
+    if topic.type == "sensor_msgs/msg/Imu":
+        a, f = m.angular_velocity, m.linear_acceleration
+        return np.array([a.x, a.y, a.z, f.x, f.y, f.z])
+    if topic.type == "sensor_msgs/msg/FluidPressure":
+        return np.array([m.fluid_pressure])
+    d = values_of(m)
+    return np.array([d.get(c, math.nan) for c in topic.channels])
+
+
+MSG_TYPES = {"sensor_msgs/msg/Imu": Imu, "sensor_msgs/msg/FluidPressure": FluidPressure,
+             "sensor_msgs/msg/JointState": JointState}
+
+
+class SampleAssembler:
+    """Rebuilds the sensor sample from the sensor topics: the latest message of each topic
+    (zero-order hold, as the flight computer reads its inputs), completeness against a frame
+    tick, and the age of each topic."""
+
+    def __init__(self, topics: tuple[Topic, ...] = SENSOR_TOPICS):
+        self.topics = topics
+        self.values = np.full(len(CHANNEL_NAMES), np.nan)
+        self.stamp_ns = {t.name: -1 for t in topics}
+        self.received = {t.name: 0 for t in topics}
+        self._idx = {t.name: np.array([IS_CH[c] for c in t.channels]) for t in topics}
+
+    def update(self, topic_name: str, msg) -> list[str]:
+        """Take one message; returns the channels whose value is not finite (to be logged)."""
+        t = SENSOR[topic_name]
+        v = decode(t, msg)
+        self.values[self._idx[topic_name]] = v
+        self.stamp_ns[topic_name] = max(self.stamp_ns[topic_name], ns_of(msg.header.stamp))
+        self.received[topic_name] += 1
+        return [c for c, x in zip(t.channels, v) if not math.isfinite(x)]
+
+    def complete(self, frame: JointState) -> bool:
+        """True when every topic has delivered up to the last stamp the frame tick lists."""
+        for name, last_s in zip(frame.name, frame.position):
+            if name in self.stamp_ns and last_s >= 0 and self.stamp_ns[name] < round(last_s * 1e9):
+                return False
+        return True
+
+    def stale(self, now_ns: int, max_age_s: float) -> list[str]:
+        """Topics whose latest message was measured more than ``max_age_s`` before ``now_ns``."""
+        lim = now_ns - round(max_age_s * 1e9)
+        return [n for n, s in self.stamp_ns.items() if s < lim]
+
+    def sample(self, blank: list[str] = ()) -> np.ndarray:
+        """The sensor sample; the channels of the topics in ``blank`` are NaN (no valid value)."""
+        v = self.values.copy()
+        for n in blank:
+            v[self._idx[n]] = np.nan
+        return assemble_sample(v)
