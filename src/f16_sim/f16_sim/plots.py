@@ -23,7 +23,16 @@ def plot_run(r: RunResult, path: str | Path) -> Path:
     a[0].set_ylabel("Nz (g)")
     a[0].legend(fontsize=7)
     a[1].plot(t, np.degrees(r["alpha_rad"]), label="alpha truth")
-    a[1].plot(t, np.degrees(r["meas_alpha_rad"]), lw=0.6, label="alpha vane")
+    est = "alpha_hat_rad" in r.signals and np.any(np.isfinite(r["alpha_hat_rad"]))
+    vane = r.signals.get("vane_alpha_rad", None if est else r["meas_alpha_rad"])
+    if vane is not None:
+        a[1].plot(t, np.degrees(vane), lw=0.6, label="alpha vane")
+    if est:
+        a[1].plot(t, np.degrees(r["alpha_hat_rad"]), "--", lw=0.8, label="alpha estimate")
+        a[1].plot(t, np.degrees(r["alpha_used_rad"]), ":", lw=1.0, label="alpha used by the law")
+        failed = np.asarray(r["vane_failed"]) > 0
+        if failed.any():
+            a[1].axvline(t[np.argmax(failed)], color="r", lw=0.6, label="vane failure declared")
     a[1].set_ylabel("alpha (deg)")
     a[1].legend(fontsize=7)
     a[2].plot(t, np.degrees(r["q_rps"]), label="q")

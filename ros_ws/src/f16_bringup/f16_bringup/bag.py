@@ -99,6 +99,7 @@ def flight_signals(msgs: dict[str, list[Msg]]) -> dict[str, np.ndarray]:
     nan = math.nan
     used = np.array([aoa.get(n, {}).get("alpha_used_rad", nan) for n in tick_ns])
     flew_est = np.any(np.isfinite(used))
+    sig["vane_alpha_rad"] = s[:, IS["alpha_rad"]].copy()
     if flew_est:
         s[:, IS["alpha_rad"]] = used
     for k, n in enumerate(SAMPLE_NAMES):

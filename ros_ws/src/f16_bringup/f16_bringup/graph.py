@@ -4,16 +4,16 @@ on its own domain ID, with loopback-only discovery."""
 
 from __future__ import annotations
 
-import os
+import threading
 import time
 from pathlib import Path
 
 import rclpy
 from f16_estimator.ros.estimator_node import EstimatorNode
 from f16_fcs.ros.controller_node import ControllerNode
+from f16_plant.ros.node_util import make_executor, network_safe_env
 from f16_plant.ros.plant_node import PlantNode
 from f16_sim.ros.scenario_node import ScenarioNode
-from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
 
 from f16_bringup.recorder_node import RecorderNode
@@ -28,29 +28,49 @@ class InProcessGraph:
     single-threaded executor. ``params`` = {node name: {parameter: value}} on top of the defaults."""
 
     def __init__(self, scenario: str, domain_id: int, *, bag_dir: str | Path | None = None,
-                 params: dict[str, dict] | None = None):
+                 params: dict[str, dict] | None = None, executor: str = "events"):
         if not 1 <= domain_id <= 101:
             raise ValueError(f"domain_id must be in 1..101, got {domain_id}")
-        os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+        network_safe_env()
         self.ctx = rclpy.Context()
         rclpy.init(context=self.ctx, domain_id=domain_id)
-        params = params or {}
-        n_frame = 3 + (bag_dir is not None)
+        from f16_sim.ros.scenario_node import graph_settings
+        from f16_sim.scenario import load_scenario
+        base = graph_settings(load_scenario(scenario))
+        params = {n: base.get(n, {}) | (params or {}).get(n, {}) for n in ("plant", "estimator", "controller",
+                                                                             "scenario", "recorder")}
+        rec = bag_dir is not None
+        ready = "/plant/frame:estimator+controller+scenario" + ("+recorder,/clock:recorder,/truth/state:recorder,"
+                                                              "/diagnostics:recorder" if rec else "")
         sim = {"use_sim_time": True}
-        spec = {"plant": (PlantNode, {"ready_subscriptions": f"/plant/frame:{n_frame}"}),
+        spec = {"plant": (PlantNode, {"ready_subscriptions": ready}),
                 "estimator": (EstimatorNode, sim), "controller": (ControllerNode, sim),
                 "scenario": (ScenarioNode, sim | {"scenario": str(scenario)})}
         if bag_dir is not None:
             spec["recorder"] = (RecorderNode, {"bag_dir": str(bag_dir)})
-        self.nodes = {}
-        self.executor = SingleThreadedExecutor(context=self.ctx)
+        self.nodes, self._stop_rec = {}, False
+        self.executor = make_executor(executor, self.ctx)
+        self.rec_executor, self._rec_thread = None, None
         try:
             for name, (cls, p) in spec.items():
                 self.nodes[name] = cls(context=self.ctx, parameter_overrides=_overrides(p | params.get(name, {})))
-                self.executor.add_node(self.nodes[name])
+                if getattr(cls, "EXECUTOR", None) == "single" and executor != "single":
+                    self.rec_executor = make_executor("single", self.ctx)      # its own, in a thread
+                    self.rec_executor.add_node(self.nodes[name])
+                    self._rec_thread = threading.Thread(target=self._spin_rec, daemon=True)
+                    self._rec_thread.start()
+                else:
+                    self.executor.add_node(self.nodes[name])
         except Exception:
             self.close()
             raise
+
+    def _spin_rec(self) -> None:
+        try:
+            while self.ctx.ok() and not self._stop_rec:
+                self.rec_executor.spin_once(timeout_sec=0.05)
+        except Exception:           # context shut down under the thread
+            pass
 
     @property
     def plant(self) -> PlantNode:
@@ -81,9 +101,11 @@ class InProcessGraph:
         return t1 - t0
 
     def close(self) -> None:
+        self._stop_rec = True
+        if self._rec_thread is not None:
+            self._rec_thread.join(5.0)
         for n in self.nodes.values():
             n.close()
-            self.executor.remove_node(n)
             n.destroy_node()
         self.nodes = {}
         self.executor.shutdown(timeout_sec=1.0)

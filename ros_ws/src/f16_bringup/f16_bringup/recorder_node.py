@@ -3,12 +3,16 @@
 Every ``poll_s`` of wall time it looks for new topics and subscribes to each with the QoS of its
 publishers (reliable / transient local only if all of them are), taking the serialized CDR
 bytes (no deserialisation) and writing them to a rosbag2 directory (MCAP storage +
-metadata.yaml). The log time of a message is the latest /clock received (sim time). The bag
-is closed on SIGINT / SIGTERM; the per-topic counts go to ``counts_file``.
+metadata.yaml). The log time of a message is the sim time at which it was published: the
+/clock value last published before it, matched on the DDS source timestamps (all nodes share
+the host's clock), so a recorder that lags does not shift the log times. The bag is closed on
+SIGINT / SIGTERM; the per-topic counts go to ``counts_file``.
 """
 
 from __future__ import annotations
 
+import bisect
+import functools
 import json
 from collections import Counter
 from pathlib import Path
@@ -23,6 +27,8 @@ from rosgraph_msgs.msg import Clock
 
 
 class RecorderNode(Node):
+    EXECUTOR = "single"           # message-info callbacks (source timestamps): not in the EventsExecutor
+
     def __init__(self, **kw):
         super().__init__("recorder", **kw)
         bag = declare(self, "bag_dir", "", "rosbag2 directory to create (must not exist)")
@@ -36,8 +42,9 @@ class RecorderNode(Node):
         self.ts = get_typestore(Stores.ROS2_JAZZY)
         self.writer = Writer(bag, version=9, storage_plugin=StoragePlugin.MCAP)
         self.writer.open()
-        self.conns, self.subs, self.counts, self.now_ns = {}, {}, Counter(), 0
-        # /clock first: the executor serves subscriptions in creation order, so the log time is current
+        self.conns, self.subs, self.counts, self.pending = {}, {}, Counter(), []
+        self.clock_src: list[int] = []        # DDS source timestamps (ns) of the /clock messages
+        self.clock_sim: list[int] = []        # and their sim times (ns)
         self._subscribe("/clock", "rosgraph_msgs/msg/Clock",
                         QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE))
         self.create_timer(poll, self._discover)
@@ -64,7 +71,7 @@ class RecorderNode(Node):
     def _subscribe(self, topic: str, type_name: str, qos: QoSProfile) -> None:
         self.conns[topic] = self.writer.add_connection(topic, type_name, typestore=self.ts)
         self.subs[topic] = self.create_subscription(
-            self._msg_class(type_name), topic, lambda data, t=topic: self._write(t, data), qos, raw=True)
+            self._msg_class(type_name), topic, functools.partial(self._take, topic), qos, raw=True)
 
     @staticmethod
     def _msg_class(type_name: str):
@@ -72,14 +79,33 @@ class RecorderNode(Node):
         pkg, _, name = type_name.split("/")
         return getattr(importlib.import_module(f"{pkg}.msg"), name)
 
-    def _write(self, topic: str, data: bytes) -> None:
-        if topic == "/clock":
-            c = deserialize_message(data, Clock).clock
-            self.now_ns = max(self.now_ns, c.sec * 1_000_000_000 + c.nanosec)
-        self.writer.write(self.conns[topic], self.now_ns, data)
+    def _take(self, topic: str, data: bytes, info: dict) -> None:
+        src = int(info["source_timestamp"])
         self.counts[topic] += 1
+        if topic != "/clock":
+            self.pending.append((src, topic, data))
+            return
+        c = deserialize_message(data, Clock).clock
+        self.clock_src.append(src)
+        self.clock_sim.append(c.sec * 1_000_000_000 + c.nanosec)
+        self._flush(src)
+        self.writer.write(self.conns[topic], self.clock_sim[-1], data)
+
+    def _flush(self, before_src: int | None = None) -> None:
+        """Write the pending messages published before ``before_src`` (None: all)."""
+        keep = []
+        for src, topic, data in sorted(self.pending, key=lambda p: p[0]):
+            if before_src is not None and src >= before_src:
+                keep.append((src, topic, data))
+                continue
+            k = bisect.bisect_right(self.clock_src, src) - 1
+            self.writer.write(self.conns[topic], self.clock_sim[k] if k >= 0 else 0, data)
+        self.pending = keep
+        if len(self.clock_src) > 4096:                 # the mapping only needs the recent past
+            del self.clock_src[:2048], self.clock_sim[:2048]
 
     def close(self) -> None:
+        self._flush()
         self.writer.close()
         if self.counts_file:
             Path(self.counts_file).parent.mkdir(parents=True, exist_ok=True)

@@ -51,6 +51,7 @@ class EstimatorNode(CountingNode):
         params = nominal().with_weight_factor(tr["weight_factor"]).with_xcg(tr["xcg"])
         self.est = AoaEstimator(settings, tr["frame_s"], params)
         self.warm_ns, self.frame_ns = round(tr["warmup_s"] * 1e9), round(tr["frame_s"] * 1e9)
+        self._process()                               # ticks that came before the trim
 
     def _on_sensor(self, name: str, msg) -> None:
         bad = self.asm.update(name, msg)

@@ -61,6 +61,7 @@ class ControllerNode(CountingNode):
         self.create_timer(0.05, self._watchdog, clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.fcs, self.ticks, self.pilot, self.aoa = None, [], (-1, None), (-1, math.nan)
         self.engaged, self.last_cmd, self.failsafe, self.rejected, self.last_diag = False, None, "", 0, None
+        self.late_frames = 0
 
     def _on_trim(self, msg: JointState) -> None:
         self.trim = values_of(msg)
@@ -71,6 +72,7 @@ class ControllerNode(CountingNode):
         self.fcs.lon.gain_scale = self.get_parameter("gain_scale").value
         self.use_est = self.get_parameter("use_estimator").value
         self.warm_ns, self.frame_ns = round(self.trim["warmup_s"] * 1e9), round(self.trim["frame_s"] * 1e9)
+        self._process()                               # ticks that came before the trim
 
     def _reject(self, topic: str, why: str) -> None:
         self.rejected += 1
@@ -104,8 +106,10 @@ class ControllerNode(CountingNode):
 
     def _watchdog(self) -> None:
         if self.ticks and time.monotonic() - self.ticks[0][1] > self.timeout_s:
+            self.late_frames += 1
             self.get_logger().warning(f"frame {ns_of(self.ticks[0][0].header.stamp) * 1e-9:.3f} s waited "
-                                      f"{self.timeout_s} s for its inputs: going without", throttle_duration_sec=2.0)
+                                      f"{self.timeout_s} s for its inputs: going without ({self.late_frames} so far)",
+                                      throttle_duration_sec=2.0)
             self._process(force=True)
 
     def _process(self, force: bool = False) -> None:

@@ -23,9 +23,17 @@ class FlightDone(Exception):  # noqa: N818 (a control-flow signal, not an error)
     """Raised out of a callback when the node has finished its job and should exit."""
 
 
-def network_safe_env() -> None:
-    """Loopback-only discovery unless the caller chose otherwise (the project rule)."""
-    os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+FASTDDS_PROFILE = Path(__file__).resolve().parent / "fastdds_loopback.xml"
+
+
+def network_safe_env(env: dict | None = None) -> dict:
+    """Loopback-only discovery and transport unless the caller chose otherwise (the project
+    rule): ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST and the UDP-on-127.0.0.1 Fast DDS profile, in
+    ``env`` (default: this process's environment, before rclpy.init)."""
+    env = os.environ if env is None else env
+    env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    env.setdefault("FASTRTPS_DEFAULT_PROFILES_FILE", str(FASTDDS_PROFILE))
+    return env
 
 
 def declare(node: Node, name: str, default, description: str, *, lo: float | None = None,
@@ -63,9 +71,21 @@ class CountingNode(Node):
             Path(self._counts_file).write_text(json.dumps(dict(self.published), indent=1, sort_keys=True))
 
 
+def make_executor(kind: str, context=None):
+    """'events' (rclpy.experimental.EventsExecutor: callbacks in arrival order, about half the
+    CPU) or 'single' (SingleThreadedExecutor)."""
+    if kind == "events":
+        from rclpy.experimental import EventsExecutor
+        return EventsExecutor(context=context)
+    if kind == "single":
+        return SingleThreadedExecutor(context=context)
+    raise ValueError(f"executor must be 'events' or 'single', got {kind!r}")
+
+
 def main(node_cls, args=None) -> int:
-    """Run ``node_cls()`` on a single-threaded executor until SIGINT / SIGTERM or ``FlightDone``;
-    a ``NodeStartError`` is printed and exits with status 2."""
+    """Run ``node_cls()`` until SIGINT / SIGTERM or ``FlightDone`` on the executor named by
+    the class attribute ``EXECUTOR`` or $F16_ROS_EXECUTOR ('events', the default, or 'single'); a
+    ``NodeStartError`` is printed and exits with status 2."""
     network_safe_env()
     if "ROS_DOMAIN_ID" not in os.environ:
         print("warning: ROS_DOMAIN_ID is not set (domain 0); the project's launcher sets one", file=sys.stderr)
@@ -74,9 +94,10 @@ def main(node_cls, args=None) -> int:
     code = 0
     try:
         node = node_cls()
-        ex = SingleThreadedExecutor()
+        ex = make_executor(getattr(node_cls, "EXECUTOR", None) or os.environ.get("F16_ROS_EXECUTOR", "events"))
         ex.add_node(node)
-        ex.spin()
+        while rclpy.ok():                   # (EventsExecutor.spin() of rclpy 7.1.6 never serves callbacks here)
+            ex.spin_once(timeout_sec=0.1)
     except NodeStartError as e:
         print(f"[{node_cls.__name__}] refusing to start: {e}", file=sys.stderr)
         code = 2

@@ -12,18 +12,21 @@ YAML list), message loss and added latency on chosen topics. Flight time 0 is RO
 
 from __future__ import annotations
 
+import json
 import math
 import time
+from pathlib import Path
 
 import numpy as np
 import yaml
 from rcl_interfaces.msg import SetParametersResult
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
+from std_msgs.msg import String
 
 from f16_plant.params import nominal
 from f16_plant.ros.node_util import CountingNode, FlightDone, NodeStartError, declare, main
-from f16_plant.ros.topics import (CLOCK, CLOCK_QOS, COMMAND, COMMAND_NAMES, EARTH_FRAME, FRAME, LOG_QOS, MSG_TYPES,
+from f16_plant.ros.topics import (CLOCK, CLOCK_QOS, COMMAND, COMMAND_NAMES, EARTH_FRAME, FRAME, INJECT, LOG_QOS, MSG_TYPES,
                                   SENSOR_TOPICS, STREAM_QOS, TRIM, TRIM_NAMES, TRUTH, TRUTH_NAMES, encode, named,
                                   ns_of, stamp, values_of)
 from f16_plant.sensors import IS_CH, fault_from_dict
@@ -74,6 +77,7 @@ class PlantNode(CountingNode):
             self, "ready_subscriptions", "", "comma-separated topic:count subscribed before the start").split(",") if s]
         self.resend_s = declare(self, "clock_resend_s", 0.05, "lockstep /clock re-send (wall s)", lo=0.005, hi=1.0)
         self.exit_when_done = declare(self, "exit_when_done", False, "exit the process when the flight ends")
+        self.stats_file = declare(self, "stats_file", "", "JSON file for the timing statistics at exit")
         self.add_on_set_parameters_callback(self._on_set)
         for t in SENSOR_TOPICS:
             self.publisher(MSG_TYPES[t.type], t.name, STREAM_QOS)
@@ -82,6 +86,7 @@ class PlantNode(CountingNode):
             self.publisher(JointState, name, STREAM_QOS)
         self.publisher(JointState, TRUTH, LOG_QOS)
         self.create_subscription(JointState, COMMAND, self._on_command, STREAM_QOS)
+        self.create_subscription(String, INJECT, self._on_inject, STREAM_QOS)
         self.sim, self.done, self.rejected = None, False, 0
         self.warm_ns = round(WARMUP_S * 1e9)
         self.pending: dict[int, np.ndarray] = {}
@@ -104,6 +109,29 @@ class PlantNode(CountingNode):
             elif p.name in self.rf:
                 self.rf[p.name] = p.value
         return SetParametersResult(successful=True)
+
+    def _on_inject(self, msg: String) -> None:
+        """/plant/inject: {faults: [...], loss: {topics, probability, start_s, end_s}, delay: {...}}."""
+        try:
+            d = yaml.safe_load(msg.data) or {}
+            if not isinstance(d, dict) or set(d) - {"faults", "loss", "delay"}:
+                raise ValueError("needs a mapping with faults / loss / delay")
+            faults = parse_faults(yaml.safe_dump(d["faults"])) if "faults" in d else self.faults
+            rf = dict(self.rf)
+            for kind in ("loss", "delay"):
+                for k, v in (d.get(kind) or {}).items():
+                    key = f"{kind}_{k}"
+                    if key not in rf:
+                        raise ValueError(f"unknown {kind} setting {k!r}")
+                    rf[key] = ",".join(v) if isinstance(v, list) else type(rf[key])(v)
+        except (ValueError, TypeError, yaml.YAMLError) as e:
+            self.get_logger().error(f"rejected fault injection {msg.data!r}: {e}")
+            return
+        self.faults, self.rf = faults, rf
+        if self.sim is not None:
+            self.sim.sensors.set_faults(faults)
+        self.get_logger().info(f"fault injection: {len(faults)} sensor faults; loss {rf['loss_topics'] or '-'}, "
+                               f"delay {rf['delay_topics'] or '-'}")
 
     def _ns(self, t_s: float) -> int:
         return round(t_s * 1e9) + self.warm_ns
@@ -206,11 +234,17 @@ class PlantNode(CountingNode):
         if self.mode == "lockstep" and ns == self.tick_ns:
             self._advance_frame()
 
+    def _subscribed(self, topic: str, who: str) -> bool:
+        """``who``: a count, or node names joined by '+' that must have subscribed ``topic``."""
+        if who.isdigit():
+            return self.count_subscribers(topic) >= int(who)
+        return set(who.split("+")) <= {i.node_name for i in self.get_subscriptions_info_by_topic(topic)}
+
     def _on_timer(self) -> None:
         if self.done:
             return
         if self.sim is None:
-            ok = all(self.count_subscribers(t) >= int(n) for t, n in self.ready) and self.count_publishers(COMMAND)
+            ok = all(self._subscribed(t, who) for t, who in self.ready) and self.count_publishers(COMMAND)
             if ok and self.ready_wall is None:
                 self.ready_wall = time.monotonic()
             if self.ready_wall is not None and time.monotonic() - self.ready_wall > 0.3:   # matching settles
@@ -223,6 +257,23 @@ class PlantNode(CountingNode):
             return
         while not self.done and time.monotonic() - self.t_wall0 >= (self.tick_ns - self.warm_ns) * 1e-9 + self.frame_s:
             self._advance_frame()
+
+
+    def timing(self) -> dict:
+        """Wall-clock timing of the flight: frame-tick intervals and tick-to-command latency (s)."""
+        dt = np.diff(self.wall_ticks)
+        lat = np.array(self.cmd_latency_s)
+        q = (lambda x, p: float(np.percentile(x, p)) if len(x) else math.nan)
+        return {"frames": len(self.wall_ticks), "frame_interval_median_s": q(dt, 50), "frame_interval_p99_s": q(dt, 99),
+                "frame_interval_max_s": float(dt.max()) if len(dt) else math.nan,
+                "command_latency_median_s": q(lat, 50), "command_latency_p99_s": q(lat, 99),
+                "wall_s": self.wall_ticks[-1] - self.wall_ticks[0] if self.wall_ticks else math.nan,
+                "rejected_commands": self.rejected}
+
+    def close(self) -> None:
+        super().close()
+        if self.stats_file:
+            Path(self.stats_file).write_text(json.dumps(self.timing(), indent=1))
 
 
 def run(args=None) -> int:

@@ -81,6 +81,7 @@ AOA = "/estimator/aoa"
 COMMAND = "/fcs/actuator_cmd"
 FCS_STATUS = "/fcs/status"
 DIAGNOSTICS = "/diagnostics"
+INJECT = "/plant/inject"
 
 TRIM_NAMES = ("altitude_m", "airspeed_mps", "gamma_rad", "xcg", "weight_factor", "alpha_rad", "elevator_rad",
               "throttle", "qbar_pa", "mach", "plant_dt_s", "frame_s", "warmup_s", "duration_s")
@@ -98,6 +99,9 @@ OTHER_TOPICS: tuple[Topic, ...] = (
           "(position, s) and the messages published so far (velocity)"),
     Topic(TRIM, "sensor_msgs/msg/JointState", "once", "SI (names)", "-", _S,
           "the trim the flight starts from and the timing: " + ", ".join(TRIM_NAMES)),
+    Topic(INJECT, "std_msgs/msg/String", "on demand", "s, SI", "-", _S,
+          "fault injection, YAML: {faults: [scenario-format sensor faults], loss: {topics, probability, "
+          "start_s, end_s}, delay: {topics, extra_s, start_s, end_s}}"),
     Topic(TRUTH, "sensor_msgs/msg/JointState", "100 Hz", "SI (names)", EARTH_FRAME,
           "reliable, volatile, depth 100", "true plant outputs and state (for logging only)"),
     Topic(PILOT, "sensor_msgs/msg/JointState", "100 Hz", "g, N, rad/s, 1, bool, m/s", "-", _S,

@@ -1,0 +1,8 @@
+# Controller node (f16_fcs controller_node). schedule_file defaults to the shipped gain schedule;
+# use_estimator / gain_scale come from the scenario.
+controller:
+  ros__parameters:
+    use_sim_time: true
+    require_pilot: true
+    max_age_s: 0.06                # an input older than this at a tick puts the law in failsafe hold
+    input_timeout_s: 0.5           # wall time a frame waits for a late input

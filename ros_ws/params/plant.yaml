@@ -1,0 +1,16 @@
+# Plant node (f16_plant plant_node). The flight's initial condition, duration, step, sensor seed
+# and faults come from the scenario node at start-up (parameter service); these are the defaults.
+plant:
+  ros__parameters:
+    use_sim_time: false            # the plant owns /clock
+    mode: lockstep                 # lockstep | realtime
+    frame_s: 0.01                  # control frame (s) = the controller's period
+    clock_resend_s: 0.05           # lockstep: re-send /clock after this much wall time without a command
+    exit_when_done: true
+    # start when these nodes have subscribed (topic:node+node or topic:count)
+    ready_subscriptions: "/plant/frame:estimator+controller+scenario+recorder,/clock:recorder,/truth/state:recorder,/diagnostics:recorder"
+    # ROS-level faults (sensor faults: parameter `faults`, set by the scenario)
+    loss_topics: ""
+    loss_probability: 0.0
+    delay_topics: ""
+    delay_extra_s: 0.0

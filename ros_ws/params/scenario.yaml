@@ -1,0 +1,6 @@
+# Scenario node (f16_sim scenario_node).
+scenario:
+  ros__parameters:
+    use_sim_time: true
+    scenario: sil_default          # a shipped name or a file
+    configure_graph: true

@@ -1,0 +1,294 @@
+"""``f16-sil``: fly a scenario through the ROS 2 graph, each node its own process.
+
+Reads the bring-up description (``ros_ws/bringup.yaml``: nodes, executables, parameter files),
+starts every node with ``ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST`` and one domain ID, shows the
+flight's progress (sim time), stops the nodes cleanly when the plant ends the flight (SIGINT;
+the recorder last, so the bag is complete), then checks the bag against what the nodes
+published and writes the report (plots, metrics, latency) from the bag.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import random
+import signal
+import subprocess
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import yaml
+
+NODE_ORDER_STOP = ("scenario", "controller", "estimator", "plant", "recorder")
+
+
+def default_ws() -> Path:
+    """ros_ws/ of the source tree this package runs from (or $F16_ROS_WS)."""
+    if os.environ.get("F16_ROS_WS"):
+        return Path(os.environ["F16_ROS_WS"])
+    return Path(__file__).resolve().parents[3]
+
+
+def _die_with_parent() -> None:
+    """In the child: SIGTERM when the launcher dies (Linux), so no node outlives a killed launcher."""
+    try:
+        import ctypes
+        ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)      # PR_SET_PDEATHSIG
+    except OSError:
+        pass
+
+
+@dataclass(frozen=True)
+class NodeSpec:
+    name: str
+    package: str
+    executable: str
+    module: str
+    params: Path
+
+
+def load_bringup(path: str | Path) -> dict[str, NodeSpec]:
+    """The bring-up description; errors name the file and the field."""
+    path = Path(path)
+    try:
+        d = yaml.safe_load(path.read_text())
+    except (OSError, yaml.YAMLError) as e:
+        raise ValueError(f"{path}: {e}") from None
+    if not isinstance(d, dict) or d.get("schema_version") != 1 or not isinstance(d.get("nodes"), dict):
+        raise ValueError(f"{path}: needs schema_version: 1 and a mapping 'nodes'")
+    out = {}
+    for name, n in d["nodes"].items():
+        missing = [k for k in ("package", "executable", "module", "params") if not isinstance(n, dict) or k not in n]
+        if missing:
+            raise ValueError(f"{path}: nodes.{name} lacks {missing}")
+        p = (path.parent / n["params"]).resolve()
+        if not p.is_file():
+            raise ValueError(f"{path}: nodes.{name}.params: no file {p}")
+        out[name] = NodeSpec(name, n["package"], n["executable"], n["module"], p)
+    for need in ("plant", "estimator", "controller", "scenario"):
+        if need not in out:
+            raise ValueError(f"{path}: the graph needs a node {need!r}")
+    return out
+
+
+class SilLaunch:
+    """The multi-process graph of one flight. ``params`` = {node: {parameter: value}} overrides."""
+
+    def __init__(self, scenario: str, out_dir: str | Path, *, domain_id: int | None = None, mode: str = "lockstep",
+                 record: bool = True, bringup: str | Path | None = None, params: dict | None = None):
+        self.scenario, self.out = scenario, Path(out_dir)
+        self.domain_id = domain_id or random.randint(1, 101)
+        if not 1 <= self.domain_id <= 101:
+            raise ValueError(f"domain ID must be in 1..101, got {self.domain_id}")
+        self.specs = load_bringup(bringup or default_ws() / "bringup.yaml")
+        if not record:
+            self.specs.pop("recorder", None)
+        self.bag = self.out / "bag"
+        self.params = {n: {"counts_file": str(self.out / "counts" / f"{n}.json")} for n in self.specs}
+        self.params["plant"] |= {"mode": mode, "stats_file": str(self.out / "counts" / "plant_timing.json")}
+        self.params["scenario"] |= {"scenario": str(scenario)}
+        if record:
+            self.params["recorder"] |= {"bag_dir": str(self.bag)}
+        else:
+            self.params["plant"] |= {"ready_subscriptions": "/plant/frame:estimator+controller+scenario"}
+        from f16_sim.ros.scenario_node import graph_settings
+        from f16_sim.scenario import load_scenario
+        for n, p in graph_settings(load_scenario(scenario)).items():
+            self.params[n] |= p
+        for n, p in (params or {}).items():
+            self.params[n] |= p
+        from f16_plant.ros.node_util import network_safe_env
+        self.env = network_safe_env(dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST",
+                                         ROS_DOMAIN_ID=str(self.domain_id), PYTHONUNBUFFERED="1",
+                                         AMENT_PREFIX_PATH=sys.prefix))
+        self.procs: dict[str, subprocess.Popen] = {}
+        self.restarts: dict[str, int] = {}
+
+    def command(self, name: str) -> list[str]:
+        s = self.specs[name]
+        cmd = [sys.executable, "-m", s.module, "--ros-args", "--params-file", str(s.params)]
+        for k, v in self.params[name].items():
+            cmd += ["-p", f"{k}:={json.dumps(v) if isinstance(v, (bool, str)) else repr(v)}"]
+        return cmd
+
+    def start_node(self, name: str) -> None:
+        (self.out / "logs").mkdir(parents=True, exist_ok=True)
+        k = self.restarts.get(name, 0)
+        log = open(self.out / "logs" / (f"{name}.log" if not k else f"{name}.{k}.log"), "w")
+        self.procs[name] = subprocess.Popen(self.command(name), env=self.env, stdout=log, stderr=subprocess.STDOUT,
+                                            preexec_fn=_die_with_parent)
+
+    def start(self) -> None:
+        if self.bag.exists():
+            import shutil
+            shutil.rmtree(self.bag)
+        for name in self.specs:
+            self.start_node(name)
+
+    def kill(self, name: str, sig: int = signal.SIGKILL) -> None:
+        self.procs[name].send_signal(sig)
+        self.procs[name].wait(timeout=10)
+
+    def restart(self, name: str) -> None:
+        self.restarts[name] = self.restarts.get(name, 0) + 1
+        self.start_node(name)
+
+    def exited(self) -> dict[str, int]:
+        return {n: p.returncode for n, p in self.procs.items() if p.poll() is not None}
+
+    def stop(self, timeout_s: float = 15.0) -> dict[str, int]:
+        """SIGINT every node (the recorder last), wait, kill what is left; the exit codes."""
+        for group in (("scenario", "controller", "estimator", "plant"), ("recorder",)):
+            live = [self.procs[n] for n in group if n in self.procs and self.procs[n].poll() is None]
+            for p in live:
+                p.send_signal(signal.SIGINT)
+            end = time.monotonic() + timeout_s
+            for p in live:
+                try:
+                    p.wait(timeout=max(0.1, end - time.monotonic()))
+                except subprocess.TimeoutExpired:
+                    p.kill()
+                    p.wait()
+        return {n: p.returncode for n, p in self.procs.items()}
+
+    def log_tail(self, name: str, n: int = 15) -> str:
+        k = self.restarts.get(name, 0)
+        f = self.out / "logs" / (f"{name}.log" if not k else f"{name}.{k}.log")
+        return "\n".join(f.read_text(errors="replace").splitlines()[-n:]) if f.exists() else ""
+
+    def published(self) -> dict[str, int]:
+        """Messages per topic published by the nodes (sum over nodes and restarts)."""
+        tot: dict[str, int] = {}
+        for f in (self.out / "counts").glob("*.json"):
+            if f.stem in ("recorder", "plant_timing"):
+                continue
+            for k, v in json.loads(f.read_text()).items():
+                tot[k] = tot.get(k, 0) + v
+        return tot
+
+
+class FlightMonitor:
+    """A small node in the launcher's process: flight time from the frame ticks (for progress)."""
+
+    def __init__(self, domain_id: int):
+        import rclpy
+        from f16_plant.ros.topics import FRAME, STREAM_QOS, TRIM, ns_of, values_of
+        from sensor_msgs.msg import JointState
+        from f16_plant.ros.node_util import network_safe_env
+        os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+        network_safe_env()
+        self.ctx = rclpy.Context()
+        rclpy.init(context=self.ctx, domain_id=domain_id)
+        self.node = rclpy.create_node("sil_monitor", context=self.ctx)
+        self.t_s, self.duration_s, self.warm = -1.0, None, 0.0
+
+        def on_trim(m):
+            d = values_of(m)
+            self.duration_s, self.warm = d["duration_s"], d["warmup_s"]
+
+        self.node.create_subscription(JointState, TRIM, on_trim, STREAM_QOS)
+        self.node.create_subscription(JointState, FRAME, lambda m: setattr(self, "t_s", ns_of(m.header.stamp) * 1e-9
+                                                                           - self.warm), 10)
+        from rclpy.executors import SingleThreadedExecutor
+        self.ex = SingleThreadedExecutor(context=self.ctx)
+        self.ex.add_node(self.node)
+
+    def spin(self, timeout_s: float) -> None:
+        self.ex.spin_once(timeout_sec=timeout_s)
+
+    def close(self) -> None:
+        import rclpy
+        self.ex.shutdown(timeout_sec=1.0)
+        self.node.destroy_node()
+        if self.ctx.ok():
+            rclpy.shutdown(context=self.ctx)
+
+
+def fly(launch: SilLaunch, *, timeout_s: float = 900.0, progress: bool = True, hook=None) -> dict:
+    """Start the graph, wait for the end of the flight (the plant exits), stop it; returns
+    {'wall_s': flight wall time, 'exit': codes, 'error': text or ''}."""
+    from tqdm import tqdm
+    mon = FlightMonitor(launch.domain_id)
+    launch.start()
+    bar = tqdm(total=None, unit="sim s", desc=f"SIL {launch.scenario}", disable=not progress,
+               bar_format="{desc}: {n:.1f}/{total} sim s [{elapsed}<{remaining}] {postfix}")
+    t0, t_start, error = time.monotonic(), None, ""
+    try:
+        while True:
+            mon.spin(0.05)
+            if mon.duration_s is not None and bar.total is None:
+                bar.total = mon.duration_s
+            if mon.t_s >= 0:
+                t_start = t_start or time.monotonic()
+                bar.n = max(0.0, mon.t_s)
+                bar.refresh()
+            if hook is not None:
+                hook(launch, mon)
+            ex = launch.exited()
+            if "plant" in ex:
+                if ex["plant"] != 0:
+                    error = f"plant exited with {ex['plant']}:\n{launch.log_tail('plant')}"
+                break
+            bad = {n: c for n, c in ex.items() if n != "plant" and not (c == -signal.SIGKILL and hook)}
+            if bad:
+                n = next(iter(bad))
+                error = f"{n} exited with {bad[n]} before the end of the flight:\n{launch.log_tail(n)}"
+                break
+            if time.monotonic() - t0 > timeout_s:
+                error = f"no end of flight after {timeout_s} s of wall time (flight time {mon.t_s:.2f} s)"
+                break
+    finally:
+        t_end = time.monotonic()
+        bar.close()
+        mon.close()
+        time.sleep(0.5)                       # the last messages reach the recorder
+        codes = launch.stop()
+    return {"wall_s": t_end - (t_start or t0), "exit": codes, "error": error}
+
+
+def parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(prog="f16-sil", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("scenario", nargs="?", default="sil_default", help="shipped scenario name or file (default: %(default)s)")
+    ap.add_argument("--out", type=Path, default=None, help="output directory (default: out/sil/<scenario>)")
+    ap.add_argument("--mode", choices=("lockstep", "realtime"), default="lockstep", help="plant timing (default: %(default)s)")
+    ap.add_argument("--domain-id", type=int, default=None, help="ROS_DOMAIN_ID 1..101 (default: random)")
+    ap.add_argument("--bringup", type=Path, default=None, help="bring-up description (default: ros_ws/bringup.yaml)")
+    ap.add_argument("--schedule", type=Path, default=None, help="gain schedule YAML for the controller")
+    ap.add_argument("--no-record", action="store_true", help="no recorder, no bag, no report (for timing)")
+    ap.add_argument("--timeout-s", type=float, default=900.0, help="wall-time limit of the flight (default: %(default)s)")
+    ap.add_argument("--quiet", action="store_true", help="no progress bar")
+    return ap
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    from f16_sim.scenario import ScenarioError, load_scenario
+    try:
+        sc = load_scenario(args.scenario)
+        params = {"controller": {"schedule_file": str(args.schedule.resolve())}} if args.schedule else {}
+        launch = SilLaunch(args.scenario, args.out or Path("out/sil") / sc.name, domain_id=args.domain_id,
+                           mode=args.mode, record=not args.no_record, bringup=args.bringup, params=params)
+    except (ScenarioError, ValueError) as e:
+        print(f"f16-sil: {e}", file=sys.stderr)
+        return 2
+    print(f"f16-sil: {sc.name} ({sc.description}); {len(launch.specs)} processes, domain {launch.domain_id}, "
+          f"{args.mode}; output {launch.out}/")
+    res = fly(launch, timeout_s=args.timeout_s, progress=not args.quiet)
+    if res["error"]:
+        print(f"f16-sil: {res['error']}", file=sys.stderr)
+        return 1
+    rtf = sc.duration_s / res["wall_s"]
+    print(f"flight done: {sc.duration_s:.1f} s sim in {res['wall_s']:.1f} s wall (real-time factor {rtf:.2f})")
+    if args.no_record:
+        return 0
+    from f16_bringup.report import write_report
+    summary = write_report(launch.bag, sc, launch.out, published=launch.published(), wall_s=res["wall_s"])
+    print(summary["text"])
+    return 0 if summary["counts_match"] else 1
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
