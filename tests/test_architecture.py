@@ -1,5 +1,5 @@
-"""Repository-wide architecture rules (architecture.md): pure cores, one-way dependencies, units
-only in f16_plant.units."""
+"""Repository-wide architecture rules (architecture.md): pure cores with thin ROS adapters in
+each package's ``ros`` subpackage, one-way dependencies, units only in f16_plant.units."""
 
 import re
 from pathlib import Path
@@ -8,8 +8,26 @@ SRC = Path(__file__).resolve().parents[1] / "src"
 CORES = ("f16_plant", "f16_design", "f16_fcs", "f16_estimator", "f16_sim")
 
 
-def sources(pkg):
-    return sorted((SRC / pkg / pkg).rglob("*.py"))
+ROS_IMPORTS = {
+    "rclpy",
+    "sensor_msgs",
+    "std_msgs",
+    "rosgraph_msgs",
+    "diagnostic_msgs",
+    "rcl_interfaces",
+    "builtin_interfaces",
+    "geometry_msgs",
+    "rosbags",
+}
+
+
+def sources(pkg, *, ros: bool = False):
+    """The core modules of ``pkg`` (or, with ``ros``, its ROS adapters in ``<pkg>/ros/``)."""
+    return sorted(
+        p
+        for p in (SRC / pkg / pkg).rglob("*.py")
+        if ("ros" in p.relative_to(SRC / pkg / pkg).parts[:-1]) == ros
+    )
 
 
 def imports(path):
@@ -17,26 +35,55 @@ def imports(path):
 
 
 def test_cores_never_import_rclpy():
-    bad = [str(p) for pkg in CORES for p in sources(pkg) if "rclpy" in imports(p)]
+    """No ROS module outside the ``ros`` adapters, and no core module imports an adapter."""
+    bad = [str(p) for pkg in CORES for p in sources(pkg) if imports(p) & ROS_IMPORTS]
     assert bad == []
+    assert sum(len(sources(pkg, ros=True)) for pkg in CORES) >= 8  # the adapters exist
+    reach = [
+        str(p)
+        for pkg in CORES
+        for p in sources(pkg)
+        if re.search(r"^\s*(from|import)\s+f16_\w+\.ros\b", p.read_text(), re.M)
+    ]
+    assert reach == []
+
+
+def test_ros_nodes_stay_thin():
+    """Node adapters stay thin: at most 280 code lines (the plant node is about 270, the others
+    95-225); the logic lives in the cores."""
+    for p in (
+        SRC / "f16_plant/f16_plant/ros/plant_node.py",
+        SRC / "f16_fcs/f16_fcs/ros/controller_node.py",
+        SRC / "f16_estimator/f16_estimator/ros/estimator_node.py",
+        SRC / "f16_sim/f16_sim/ros/scenario_node.py",
+    ):
+        code = [ln for ln in p.read_text().splitlines() if ln.strip() and not ln.strip().startswith("#")]
+        assert len(code) <= 280, (p.name, len(code))
 
 
 def test_dependencies_point_one_way():
     """f16_design -> f16_fcs (the law and the schedule contract) and f16_plant; f16_fcs ->
     f16_plant only for the sensor-sample contract; f16_estimator -> f16_plant (aero database,
     sensor sample); f16_sim -> the flight cores; f16_plant -> nothing of ours."""
-    allowed = {"f16_plant": {"f16_plant"}, "f16_fcs": {"f16_fcs", "f16_plant"},
-               "f16_design": {"f16_design", "f16_fcs", "f16_plant"},
-               "f16_estimator": {"f16_estimator", "f16_plant"},
-               "f16_sim": {"f16_sim", "f16_plant", "f16_fcs", "f16_estimator"}}
+    allowed = {
+        "f16_plant": {"f16_plant"},
+        "f16_fcs": {"f16_fcs", "f16_plant"},
+        "f16_design": {"f16_design", "f16_fcs", "f16_plant"},
+        "f16_estimator": {"f16_estimator", "f16_plant"},
+        "f16_sim": {"f16_sim", "f16_plant", "f16_fcs", "f16_estimator"},
+    }
     for pkg in CORES:
-        for p in sources(pkg):
+        for p in sources(pkg) + sources(pkg, ros=True):
             ours = {m for m in imports(p) if m.startswith("f16_")}
             assert ours <= allowed[pkg], (p, ours - allowed[pkg])
 
 
 def test_no_bare_unit_factors_outside_units_py():
     pattern = re.compile(r"0\.3048|0\.5144|57\.29|4\.448|14\.59|0\.45359|47\.88|0\.01745")
-    bad = [str(p) for pkg in CORES for p in sources(pkg)
-           if p.name != "units.py" and pattern.search(p.read_text())]
+    bad = [
+        str(p)
+        for pkg in CORES
+        for p in sources(pkg)
+        if p.name != "units.py" and pattern.search(p.read_text())
+    ]
     assert bad == []

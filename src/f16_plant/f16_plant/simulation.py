@@ -91,3 +91,15 @@ class PlantSimulation:
         if self._on_update is not None:
             self._on_update(t + self.dt_s, self.sensors)
         return True
+
+
+def command_problems(cmd, params=None) -> list[str]:
+    """What is wrong with a command [throttle 0..1, elevator, aileron, rudder (rad, within the
+    actuators' position limits)]: the offending entries, empty if it is valid."""
+    p = params or nominal()
+    names = ("throttle", "elevator_rad", "aileron_rad", "rudder_rad")
+    lim = [(0.0, 1.0)] + [(a.min_rad, a.max_rad) for a in (p.elevator, p.aileron, p.rudder)]
+    if len(cmd) != 4:
+        return [f"{len(cmd)} values instead of {names}"]
+    return [f"{n}={v!r}" for n, v, (lo, hi) in zip(names, cmd, lim)
+            if not (math.isfinite(v) and lo - 1e-9 <= v <= hi + 1e-9)]

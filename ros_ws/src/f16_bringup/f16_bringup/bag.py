@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from f16_plant.ros.topics import (AOA, COMMAND, FCS_STATUS, FRAME, SENSOR, SENSOR_TOPICS, TRIM, TRUTH)
+from f16_plant.ros.topics import AOA, COMMAND, FCS_STATUS, FRAME, SENSOR, SENSOR_TOPICS, TRIM, TRUTH
 from f16_plant.sensors import CHANNEL_NAMES, IS, IS_CH, SAMPLE_NAMES, assemble_sample
 from rosbags.highlevel import AnyReader
 
@@ -60,8 +60,10 @@ def bag_counts(path: str | Path) -> dict[str, int]:
 def sensor_latency(msgs: dict[str, list[Msg]]) -> dict[str, np.ndarray]:
     """Log time - stamp (s) of every message on each sensor topic, after flight time 0."""
     warm = _warm_ns(msgs)
-    return {t: np.array([(m.log_ns - m.stamp_ns) * 1e-9 for m in msgs.get(t, []) if m.stamp_ns >= warm])
-            for t in SENSOR}
+    return {
+        t: np.array([(m.log_ns - m.stamp_ns) * 1e-9 for m in msgs.get(t, []) if m.stamp_ns >= warm])
+        for t in SENSOR
+    }
 
 
 def _warm_ns(msgs) -> int:
@@ -83,6 +85,7 @@ def flight_signals(msgs: dict[str, list[Msg]]) -> dict[str, np.ndarray]:
     tick_ns = [m.stamp_ns for m in ticks if m.stamp_ns in truth]
     sig: dict[str, list] = {"t_s": [(n - warm) * 1e-9 for n in tick_ns]}
     from f16_plant.ros.topics import decode
+
     vals = np.full(len(CHANNEL_NAMES), np.nan)
     samples = []
     for m in ticks:
@@ -104,13 +107,23 @@ def flight_signals(msgs: dict[str, list[Msg]]) -> dict[str, np.ndarray]:
         s[:, IS["alpha_rad"]] = used
     for k, n in enumerate(SAMPLE_NAMES):
         sig["meas_" + n] = s[:, k]
-    pairs = {"nz_cmd_g": (st, "nz_cmd_g"), "nz_target_g": (st, "nz_target_g"), "throttle_cmd": (cmd, "throttle"),
-             "elevator_cmd_rad": (cmd, "elevator_rad"), "aileron_cmd_rad": (cmd, "aileron_rad"),
-             "rudder_cmd_rad": (cmd, "rudder_rad"), "input_faults": (st, "input_faults"),
-             "elevator_saturated": (st, "elevator_saturated"), "autothrottle_on": (st, "autothrottle_on"),
-             "failsafe": (st, "failsafe"), "alpha_hat_rad": (aoa, "alpha_hat_rad"),
-             "alpha_used_rad": (aoa, "alpha_used_rad"), "alpha_model_rad": (aoa, "alpha_model_rad"),
-             "aoa_residual_rad": (aoa, "residual_rad"), "vane_failed": (aoa, "vane_failed")}
+    pairs = {
+        "nz_cmd_g": (st, "nz_cmd_g"),
+        "nz_target_g": (st, "nz_target_g"),
+        "throttle_cmd": (cmd, "throttle"),
+        "elevator_cmd_rad": (cmd, "elevator_rad"),
+        "aileron_cmd_rad": (cmd, "aileron_rad"),
+        "rudder_cmd_rad": (cmd, "rudder_rad"),
+        "input_faults": (st, "input_faults"),
+        "elevator_saturated": (st, "elevator_saturated"),
+        "autothrottle_on": (st, "autothrottle_on"),
+        "failsafe": (st, "failsafe"),
+        "alpha_hat_rad": (aoa, "alpha_hat_rad"),
+        "alpha_used_rad": (aoa, "alpha_used_rad"),
+        "alpha_model_rad": (aoa, "alpha_model_rad"),
+        "aoa_residual_rad": (aoa, "residual_rad"),
+        "vane_failed": (aoa, "vane_failed"),
+    }
     for k, (src, key) in pairs.items():
         sig[k] = [src.get(n, {}).get(key, nan) for n in tick_ns]
     return {k: np.asarray(v, dtype=float) for k, v in sig.items()}

@@ -27,8 +27,15 @@ class InProcessGraph:
     """Plant, estimator, controller, scenario (and a recorder if ``bag_dir``) nodes on one
     single-threaded executor. ``params`` = {node name: {parameter: value}} on top of the defaults."""
 
-    def __init__(self, scenario: str, domain_id: int, *, bag_dir: str | Path | None = None,
-                 params: dict[str, dict] | None = None, executor: str = "events"):
+    def __init__(
+        self,
+        scenario: str,
+        domain_id: int,
+        *,
+        bag_dir: str | Path | None = None,
+        params: dict[str, dict] | None = None,
+        executor: str = "events",
+    ):
         if not 1 <= domain_id <= 101:
             raise ValueError(f"domain_id must be in 1..101, got {domain_id}")
         network_safe_env()
@@ -36,16 +43,23 @@ class InProcessGraph:
         rclpy.init(context=self.ctx, domain_id=domain_id)
         from f16_sim.ros.scenario_node import graph_settings
         from f16_sim.scenario import load_scenario
+
         base = graph_settings(load_scenario(scenario))
-        params = {n: base.get(n, {}) | (params or {}).get(n, {}) for n in ("plant", "estimator", "controller",
-                                                                             "scenario", "recorder")}
+        params = {
+            n: base.get(n, {}) | (params or {}).get(n, {})
+            for n in ("plant", "estimator", "controller", "scenario", "recorder")
+        }
         rec = bag_dir is not None
-        ready = "/plant/frame:estimator+controller+scenario" + ("+recorder,/clock:recorder,/truth/state:recorder,"
-                                                              "/diagnostics:recorder" if rec else "")
+        ready = "/plant/frame:estimator+controller+scenario" + (
+            "+recorder,/clock:recorder,/truth/state:recorder,/diagnostics:recorder" if rec else ""
+        )
         sim = {"use_sim_time": True}
-        spec = {"plant": (PlantNode, {"ready_subscriptions": ready}),
-                "estimator": (EstimatorNode, sim), "controller": (ControllerNode, sim),
-                "scenario": (ScenarioNode, sim | {"scenario": str(scenario)})}
+        spec = {
+            "plant": (PlantNode, {"ready_subscriptions": ready}),
+            "estimator": (EstimatorNode, sim),
+            "controller": (ControllerNode, sim),
+            "scenario": (ScenarioNode, sim | {"scenario": str(scenario)}),
+        }
         if bag_dir is not None:
             spec["recorder"] = (RecorderNode, {"bag_dir": str(bag_dir)})
         self.nodes, self._stop_rec = {}, False
@@ -53,9 +67,11 @@ class InProcessGraph:
         self.rec_executor, self._rec_thread = None, None
         try:
             for name, (cls, p) in spec.items():
-                self.nodes[name] = cls(context=self.ctx, parameter_overrides=_overrides(p | params.get(name, {})))
+                self.nodes[name] = cls(
+                    context=self.ctx, parameter_overrides=_overrides(p | params.get(name, {}))
+                )
                 if getattr(cls, "EXECUTOR", None) == "single" and executor != "single":
-                    self.rec_executor = make_executor("single", self.ctx)      # its own, in a thread
+                    self.rec_executor = make_executor("single", self.ctx)  # its own, in a thread
                     self.rec_executor.add_node(self.nodes[name])
                     self._rec_thread = threading.Thread(target=self._spin_rec, daemon=True)
                     self._rec_thread.start()
@@ -69,7 +85,7 @@ class InProcessGraph:
         try:
             while self.ctx.ok() and not self._stop_rec:
                 self.rec_executor.spin_once(timeout_sec=0.05)
-        except Exception:           # context shut down under the thread
+        except Exception:  # context shut down under the thread
             pass
 
     @property
@@ -88,14 +104,16 @@ class InProcessGraph:
             if hook is not None:
                 hook(self)
             if time.monotonic() - t0 > timeout_s:
-                raise TimeoutError(f"graph did not finish in {timeout_s} s (flight time {self.flight_time_s():.2f} s)")
+                raise TimeoutError(
+                    f"graph did not finish in {timeout_s} s (flight time {self.flight_time_s():.2f} s)"
+                )
 
     def run(self, timeout_s: float = 600.0, hook=None) -> float:
         """Fly to the end; returns the wall time (s)."""
         t0 = time.monotonic()
         self.spin_until(lambda: False, timeout_s, hook)
         t1 = time.monotonic()
-        end = t1 + 0.3                               # let the last messages reach the recorder
+        end = t1 + 0.3  # let the last messages reach the recorder
         while time.monotonic() < end:
             self.executor.spin_once(timeout_sec=0.02)
         return t1 - t0

@@ -36,7 +36,8 @@ def _die_with_parent() -> None:
     """In the child: SIGTERM when the launcher dies (Linux), so no node outlives a killed launcher."""
     try:
         import ctypes
-        ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)      # PR_SET_PDEATHSIG
+
+        ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
     except OSError:
         pass
 
@@ -61,7 +62,9 @@ def load_bringup(path: str | Path) -> dict[str, NodeSpec]:
         raise ValueError(f"{path}: needs schema_version: 1 and a mapping 'nodes'")
     out = {}
     for name, n in d["nodes"].items():
-        missing = [k for k in ("package", "executable", "module", "params") if not isinstance(n, dict) or k not in n]
+        missing = [
+            k for k in ("package", "executable", "module", "params") if not isinstance(n, dict) or k not in n
+        ]
         if missing:
             raise ValueError(f"{path}: nodes.{name} lacks {missing}")
         p = (path.parent / n["params"]).resolve()
@@ -77,8 +80,17 @@ def load_bringup(path: str | Path) -> dict[str, NodeSpec]:
 class SilLaunch:
     """The multi-process graph of one flight. ``params`` = {node: {parameter: value}} overrides."""
 
-    def __init__(self, scenario: str, out_dir: str | Path, *, domain_id: int | None = None, mode: str = "lockstep",
-                 record: bool = True, bringup: str | Path | None = None, params: dict | None = None):
+    def __init__(
+        self,
+        scenario: str,
+        out_dir: str | Path,
+        *,
+        domain_id: int | None = None,
+        mode: str = "lockstep",
+        record: bool = True,
+        bringup: str | Path | None = None,
+        params: dict | None = None,
+    ):
         self.scenario, self.out = scenario, Path(out_dir)
         self.domain_id = domain_id or random.randint(1, 101)
         if not 1 <= self.domain_id <= 101:
@@ -96,14 +108,22 @@ class SilLaunch:
             self.params["plant"] |= {"ready_subscriptions": "/plant/frame:estimator+controller+scenario"}
         from f16_sim.ros.scenario_node import graph_settings
         from f16_sim.scenario import load_scenario
+
         for n, p in graph_settings(load_scenario(scenario)).items():
             self.params[n] |= p
         for n, p in (params or {}).items():
             self.params[n] |= p
         from f16_plant.ros.node_util import network_safe_env
-        self.env = network_safe_env(dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST",
-                                         ROS_DOMAIN_ID=str(self.domain_id), PYTHONUNBUFFERED="1",
-                                         AMENT_PREFIX_PATH=sys.prefix))
+
+        self.env = network_safe_env(
+            dict(
+                os.environ,
+                ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST",
+                ROS_DOMAIN_ID=str(self.domain_id),
+                PYTHONUNBUFFERED="1",
+                AMENT_PREFIX_PATH=sys.prefix,
+            )
+        )
         self.procs: dict[str, subprocess.Popen] = {}
         self.restarts: dict[str, int] = {}
 
@@ -118,12 +138,18 @@ class SilLaunch:
         (self.out / "logs").mkdir(parents=True, exist_ok=True)
         k = self.restarts.get(name, 0)
         log = open(self.out / "logs" / (f"{name}.log" if not k else f"{name}.{k}.log"), "w")
-        self.procs[name] = subprocess.Popen(self.command(name), env=self.env, stdout=log, stderr=subprocess.STDOUT,
-                                            preexec_fn=_die_with_parent)
+        self.procs[name] = subprocess.Popen(
+            self.command(name),
+            env=self.env,
+            stdout=log,
+            stderr=subprocess.STDOUT,
+            preexec_fn=_die_with_parent,
+        )
 
     def start(self) -> None:
         if self.bag.exists():
             import shutil
+
             shutil.rmtree(self.bag)
         for name in self.specs:
             self.start_node(name)
@@ -175,9 +201,10 @@ class FlightMonitor:
 
     def __init__(self, domain_id: int):
         import rclpy
+        from f16_plant.ros.node_util import network_safe_env
         from f16_plant.ros.topics import FRAME, STREAM_QOS, TRIM, ns_of, values_of
         from sensor_msgs.msg import JointState
-        from f16_plant.ros.node_util import network_safe_env
+
         os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
         network_safe_env()
         self.ctx = rclpy.Context()
@@ -190,9 +217,11 @@ class FlightMonitor:
             self.duration_s, self.warm = d["duration_s"], d["warmup_s"]
 
         self.node.create_subscription(JointState, TRIM, on_trim, STREAM_QOS)
-        self.node.create_subscription(JointState, FRAME, lambda m: setattr(self, "t_s", ns_of(m.header.stamp) * 1e-9
-                                                                           - self.warm), 10)
+        self.node.create_subscription(
+            JointState, FRAME, lambda m: setattr(self, "t_s", ns_of(m.header.stamp) * 1e-9 - self.warm), 10
+        )
         from rclpy.executors import SingleThreadedExecutor
+
         self.ex = SingleThreadedExecutor(context=self.ctx)
         self.ex.add_node(self.node)
 
@@ -201,6 +230,7 @@ class FlightMonitor:
 
     def close(self) -> None:
         import rclpy
+
         self.ex.shutdown(timeout_sec=1.0)
         self.node.destroy_node()
         if self.ctx.ok():
@@ -211,10 +241,16 @@ def fly(launch: SilLaunch, *, timeout_s: float = 900.0, progress: bool = True, h
     """Start the graph, wait for the end of the flight (the plant exits), stop it; returns
     {'wall_s': flight wall time, 'exit': codes, 'error': text or ''}."""
     from tqdm import tqdm
+
     mon = FlightMonitor(launch.domain_id)
     launch.start()
-    bar = tqdm(total=None, unit="sim s", desc=f"SIL {launch.scenario}", disable=not progress,
-               bar_format="{desc}: {n:.1f}/{total} sim s [{elapsed}<{remaining}] {postfix}")
+    bar = tqdm(
+        total=None,
+        unit="sim s",
+        desc=f"SIL {launch.scenario}",
+        disable=not progress,
+        bar_format="{desc}: {n:.1f}/{total} sim s [{elapsed}<{remaining}] {postfix}",
+    )
     t0, t_start, error = time.monotonic(), None, ""
     try:
         while True:
@@ -244,21 +280,37 @@ def fly(launch: SilLaunch, *, timeout_s: float = 900.0, progress: bool = True, h
         t_end = time.monotonic()
         bar.close()
         mon.close()
-        time.sleep(0.5)                       # the last messages reach the recorder
+        time.sleep(0.5)  # the last messages reach the recorder
         codes = launch.stop()
     return {"wall_s": t_end - (t_start or t0), "exit": codes, "error": error}
 
 
 def parser() -> argparse.ArgumentParser:
-    ap = argparse.ArgumentParser(prog="f16-sil", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("scenario", nargs="?", default="sil_default", help="shipped scenario name or file (default: %(default)s)")
+    ap = argparse.ArgumentParser(
+        prog="f16-sil", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    ap.add_argument(
+        "scenario",
+        nargs="?",
+        default="sil_default",
+        help="shipped scenario name or file (default: %(default)s)",
+    )
     ap.add_argument("--out", type=Path, default=None, help="output directory (default: out/sil/<scenario>)")
-    ap.add_argument("--mode", choices=("lockstep", "realtime"), default="lockstep", help="plant timing (default: %(default)s)")
+    ap.add_argument(
+        "--mode",
+        choices=("lockstep", "realtime"),
+        default="lockstep",
+        help="plant timing (default: %(default)s)",
+    )
     ap.add_argument("--domain-id", type=int, default=None, help="ROS_DOMAIN_ID 1..101 (default: random)")
-    ap.add_argument("--bringup", type=Path, default=None, help="bring-up description (default: ros_ws/bringup.yaml)")
+    ap.add_argument(
+        "--bringup", type=Path, default=None, help="bring-up description (default: ros_ws/bringup.yaml)"
+    )
     ap.add_argument("--schedule", type=Path, default=None, help="gain schedule YAML for the controller")
     ap.add_argument("--no-record", action="store_true", help="no recorder, no bag, no report (for timing)")
-    ap.add_argument("--timeout-s", type=float, default=900.0, help="wall-time limit of the flight (default: %(default)s)")
+    ap.add_argument(
+        "--timeout-s", type=float, default=900.0, help="wall-time limit of the flight (default: %(default)s)"
+    )
     ap.add_argument("--quiet", action="store_true", help="no progress bar")
     return ap
 
@@ -266,25 +318,38 @@ def parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
     from f16_sim.scenario import ScenarioError, load_scenario
+
     try:
         sc = load_scenario(args.scenario)
         params = {"controller": {"schedule_file": str(args.schedule.resolve())}} if args.schedule else {}
-        launch = SilLaunch(args.scenario, args.out or Path("out/sil") / sc.name, domain_id=args.domain_id,
-                           mode=args.mode, record=not args.no_record, bringup=args.bringup, params=params)
+        launch = SilLaunch(
+            args.scenario,
+            args.out or Path("out/sil") / sc.name,
+            domain_id=args.domain_id,
+            mode=args.mode,
+            record=not args.no_record,
+            bringup=args.bringup,
+            params=params,
+        )
     except (ScenarioError, ValueError) as e:
         print(f"f16-sil: {e}", file=sys.stderr)
         return 2
-    print(f"f16-sil: {sc.name} ({sc.description}); {len(launch.specs)} processes, domain {launch.domain_id}, "
-          f"{args.mode}; output {launch.out}/")
+    print(
+        f"f16-sil: {sc.name} ({sc.description}); {len(launch.specs)} processes, domain {launch.domain_id}, "
+        f"{args.mode}; output {launch.out}/"
+    )
     res = fly(launch, timeout_s=args.timeout_s, progress=not args.quiet)
     if res["error"]:
         print(f"f16-sil: {res['error']}", file=sys.stderr)
         return 1
     rtf = sc.duration_s / res["wall_s"]
-    print(f"flight done: {sc.duration_s:.1f} s sim in {res['wall_s']:.1f} s wall (real-time factor {rtf:.2f})")
+    print(
+        f"flight done: {sc.duration_s:.1f} s sim in {res['wall_s']:.1f} s wall (real-time factor {rtf:.2f})"
+    )
     if args.no_record:
         return 0
     from f16_bringup.report import write_report
+
     summary = write_report(launch.bag, sc, launch.out, published=launch.published(), wall_s=res["wall_s"])
     print(summary["text"])
     return 0 if summary["counts_match"] else 1

@@ -27,7 +27,7 @@ from rosgraph_msgs.msg import Clock
 
 
 class RecorderNode(Node):
-    EXECUTOR = "single"           # message-info callbacks (source timestamps): not in the EventsExecutor
+    EXECUTOR = "single"  # message-info callbacks (source timestamps): not in the EventsExecutor
 
     def __init__(self, **kw):
         super().__init__("recorder", **kw)
@@ -43,10 +43,13 @@ class RecorderNode(Node):
         self.writer = Writer(bag, version=9, storage_plugin=StoragePlugin.MCAP)
         self.writer.open()
         self.conns, self.subs, self.counts, self.pending = {}, {}, Counter(), []
-        self.clock_src: list[int] = []        # DDS source timestamps (ns) of the /clock messages
-        self.clock_sim: list[int] = []        # and their sim times (ns)
-        self._subscribe("/clock", "rosgraph_msgs/msg/Clock",
-                        QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE))
+        self.clock_src: list[int] = []  # DDS source timestamps (ns) of the /clock messages
+        self.clock_sim: list[int] = []  # and their sim times (ns)
+        self._subscribe(
+            "/clock",
+            "rosgraph_msgs/msg/Clock",
+            QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE),
+        )
         self.create_timer(poll, self._discover)
         self._discover()
 
@@ -63,19 +66,27 @@ class RecorderNode(Node):
                 continue
             rel = all(p.qos_profile.reliability == ReliabilityPolicy.RELIABLE for p in pubs)
             tl = all(p.qos_profile.durability == DurabilityPolicy.TRANSIENT_LOCAL for p in pubs)
-            self._subscribe(topic, types[0], QoSProfile(
-                history=HistoryPolicy.KEEP_LAST, depth=1000,
-                reliability=ReliabilityPolicy.RELIABLE if rel else ReliabilityPolicy.BEST_EFFORT,
-                durability=DurabilityPolicy.TRANSIENT_LOCAL if tl else DurabilityPolicy.VOLATILE))
+            self._subscribe(
+                topic,
+                types[0],
+                QoSProfile(
+                    history=HistoryPolicy.KEEP_LAST,
+                    depth=1000,
+                    reliability=ReliabilityPolicy.RELIABLE if rel else ReliabilityPolicy.BEST_EFFORT,
+                    durability=DurabilityPolicy.TRANSIENT_LOCAL if tl else DurabilityPolicy.VOLATILE,
+                ),
+            )
 
     def _subscribe(self, topic: str, type_name: str, qos: QoSProfile) -> None:
         self.conns[topic] = self.writer.add_connection(topic, type_name, typestore=self.ts)
         self.subs[topic] = self.create_subscription(
-            self._msg_class(type_name), topic, functools.partial(self._take, topic), qos, raw=True)
+            self._msg_class(type_name), topic, functools.partial(self._take, topic), qos, raw=True
+        )
 
     @staticmethod
     def _msg_class(type_name: str):
         import importlib
+
         pkg, _, name = type_name.split("/")
         return getattr(importlib.import_module(f"{pkg}.msg"), name)
 
@@ -101,7 +112,7 @@ class RecorderNode(Node):
             k = bisect.bisect_right(self.clock_src, src) - 1
             self.writer.write(self.conns[topic], self.clock_sim[k] if k >= 0 else 0, data)
         self.pending = keep
-        if len(self.clock_src) > 4096:                 # the mapping only needs the recent past
+        if len(self.clock_src) > 4096:  # the mapping only needs the recent past
             del self.clock_src[:2048], self.clock_sim[:2048]
 
     def close(self) -> None:

@@ -11,7 +11,6 @@ import math
 from pathlib import Path
 
 import numpy as np
-from f16_plant import nominal
 from f16_sim.aoa_eval import aoa_metrics
 from f16_sim.metrics import run_metrics
 from f16_sim.plots import plot_run
@@ -19,10 +18,12 @@ from f16_sim.runner import RunResult
 from f16_sim.scenario import Scenario
 
 from f16_bringup.bag import bag_counts, flight_signals, read_bag, sensor_latency
+from f16_plant import nominal
 
 
-def write_report(bag: Path, sc: Scenario, out: Path, *, published: dict[str, int] | None = None,
-                 wall_s: float = math.nan) -> dict:
+def write_report(
+    bag: Path, sc: Scenario, out: Path, *, published: dict[str, int] | None = None, wall_s: float = math.nan
+) -> dict:
     msgs = read_bag(bag)
     r = RunResult(sc, flight_signals(msgs), wall_time_s=wall_s)
     m = run_metrics(r, nominal().elevator.rate_rad_s)
@@ -31,8 +32,16 @@ def write_report(bag: Path, sc: Scenario, out: Path, *, published: dict[str, int
         m |= {"aoa_" + k: v for k, v in aoa_metrics(r, fault_t_s=min(vane_faults, default=None)).items()}
     m["failsafe_frames"] = int(np.nansum(r["failsafe"]))
     lat = sensor_latency(msgs)
-    m["sensor_latency_s"] = {t: {"median": float(np.median(v)), "p99": float(np.percentile(v, 99)),
-                                 "min": float(v.min()), "max": float(v.max())} for t, v in lat.items() if len(v)}
+    m["sensor_latency_s"] = {
+        t: {
+            "median": float(np.median(v)),
+            "p99": float(np.percentile(v, 99)),
+            "min": float(v.min()),
+            "max": float(v.max()),
+        }
+        for t, v in lat.items()
+        if len(v)
+    }
     counts = bag_counts(bag)
     pub = published or {}
     rows = {t: (pub.get(t), counts.get(t, 0)) for t in sorted(set(pub) | set(counts))}
@@ -41,17 +50,40 @@ def write_report(bag: Path, sc: Scenario, out: Path, *, published: dict[str, int
     out.mkdir(parents=True, exist_ok=True)
     png = plot_run(r, out / "flight.png")
     (out / "metrics.json").write_text(json.dumps(m, indent=1, default=float))
-    lines = [f"# SIL flight {sc.name}", "", sc.description, "",
-             "| topic | published | in bag |", "|---|---|---|"]
+    lines = [
+        f"# SIL flight {sc.name}",
+        "",
+        sc.description,
+        "",
+        "| topic | published | in bag |",
+        "|---|---|---|",
+    ]
     lines += [f"| `{t}` | {'-' if p is None else p} | {b} |" for t, (p, b) in rows.items()]
     lines += ["", "| sensor topic | latency median (ms) | p99 (ms) |", "|---|---|---|"]
-    lines += [f"| `{t}` | {1e3 * v['median']:.1f} | {1e3 * v['p99']:.1f} |" for t, v in m["sensor_latency_s"].items()]
-    keys = ["nz_min_g", "nz_max_g", "max_abs_nz_minus_1_minus_cmd_g", "alpha_max_deg", "vt_min_mps",
-            "elevator_rate_limited_longest_s", "input_faults_frames", "failsafe_frames", "aoa_declared",
-            "aoa_detection_latency_s", "aoa_used_peak_after_detection_deg", "aoa_est_rms_deg", "real_time_factor"]
+    lines += [
+        f"| `{t}` | {1e3 * v['median']:.1f} | {1e3 * v['p99']:.1f} |"
+        for t, v in m["sensor_latency_s"].items()
+    ]
+    keys = [
+        "nz_min_g",
+        "nz_max_g",
+        "max_abs_nz_minus_1_minus_cmd_g",
+        "alpha_max_deg",
+        "vt_min_mps",
+        "elevator_rate_limited_longest_s",
+        "input_faults_frames",
+        "failsafe_frames",
+        "aoa_declared",
+        "aoa_detection_latency_s",
+        "aoa_used_peak_after_detection_deg",
+        "aoa_est_rms_deg",
+        "real_time_factor",
+    ]
     keys += sorted(k for k in m if k.startswith("step@"))
     lines += ["", "| metric | value |", "|---|---|"]
-    lines += [f"| {k} | {m[k]:.4g} |" if isinstance(m[k], float) else f"| {k} | {m[k]} |" for k in keys if k in m]
+    lines += [
+        f"| {k} | {m[k]:.4g} |" if isinstance(m[k], float) else f"| {k} | {m[k]} |" for k in keys if k in m
+    ]
     lines += ["", f"counts match: {'yes' if match else 'NO'}; figure {png.name}; bag {bag}"]
     text = "\n".join(lines) + "\n"
     (out / "summary.md").write_text(text)

@@ -19,9 +19,26 @@ import time
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from f16_plant.ros.node_util import CountingNode, NodeStartError, declare, main
-from f16_plant.ros.topics import (AOA, BODY_FRAME, COMMAND, COMMAND_NAMES, DIAGNOSTICS, FCS_STATUS, FRAME, LOG_QOS,
-                                  MSG_TYPES, PILOT, SENSOR_TOPICS, STATUS_NAMES, STREAM_QOS, TRIM, SampleAssembler,
-                                  named, ns_of, values_of)
+from f16_plant.ros.topics import (
+    AOA,
+    BODY_FRAME,
+    COMMAND,
+    COMMAND_NAMES,
+    DIAGNOSTICS,
+    FCS_STATUS,
+    FRAME,
+    LOG_QOS,
+    MSG_TYPES,
+    PILOT,
+    SENSOR_TOPICS,
+    STATUS_NAMES,
+    STREAM_QOS,
+    TRIM,
+    SampleAssembler,
+    named,
+    ns_of,
+    values_of,
+)
 from f16_plant.sensors import IS
 from rclpy.clock import Clock, ClockType
 from sensor_msgs.msg import JointState
@@ -40,20 +57,27 @@ class ControllerNode(CountingNode):
         declare(self, "use_estimator", True, "fly the AoA selected by the estimator, not the vane")
         declare(self, "gain_scale", 1.0, "feedback-gain multiplier (margin tests)", lo=0.1, hi=10.0)
         self.require_pilot = declare(self, "require_pilot", True, "wait for /pilot/input at every frame")
-        self.max_age_s = declare(self, "max_age_s", 0.06, "input older than this at a tick: failsafe (s)",
-                                 lo=0.0, hi=10.0)
-        self.timeout_s = declare(self, "input_timeout_s", 0.5, "wall time a frame waits for a late input (s)",
-                                 lo=0.01, hi=60.0)
+        self.max_age_s = declare(
+            self, "max_age_s", 0.06, "input older than this at a tick: failsafe (s)", lo=0.0, hi=10.0
+        )
+        self.timeout_s = declare(
+            self, "input_timeout_s", 0.5, "wall time a frame waits for a late input (s)", lo=0.01, hi=60.0
+        )
         try:
             self.schedule, self.cfg = load_schedule(sched), load_fcs_config(conf)
         except (ValueError, OSError) as e:
             raise NodeStartError(f"{e}") from None
         self.asm = SampleAssembler()
         for t in SENSOR_TOPICS:
-            self.create_subscription(MSG_TYPES[t.type], t.name, lambda m, n=t.name: self._on_sensor(n, m),
-                                     STREAM_QOS)
-        for topic, cb in ((TRIM, self._on_trim), (FRAME, self._on_frame), (PILOT, self._on_pilot),
-                          (AOA, self._on_aoa)):
+            self.create_subscription(
+                MSG_TYPES[t.type], t.name, lambda m, n=t.name: self._on_sensor(n, m), STREAM_QOS
+            )
+        for topic, cb in (
+            (TRIM, self._on_trim),
+            (FRAME, self._on_frame),
+            (PILOT, self._on_pilot),
+            (AOA, self._on_aoa),
+        ):
             self.create_subscription(JointState, topic, cb, STREAM_QOS)
         for topic in (COMMAND, FCS_STATUS):
             self.publisher(JointState, topic, STREAM_QOS)
@@ -66,21 +90,25 @@ class ControllerNode(CountingNode):
     def _on_trim(self, msg: JointState) -> None:
         self.trim = values_of(msg)
         if abs(self.trim["frame_s"] - self.cfg.dt_s) > 1e-12:
-            raise NodeStartError(f"the plant's frame {self.trim['frame_s']} s is not the FCS period {self.cfg.dt_s} s")
-        self.fcs = FlightControlSystem(self.schedule, self.cfg, xcg=self.trim["xcg"],
-                                       weight_factor=self.trim["weight_factor"])
+            raise NodeStartError(
+                f"the plant's frame {self.trim['frame_s']} s is not the FCS period {self.cfg.dt_s} s"
+            )
+        self.fcs = FlightControlSystem(
+            self.schedule, self.cfg, xcg=self.trim["xcg"], weight_factor=self.trim["weight_factor"]
+        )
         self.fcs.lon.gain_scale = self.get_parameter("gain_scale").value
         self.use_est = self.get_parameter("use_estimator").value
         self.warm_ns, self.frame_ns = round(self.trim["warmup_s"] * 1e9), round(self.trim["frame_s"] * 1e9)
-        self._process()                               # ticks that came before the trim
+        self._process()  # ticks that came before the trim
 
     def _reject(self, topic: str, why: str) -> None:
         self.rejected += 1
-        self.get_logger().error(f"rejected a message on {topic}: {why}; the last good one holds",
-                                throttle_duration_sec=1.0)
+        self.get_logger().error(
+            f"rejected a message on {topic}: {why}; the last good one holds", throttle_duration_sec=1.0
+        )
 
     def _on_sensor(self, name: str, msg) -> None:
-        self.asm.update(name, msg)                   # invalid values: rejected by the FCS input check
+        self.asm.update(name, msg)  # invalid values: rejected by the FCS input check
         self._process()
 
     def _on_pilot(self, msg: JointState) -> None:
@@ -88,9 +116,17 @@ class ControllerNode(CountingNode):
         bad = [k for k, v in d.items() if not math.isfinite(v)]
         if bad or "nz_cmd_g" not in d:
             return self._reject(PILOT, f"not finite: {bad}" if bad else "no nz_cmd_g")
-        self.pilot = (ns_of(msg.header.stamp), PilotInput(
-            d["nz_cmd_g"], d.get("stick_force_n"), d.get("roll_rate_cmd_rps", 0.0), d.get("throttle", math.nan),
-            bool(d.get("autothrottle", 0.0)), d.get("speed_ref_mps")))
+        self.pilot = (
+            ns_of(msg.header.stamp),
+            PilotInput(
+                d["nz_cmd_g"],
+                d.get("stick_force_n"),
+                d.get("roll_rate_cmd_rps", 0.0),
+                d.get("throttle", math.nan),
+                bool(d.get("autothrottle", 0.0)),
+                d.get("speed_ref_mps"),
+            ),
+        )
         self._process()
 
     def _on_aoa(self, msg: JointState) -> None:
@@ -107,22 +143,27 @@ class ControllerNode(CountingNode):
     def _watchdog(self) -> None:
         if self.ticks and time.monotonic() - self.ticks[0][1] > self.timeout_s:
             self.late_frames += 1
-            self.get_logger().warning(f"frame {ns_of(self.ticks[0][0].header.stamp) * 1e-9:.3f} s waited "
-                                      f"{self.timeout_s} s for its inputs: going without ({self.late_frames} so far)",
-                                      throttle_duration_sec=2.0)
+            self.get_logger().warning(
+                f"frame {ns_of(self.ticks[0][0].header.stamp) * 1e-9:.3f} s waited "
+                f"{self.timeout_s} s for its inputs: going without ({self.late_frames} so far)",
+                throttle_duration_sec=2.0,
+            )
             self._process(force=True)
 
     def _process(self, force: bool = False) -> None:
         while self.fcs is not None and self.ticks:
             tick = self.ticks[0][0]
             now = ns_of(tick.header.stamp)
-            ready = (self.asm.complete(tick) and (not self.require_pilot or self.pilot[0] >= now)
-                     and (not self.use_est or self.aoa[0] >= now))
+            ready = (
+                self.asm.complete(tick)
+                and (not self.require_pilot or self.pilot[0] >= now)
+                and (not self.use_est or self.aoa[0] >= now)
+            )
             if not (ready or force or len(self.ticks) > 1):
                 return
             self.ticks.pop(0)
             force = False
-            if now >= self.warm_ns:                   # not during the sensor warm-up
+            if now >= self.warm_ns:  # not during the sensor warm-up
                 self._frame(now)
 
     def _frame(self, now: int) -> None:
@@ -136,10 +177,16 @@ class ControllerNode(CountingNode):
         rec = (pilot.nz_cmd_g, math.nan, 0, False, pilot.autothrottle)
         if not lost and not self.engaged:
             first = self.last_cmd is None and now == self.warm_ns
-            elev = self.trim["elevator_rad"] if first else (self.last_cmd[1] if self.last_cmd else sample[IS["elevator_rad"]])
+            elev = (
+                self.trim["elevator_rad"]
+                if first
+                else (self.last_cmd[1] if self.last_cmd else sample[IS["elevator_rad"]])
+            )
             thr = self.trim["throttle"] if first else (self.last_cmd[0] if self.last_cmd else pilot.throttle)
             try:
-                self.fcs.engage(sample, elevator_rad=elev, throttle=thr if math.isfinite(thr) else self.trim["throttle"])
+                self.fcs.engage(
+                    sample, elevator_rad=elev, throttle=thr if math.isfinite(thr) else self.trim["throttle"]
+                )
                 self.engaged = True
                 if not first:
                     self.get_logger().warning(f"engaged at t = {(now - self.warm_ns) * 1e-9:.2f} s")
@@ -157,22 +204,33 @@ class ControllerNode(CountingNode):
             n_c, target, _, _, _, _, faults, sat, at_on = self.fcs.frame_record(pilot, cmd)
             rec = (n_c, target, faults, sat, at_on)
             if faults:
-                self.get_logger().error(f"rejected sensor values {self.fcs.status.faulted()}: last good held",
-                                        throttle_duration_sec=1.0)
+                self.get_logger().error(
+                    f"rejected sensor values {self.fcs.status.faulted()}: last good held",
+                    throttle_duration_sec=1.0,
+                )
         self.last_cmd = cmd
         self.pub(COMMAND, named(now, COMMAND_NAMES, cmd, BODY_FRAME))
         self.pub(FCS_STATUS, named(now, STATUS_NAMES, (*rec, bool(self.failsafe))))
         self._diagnose(now, rec[2])
 
     def _diagnose(self, now: int, faults: int) -> None:
-        level = DiagnosticStatus.ERROR if self.failsafe else DiagnosticStatus.WARN if faults else DiagnosticStatus.OK
+        level = (
+            DiagnosticStatus.ERROR
+            if self.failsafe
+            else DiagnosticStatus.WARN
+            if faults
+            else DiagnosticStatus.OK
+        )
         msg = self.failsafe or (f"rejected {self.fcs.status.faulted()}" if faults else "engaged")
         if (level, msg) == self.last_diag and (now - self.warm_ns) // self.frame_ns % 10:
             return
         self.last_diag = (level, msg)
         st = DiagnosticStatus(name="f16_fcs: control law", hardware_id="fcs", level=level, message=msg)
         st.values = [KeyValue(key="rejected_messages", value=str(self.rejected))] + [
-            KeyValue(key=f"rejected_{k}", value=str(v)) for k, v in self.fcs.status.rejected_total.items() if v]
+            KeyValue(key=f"rejected_{k}", value=str(v))
+            for k, v in self.fcs.status.rejected_total.items()
+            if v
+        ]
         d = DiagnosticArray(status=[st])
         d.header.stamp = named(now, [], []).header.stamp
         self.pub(DIAGNOSTICS, d)

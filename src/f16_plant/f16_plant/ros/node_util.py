@@ -36,8 +36,16 @@ def network_safe_env(env: dict | None = None) -> dict:
     return env
 
 
-def declare(node: Node, name: str, default, description: str, *, lo: float | None = None,
-            hi: float | None = None, read_only: bool = False):
+def declare(
+    node: Node,
+    name: str,
+    default,
+    description: str,
+    *,
+    lo: float | None = None,
+    hi: float | None = None,
+    read_only: bool = False,
+):
     """Declare a parameter with its descriptor (type from ``default``, optional range); return its value."""
     d = ParameterDescriptor(description=description, read_only=read_only)
     if lo is not None and isinstance(default, float):
@@ -55,7 +63,9 @@ class CountingNode(Node):
         super().__init__(name, **kw)
         self.published: Counter = Counter()
         self._pubs: dict = {}
-        self._counts_file = declare(self, "counts_file", "", "JSON file for the per-topic publish counts at exit")
+        self._counts_file = declare(
+            self, "counts_file", "", "JSON file for the per-topic publish counts at exit"
+        )
 
     def publisher(self, msg_type, topic: str, qos):
         self._pubs[topic] = self.create_publisher(msg_type, topic, qos)
@@ -76,6 +86,7 @@ def make_executor(kind: str, context=None):
     CPU) or 'single' (SingleThreadedExecutor)."""
     if kind == "events":
         from rclpy.experimental import EventsExecutor
+
         return EventsExecutor(context=context)
     if kind == "single":
         return SingleThreadedExecutor(context=context)
@@ -88,15 +99,19 @@ def main(node_cls, args=None) -> int:
     ``NodeStartError`` is printed and exits with status 2."""
     network_safe_env()
     if "ROS_DOMAIN_ID" not in os.environ:
-        print("warning: ROS_DOMAIN_ID is not set (domain 0); the project's launcher sets one", file=sys.stderr)
+        print(
+            "warning: ROS_DOMAIN_ID is not set (domain 0); the project's launcher sets one", file=sys.stderr
+        )
     rclpy.init(args=args)
     node = None
     code = 0
     try:
         node = node_cls()
-        ex = make_executor(getattr(node_cls, "EXECUTOR", None) or os.environ.get("F16_ROS_EXECUTOR", "events"))
+        ex = make_executor(
+            getattr(node_cls, "EXECUTOR", None) or os.environ.get("F16_ROS_EXECUTOR", "events")
+        )
         ex.add_node(node)
-        while rclpy.ok():                   # (EventsExecutor.spin() of rclpy 7.1.6 never serves callbacks here)
+        while rclpy.ok():  # (EventsExecutor.spin() of rclpy 7.1.6 never serves callbacks here)
             ex.spin_once(timeout_sec=0.1)
     except NodeStartError as e:
         print(f"[{node_cls.__name__}] refusing to start: {e}", file=sys.stderr)

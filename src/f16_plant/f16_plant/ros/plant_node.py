@@ -18,46 +18,52 @@ import time
 from pathlib import Path
 
 import numpy as np
-import yaml
-from rcl_interfaces.msg import SetParametersResult
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 from std_msgs.msg import String
 
-from f16_plant.params import nominal
-from f16_plant.ros.node_util import CountingNode, FlightDone, NodeStartError, declare, main
-from f16_plant.ros.topics import (CLOCK, CLOCK_QOS, COMMAND, COMMAND_NAMES, EARTH_FRAME, FRAME, INJECT, LOG_QOS, MSG_TYPES,
-                                  SENSOR_TOPICS, STREAM_QOS, TRIM, TRIM_NAMES, TRUTH, TRUTH_NAMES, encode, named,
-                                  ns_of, stamp, values_of)
-from f16_plant.sensors import IS_CH, fault_from_dict
-from f16_plant.simulation import WARMUP_S, PlantSimulation
+from f16_plant.ros.injection import TRANSPORT_FAULTS, parse_faults, parse_injection, transport_fault_active
+from f16_plant.ros.node_util import CountingNode, FlightDone, NodeStartError, declare, main, timing_stats
+from f16_plant.ros.topics import (
+    CLOCK,
+    CLOCK_QOS,
+    COMMAND,
+    COMMAND_NAMES,
+    EARTH_FRAME,
+    FRAME,
+    INJECT,
+    LOG_QOS,
+    MSG_TYPES,
+    SENSOR_TOPICS,
+    STREAM_QOS,
+    TRIM,
+    TRIM_NAMES,
+    TRUTH,
+    TRUTH_NAMES,
+    encode,
+    named,
+    ns_of,
+    stamp,
+    values_of,
+)
+from f16_plant.sensors import IS_CH
+from f16_plant.simulation import WARMUP_S, PlantSimulation, command_problems
 
-_IC = {"altitude_m": (4572.0, 0.0, 15240.0, "trim altitude (m)"),
-       "airspeed_mps": (152.4, 60.0, 300.0, "trim true airspeed (m/s)"),
-       "gamma_rad": (0.0, -0.5, 0.5, "trim flight-path angle (rad)"),
-       "xcg": (0.30, 0.1, 0.5, "CG position (fraction of c-bar)"),
-       "weight_factor": (1.0, 0.5, 1.5, "weight / nominal weight")}
-_ROS_FAULTS = {"loss_topics": ("", "comma-separated topics whose messages are dropped"),
-               "loss_probability": (0.0, "probability that a message of those topics is dropped"),
-               "loss_start_s": (0.0, "message loss from this flight time (s)"),
-               "loss_end_s": (1e9, "message loss until this flight time (s)"),
-               "delay_topics": ("", "comma-separated topics published late"),
-               "delay_extra_s": (0.0, "added latency of those topics (s)"),
-               "delay_start_s": (0.0, "added latency from this flight time (s)"),
-               "delay_end_s": (1e9, "added latency until this flight time (s)")}
-
-
-def parse_faults(text: str) -> tuple:
-    d = yaml.safe_load(text) if text.strip() else []
-    if not isinstance(d, list):
-        raise ValueError(f"faults must be a YAML list, got {text!r}")
-    return tuple(fault_from_dict(f) for f in d)
+_IC = {
+    "altitude_m": (4572.0, 0.0, 15240.0, "trim altitude (m)"),
+    "airspeed_mps": (152.4, 60.0, 300.0, "trim true airspeed (m/s)"),
+    "gamma_rad": (0.0, -0.5, 0.5, "trim flight-path angle (rad)"),
+    "xcg": (0.30, 0.1, 0.5, "CG position (fraction of c-bar)"),
+    "weight_factor": (1.0, 0.5, 1.5, "weight / nominal weight"),
+}
 
 
 class PlantNode(CountingNode):
     def __init__(self, **kw):
         super().__init__("plant", **kw)
-        self.mode = declare(self, "mode", "lockstep", "lockstep (waits for each command) | realtime (wall clock)")
+        self.mode = declare(
+            self, "mode", "lockstep", "lockstep (waits for each command) | realtime (wall clock)"
+        )
         if self.mode not in ("lockstep", "realtime"):
             raise NodeStartError(f"parameter mode must be 'lockstep' or 'realtime', got {self.mode!r}")
         # the flight's settings are read when it starts: the scenario node may set them before
@@ -65,20 +71,30 @@ class PlantNode(CountingNode):
         for k, (v, lo, hi, desc) in _IC.items():
             declare(self, k, v, desc, lo=lo, hi=hi)
         declare(self, "plant_dt_s", 0.005, "integration step (s)", lo=0.001, hi=0.01)
-        self.frame_s = declare(self, "frame_s", 0.01, "control frame (s), the controller's period", lo=0.001, hi=0.1)
+        self.frame_s = declare(
+            self, "frame_s", 0.01, "control frame (s), the controller's period", lo=0.001, hi=0.1
+        )
         declare(self, "sensor_seed", 0, "sensor noise seed", lo=0, hi=2**31 - 1)
         declare(self, "sensor_noise", True, "sensor noise on")
-        self.rf = {k: declare(self, k, v, desc) for k, (v, desc) in _ROS_FAULTS.items()}
+        self.rf = {k: declare(self, k, v, desc) for k, (v, desc) in TRANSPORT_FAULTS.items()}
         try:
-            self.faults = parse_faults(declare(self, "faults", "[]", "sensor faults: YAML list, scenario format"))
+            self.faults = parse_faults(
+                declare(self, "faults", "[]", "sensor faults: YAML list, scenario format")
+            )
         except ValueError as e:
             raise NodeStartError(f"parameter faults: {e}") from None
-        self.ready = [s.rsplit(":", 1) for s in declare(
-            self, "ready_subscriptions", "", "comma-separated topic:count subscribed before the start").split(",") if s]
-        self.resend_s = declare(self, "clock_resend_s", 0.05, "lockstep /clock re-send (wall s)", lo=0.005, hi=1.0)
+        self.ready = [
+            s.rsplit(":", 1)
+            for s in declare(
+                self, "ready_subscriptions", "", "comma-separated topic:count subscribed before the start"
+            ).split(",")
+            if s
+        ]
+        self.resend_s = declare(
+            self, "clock_resend_s", 0.05, "lockstep /clock re-send (wall s)", lo=0.005, hi=1.0
+        )
         self.exit_when_done = declare(self, "exit_when_done", False, "exit the process when the flight ends")
         self.stats_file = declare(self, "stats_file", "", "JSON file for the timing statistics at exit")
-        self.add_on_set_parameters_callback(self._on_set)
         for t in SENSOR_TOPICS:
             self.publisher(MSG_TYPES[t.type], t.name, STREAM_QOS)
         self.publisher(Clock, CLOCK, CLOCK_QOS)
@@ -91,54 +107,27 @@ class PlantNode(CountingNode):
         self.warm_ns = round(WARMUP_S * 1e9)
         self.pending: dict[int, np.ndarray] = {}
         self.outbox: list = []
-        self.last = {t.name: [-1, 0] for t in SENSOR_TOPICS}          # last stamp ns, count published
+        self.last = {t.name: [-1, 0] for t in SENSOR_TOPICS}  # last stamp ns, count published
         self.tick_ns, self.tick_wall, self.ready_wall = -1, 0.0, None
         self.wall_ticks: list[float] = []
         self.cmd_latency_s: list[float] = []
         self.create_timer(0.002 if self.mode == "realtime" else self.resend_s, self._on_timer)
 
-    def _on_set(self, params) -> SetParametersResult:
-        for p in params:
-            if p.name == "faults":
-                try:
-                    self.faults = parse_faults(p.value)
-                except ValueError as e:
-                    return SetParametersResult(successful=False, reason=str(e))
-                if self.sim is not None:
-                    self.sim.sensors.set_faults(self.faults)
-            elif p.name in self.rf:
-                self.rf[p.name] = p.value
-        return SetParametersResult(successful=True)
-
     def _on_inject(self, msg: String) -> None:
-        """/plant/inject: {faults: [...], loss: {topics, probability, start_s, end_s}, delay: {...}}."""
         try:
-            d = yaml.safe_load(msg.data) or {}
-            if not isinstance(d, dict) or set(d) - {"faults", "loss", "delay"}:
-                raise ValueError("needs a mapping with faults / loss / delay")
-            faults = parse_faults(yaml.safe_dump(d["faults"])) if "faults" in d else self.faults
-            rf = dict(self.rf)
-            for kind in ("loss", "delay"):
-                for k, v in (d.get(kind) or {}).items():
-                    key = f"{kind}_{k}"
-                    if key not in rf:
-                        raise ValueError(f"unknown {kind} setting {k!r}")
-                    rf[key] = ",".join(v) if isinstance(v, list) else type(rf[key])(v)
-        except (ValueError, TypeError, yaml.YAMLError) as e:
+            self.faults, self.rf = parse_injection(msg.data, self.faults, self.rf)
+        except ValueError as e:
             self.get_logger().error(f"rejected fault injection {msg.data!r}: {e}")
             return
-        self.faults, self.rf = faults, rf
         if self.sim is not None:
-            self.sim.sensors.set_faults(faults)
-        self.get_logger().info(f"fault injection: {len(faults)} sensor faults; loss {rf['loss_topics'] or '-'}, "
-                               f"delay {rf['delay_topics'] or '-'}")
+            self.sim.sensors.set_faults(self.faults)
+        self.get_logger().info(
+            f"fault injection: {len(self.faults)} sensor faults, loss "
+            f"{self.rf['loss_topics'] or '-'}, delay {self.rf['delay_topics'] or '-'}"
+        )
 
     def _ns(self, t_s: float) -> int:
         return round(t_s * 1e9) + self.warm_ns
-
-    def _active(self, kind: str, topic: str, t_s: float) -> bool:
-        rf = self.rf
-        return topic in rf[f"{kind}_topics"].split(",") and rf[f"{kind}_start_s"] <= t_s < rf[f"{kind}_end_s"]
 
     def _deliver(self, t_s: float, sensors) -> None:
         """After each sensor update: /clock, then the messages the sensors deliver now."""
@@ -150,9 +139,16 @@ class PlantNode(CountingNode):
             idx = [IS_CH[c] for c in t.channels]
             if not fresh[idx].any():
                 continue
-            if self._active("loss", t.name, t_s) and self.rng.random() < self.rf["loss_probability"]:
+            if (
+                transport_fault_active(self.rf, "loss", t.name, t_s)
+                and self.rng.random() < self.rf["loss_probability"]
+            ):
                 continue
-            extra = round(self.rf["delay_extra_s"] * 1e9) if self._active("delay", t.name, t_s) else 0
+            extra = (
+                round(self.rf["delay_extra_s"] * 1e9)
+                if transport_fault_active(self.rf, "delay", t.name, t_s)
+                else 0
+            )
             self.outbox.append((now + extra, t.name, now - int(lat[idx[0]]) * self.dt_ns, vals[idx]))
         keep = []
         for item in self.outbox:
@@ -165,31 +161,54 @@ class PlantNode(CountingNode):
         self.outbox = keep
 
     def _start(self) -> None:
-        g = {k: self.get_parameter(k).value for k in (*_IC, "duration_s", "plant_dt_s", "sensor_seed", "sensor_noise")}
+        g = {
+            k: self.get_parameter(k).value
+            for k in (*_IC, "duration_s", "plant_dt_s", "sensor_seed", "sensor_noise")
+        }
         self.ic = {k: g[k] for k in _IC}
         self.duration_s, self.dt_s = g["duration_s"], g["plant_dt_s"]
         self.dt_ns, self.n_steps = round(self.dt_s * 1e9), int(round(self.duration_s / self.dt_s))
         self.rng = np.random.default_rng(g["sensor_seed"] + 7)
         try:
-            self.sim = PlantSimulation(**self.ic, dt_s=self.dt_s, frame_s=self.frame_s, seed=g["sensor_seed"],
-                                       faults=self.faults, noise=g["sensor_noise"], on_update=self._deliver)
-        except ValueError as e:                          # infeasible trim, bad timing
+            self.sim = PlantSimulation(
+                **self.ic,
+                dt_s=self.dt_s,
+                frame_s=self.frame_s,
+                seed=g["sensor_seed"],
+                faults=self.faults,
+                noise=g["sensor_noise"],
+                on_update=self._deliver,
+            )
+        except ValueError as e:  # infeasible trim, bad timing
             raise NodeStartError(str(e)) from None
         tr = self.sim.trim
-        vals = (*self.ic.values(), tr.alpha_rad, tr.elevator_rad, tr.throttle, tr.qbar_pa, tr.mach, self.dt_s,
-                self.frame_s, WARMUP_S, self.duration_s)
+        vals = (
+            *self.ic.values(),
+            tr.alpha_rad,
+            tr.elevator_rad,
+            tr.throttle,
+            tr.qbar_pa,
+            tr.mach,
+            self.dt_s,
+            self.frame_s,
+            WARMUP_S,
+            self.duration_s,
+        )
         self.pub(TRIM, named(0, TRIM_NAMES, vals))
         self.pub(CLOCK, Clock(clock=stamp(self._ns(0.0))))
-        self.get_logger().info(f"trimmed: alpha {math.degrees(tr.alpha_rad):.3f} deg, elevator "
-                               f"{math.degrees(tr.elevator_rad):.3f} deg, throttle {tr.throttle:.3f}; flying {self.mode}")
+        self.get_logger().info(
+            f"trimmed: alpha {math.degrees(tr.alpha_rad):.3f} deg, elevator "
+            f"{math.degrees(tr.elevator_rad):.3f} deg, throttle {tr.throttle:.3f}; flying {self.mode}"
+        )
         self._frame_tick()
 
     def _frame_tick(self) -> None:
         sim = self.sim
         if sim.i >= self.n_steps or sim.aborted:
             self.done = True
-            self.get_logger().info(f"flight done at t = {sim.t_s:.2f} s {sim.aborted}; rejected commands: "
-                                   f"{self.rejected}")
+            self.get_logger().info(
+                f"flight done at t = {sim.t_s:.2f} s {sim.aborted}; rejected commands: {self.rejected}"
+            )
             if self.exit_when_done:
                 raise FlightDone()
             return
@@ -202,7 +221,7 @@ class PlantNode(CountingNode):
         self.wall_ticks.append(self.tick_wall)
 
     def _advance_frame(self) -> None:
-        for ns in sorted(k for k in self.pending if k <= self.tick_ns):      # by the frame they answer
+        for ns in sorted(k for k in self.pending if k <= self.tick_ns):  # by the frame they answer
             self.sim.command(round((ns - self.warm_ns) / self.dt_ns) * self.dt_s, self.pending.pop(ns))
         for _ in range(self.sim.ratio):
             if not self.sim.advance():
@@ -214,22 +233,19 @@ class PlantNode(CountingNode):
         try:
             d = values_of(msg)
             cmd = np.array([d[n] for n in COMMAND_NAMES], dtype=float)
+            why = ", ".join(command_problems(cmd, self.sim.params if self.sim else None))
         except (KeyError, ValueError) as e:
             cmd, why = None, f"malformed ({e})"
-        else:
-            p = self.sim.params if self.sim else nominal()
-            lim = [(0.0, 1.0)] + [(a.min_rad, a.max_rad) for a in (p.elevator, p.aileron, p.rudder)]
-            bad = [f"{n}={v!r}" for n, v, (lo, hi) in zip(COMMAND_NAMES, cmd, lim) if not lo - 1e-9 <= v <= hi + 1e-9]
-            bad += [f"{n}={v!r}" for n, v in zip(COMMAND_NAMES, cmd) if not math.isfinite(v)]
-            why = ", ".join(dict.fromkeys(bad))
         if why or self.sim is None or self.done:
             if why:
                 self.rejected += 1
-                self.get_logger().error(f"rejected command stamped {ns * 1e-9:.3f} s: {why}; the last one holds")
+                self.get_logger().error(
+                    f"rejected command stamped {ns * 1e-9:.3f} s: {why}; the last one holds"
+                )
             return
         if ns == self.tick_ns:
             self.cmd_latency_s.append(time.monotonic() - self.tick_wall)
-        if ns > self.tick_ns - round(self.frame_s * 1e9) * 10:      # not history replayed to us
+        if ns > self.tick_ns - round(self.frame_s * 1e9) * 10:  # not history replayed to us
             self.pending[ns] = cmd
         if self.mode == "lockstep" and ns == self.tick_ns:
             self._advance_frame()
@@ -247,7 +263,7 @@ class PlantNode(CountingNode):
             ok = all(self._subscribed(t, who) for t, who in self.ready) and self.count_publishers(COMMAND)
             if ok and self.ready_wall is None:
                 self.ready_wall = time.monotonic()
-            if self.ready_wall is not None and time.monotonic() - self.ready_wall > 0.3:   # matching settles
+            if self.ready_wall is not None and time.monotonic() - self.ready_wall > 0.3:  # matching settles
                 self.t_wall0 = time.monotonic()
                 self._start()
             return
@@ -255,25 +271,17 @@ class PlantNode(CountingNode):
             if time.monotonic() - self.tick_wall > self.resend_s:
                 self.pub(CLOCK, Clock(clock=stamp(self.tick_ns)))
             return
-        while not self.done and time.monotonic() - self.t_wall0 >= (self.tick_ns - self.warm_ns) * 1e-9 + self.frame_s:
+        while (
+            not self.done
+            and time.monotonic() - self.t_wall0 >= (self.tick_ns - self.warm_ns) * 1e-9 + self.frame_s
+        ):
             self._advance_frame()
-
-
-    def timing(self) -> dict:
-        """Wall-clock timing of the flight: frame-tick intervals and tick-to-command latency (s)."""
-        dt = np.diff(self.wall_ticks)
-        lat = np.array(self.cmd_latency_s)
-        q = (lambda x, p: float(np.percentile(x, p)) if len(x) else math.nan)
-        return {"frames": len(self.wall_ticks), "frame_interval_median_s": q(dt, 50), "frame_interval_p99_s": q(dt, 99),
-                "frame_interval_max_s": float(dt.max()) if len(dt) else math.nan,
-                "command_latency_median_s": q(lat, 50), "command_latency_p99_s": q(lat, 99),
-                "wall_s": self.wall_ticks[-1] - self.wall_ticks[0] if self.wall_ticks else math.nan,
-                "rejected_commands": self.rejected}
 
     def close(self) -> None:
         super().close()
         if self.stats_file:
-            Path(self.stats_file).write_text(json.dumps(self.timing(), indent=1))
+            stats = timing_stats(self.wall_ticks, self.cmd_latency_s) | {"rejected_commands": self.rejected}
+            Path(self.stats_file).write_text(json.dumps(stats, indent=1))
 
 
 def run(args=None) -> int:

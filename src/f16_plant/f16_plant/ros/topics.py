@@ -30,19 +30,31 @@ WIND_FRAME = "f16/wind"
 # Streams: reliable + transient-local (a late or restarted node gets the recent history; tools
 # subscribing best-effort / volatile, like SensorDataQoS, are compatible); depth 100 rides out
 # stalls of a slow subscriber such as the recorder.
-STREAM_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=100, reliability=ReliabilityPolicy.RELIABLE,
-                        durability=DurabilityPolicy.TRANSIENT_LOCAL)
-LOG_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=100, reliability=ReliabilityPolicy.RELIABLE,
-                     durability=DurabilityPolicy.VOLATILE)
+STREAM_QOS = QoSProfile(
+    history=HistoryPolicy.KEEP_LAST,
+    depth=100,
+    reliability=ReliabilityPolicy.RELIABLE,
+    durability=DurabilityPolicy.TRANSIENT_LOCAL,
+)
+LOG_QOS = QoSProfile(
+    history=HistoryPolicy.KEEP_LAST,
+    depth=100,
+    reliability=ReliabilityPolicy.RELIABLE,
+    durability=DurabilityPolicy.VOLATILE,
+)
 # /clock: reliable so the recorder logs every tick; rclpy's time source subscribes best-effort.
-CLOCK_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=100, reliability=ReliabilityPolicy.RELIABLE,
-                       durability=DurabilityPolicy.VOLATILE)
+CLOCK_QOS = QoSProfile(
+    history=HistoryPolicy.KEEP_LAST,
+    depth=100,
+    reliability=ReliabilityPolicy.RELIABLE,
+    durability=DurabilityPolicy.VOLATILE,
+)
 
 
 @dataclass(frozen=True)
 class Topic:
     name: str
-    type: str                       # ROS interface name pkg/msg/Name
+    type: str  # ROS interface name pkg/msg/Name
     rate: str
     units: str
     frame: str
@@ -53,22 +65,76 @@ class Topic:
 
 _S = "reliable, transient local, depth 100"
 SENSOR_TOPICS: tuple[Topic, ...] = (
-    Topic("/sensors/imu", "sensor_msgs/msg/Imu", "200 Hz", "rad/s; m/s^2 (specific force at the IMU)",
-          BODY_FRAME, _S, "gyros p, q, r and accelerometers fx, fy, fz; no orientation (covariance[0] = -1)",
-          ("p_rps", "q_rps", "r_rps", "fx_mps2", "fy_mps2", "fz_mps2")),
-    Topic("/sensors/attitude", "sensor_msgs/msg/JointState", "100 Hz", "rad", BODY_FRAME, _S,
-          "INS Euler angles of the FRD body frame from NED (3-2-1): phi_rad, theta_rad, psi_rad",
-          ("phi_rad", "theta_rad", "psi_rad")),
-    Topic("/sensors/static_pressure", "sensor_msgs/msg/FluidPressure", "100 Hz", "Pa", BODY_FRAME, _S,
-          "static pressure ps", ("ps_pa",)),
-    Topic("/sensors/dynamic_pressure", "sensor_msgs/msg/FluidPressure", "100 Hz", "Pa", BODY_FRAME, _S,
-          "dynamic pressure qbar", ("qbar_pa",)),
-    Topic("/sensors/air_data", "sensor_msgs/msg/JointState", "100 Hz", "m/s, 1, m", WIND_FRAME, _S,
-          "air-data computer: vt_mps, mach, alt_m (pressure altitude)", ("vt_mps", "mach", "alt_m")),
-    Topic("/sensors/vanes", "sensor_msgs/msg/JointState", "100 Hz", "rad", WIND_FRAME, _S,
-          "AoA and sideslip vanes: alpha_rad, beta_rad", ("alpha_rad", "beta_rad")),
-    Topic("/sensors/surfaces", "sensor_msgs/msg/JointState", "100 Hz", "rad", BODY_FRAME, _S,
-          "surface position transducers: elevator_rad, lef_rad", ("elevator_rad", "lef_rad")),
+    Topic(
+        "/sensors/imu",
+        "sensor_msgs/msg/Imu",
+        "200 Hz",
+        "rad/s; m/s^2 (specific force at the IMU)",
+        BODY_FRAME,
+        _S,
+        "gyros p, q, r and accelerometers fx, fy, fz; no orientation (covariance[0] = -1)",
+        ("p_rps", "q_rps", "r_rps", "fx_mps2", "fy_mps2", "fz_mps2"),
+    ),
+    Topic(
+        "/sensors/attitude",
+        "sensor_msgs/msg/JointState",
+        "100 Hz",
+        "rad",
+        BODY_FRAME,
+        _S,
+        "INS Euler angles of the FRD body frame from NED (3-2-1): phi_rad, theta_rad, psi_rad",
+        ("phi_rad", "theta_rad", "psi_rad"),
+    ),
+    Topic(
+        "/sensors/static_pressure",
+        "sensor_msgs/msg/FluidPressure",
+        "100 Hz",
+        "Pa",
+        BODY_FRAME,
+        _S,
+        "static pressure ps",
+        ("ps_pa",),
+    ),
+    Topic(
+        "/sensors/dynamic_pressure",
+        "sensor_msgs/msg/FluidPressure",
+        "100 Hz",
+        "Pa",
+        BODY_FRAME,
+        _S,
+        "dynamic pressure qbar",
+        ("qbar_pa",),
+    ),
+    Topic(
+        "/sensors/air_data",
+        "sensor_msgs/msg/JointState",
+        "100 Hz",
+        "m/s, 1, m",
+        WIND_FRAME,
+        _S,
+        "air-data computer: vt_mps, mach, alt_m (pressure altitude)",
+        ("vt_mps", "mach", "alt_m"),
+    ),
+    Topic(
+        "/sensors/vanes",
+        "sensor_msgs/msg/JointState",
+        "100 Hz",
+        "rad",
+        WIND_FRAME,
+        _S,
+        "AoA and sideslip vanes: alpha_rad, beta_rad",
+        ("alpha_rad", "beta_rad"),
+    ),
+    Topic(
+        "/sensors/surfaces",
+        "sensor_msgs/msg/JointState",
+        "100 Hz",
+        "rad",
+        BODY_FRAME,
+        _S,
+        "surface position transducers: elevator_rad, lef_rad",
+        ("elevator_rad", "lef_rad"),
+    ),
 )
 SENSOR = {t.name: t for t in SENSOR_TOPICS}
 
@@ -83,38 +149,129 @@ FCS_STATUS = "/fcs/status"
 DIAGNOSTICS = "/diagnostics"
 INJECT = "/plant/inject"
 
-TRIM_NAMES = ("altitude_m", "airspeed_mps", "gamma_rad", "xcg", "weight_factor", "alpha_rad", "elevator_rad",
-              "throttle", "qbar_pa", "mach", "plant_dt_s", "frame_s", "warmup_s", "duration_s")
+TRIM_NAMES = (
+    "altitude_m",
+    "airspeed_mps",
+    "gamma_rad",
+    "xcg",
+    "weight_factor",
+    "alpha_rad",
+    "elevator_rad",
+    "throttle",
+    "qbar_pa",
+    "mach",
+    "plant_dt_s",
+    "frame_s",
+    "warmup_s",
+    "duration_s",
+)
 TRUTH_NAMES = tuple(OUTPUT_NAMES) + tuple("state_" + n for n in STATE_NAMES)
 AOA_NAMES = ("alpha_hat_rad", "alpha_used_rad", "alpha_model_rad", "residual_rad", "vane_failed", "model_ok")
 COMMAND_NAMES = ("throttle", "elevator_rad", "aileron_rad", "rudder_rad")
-STATUS_NAMES = ("nz_cmd_g", "nz_target_g", "input_faults", "elevator_saturated", "autothrottle_on", "failsafe")
+STATUS_NAMES = (
+    "nz_cmd_g",
+    "nz_target_g",
+    "input_faults",
+    "elevator_saturated",
+    "autothrottle_on",
+    "failsafe",
+)
 PILOT_NAMES = ("nz_cmd_g", "stick_force_n", "roll_rate_cmd_rps", "throttle", "autothrottle", "speed_ref_mps")
 
 OTHER_TOPICS: tuple[Topic, ...] = (
-    Topic(CLOCK, "rosgraph_msgs/msg/Clock", "200 Hz sim (every plant step)", "s", "-",
-          "reliable, volatile, depth 100", "simulated time, owned by the plant"),
-    Topic(FRAME, "sensor_msgs/msg/JointState", "100 Hz", "s; count", "-", _S,
-          "frame tick at the stamp: per sensor topic (name) the stamp of the last message published "
-          "(position, s) and the messages published so far (velocity)"),
-    Topic(TRIM, "sensor_msgs/msg/JointState", "once", "SI (names)", "-", _S,
-          "the trim the flight starts from and the timing: " + ", ".join(TRIM_NAMES)),
-    Topic(INJECT, "std_msgs/msg/String", "on demand", "s, SI", "-", _S,
-          "fault injection, YAML: {faults: [scenario-format sensor faults], loss: {topics, probability, "
-          "start_s, end_s}, delay: {topics, extra_s, start_s, end_s}}"),
-    Topic(TRUTH, "sensor_msgs/msg/JointState", "100 Hz", "SI (names)", EARTH_FRAME,
-          "reliable, volatile, depth 100", "true plant outputs and state (for logging only)"),
-    Topic(PILOT, "sensor_msgs/msg/JointState", "100 Hz", "g, N, rad/s, 1, bool, m/s", "-", _S,
-          "pilot inputs of the scenario (stick_force_n / speed_ref_mps only when given): "
-          + ", ".join(PILOT_NAMES)),
-    Topic(AOA, "sensor_msgs/msg/JointState", "100 Hz", "rad; bool", WIND_FRAME, _S,
-          "AoA estimate and the AoA selected for the law: " + ", ".join(AOA_NAMES)),
-    Topic(COMMAND, "sensor_msgs/msg/JointState", "100 Hz", "1, rad", BODY_FRAME, _S,
-          "actuator commands, stamped with the frame they answer: " + ", ".join(COMMAND_NAMES)),
-    Topic(FCS_STATUS, "sensor_msgs/msg/JointState", "100 Hz", "g; bits; bool", "-", _S,
-          "control-law status: " + ", ".join(STATUS_NAMES)),
-    Topic(DIAGNOSTICS, "diagnostic_msgs/msg/DiagnosticArray", "10 Hz and on change", "-", "-",
-          "reliable, volatile, depth 100", "vane health (estimator), failsafe and rejected inputs (controller)"),
+    Topic(
+        CLOCK,
+        "rosgraph_msgs/msg/Clock",
+        "200 Hz sim (every plant step)",
+        "s",
+        "-",
+        "reliable, volatile, depth 100",
+        "simulated time, owned by the plant",
+    ),
+    Topic(
+        FRAME,
+        "sensor_msgs/msg/JointState",
+        "100 Hz",
+        "s; count",
+        "-",
+        _S,
+        "frame tick at the stamp: per sensor topic (name) the stamp of the last message published "
+        "(position, s) and the messages published so far (velocity)",
+    ),
+    Topic(
+        TRIM,
+        "sensor_msgs/msg/JointState",
+        "once",
+        "SI (names)",
+        "-",
+        _S,
+        "the trim the flight starts from and the timing: " + ", ".join(TRIM_NAMES),
+    ),
+    Topic(
+        INJECT,
+        "std_msgs/msg/String",
+        "on demand",
+        "s, SI",
+        "-",
+        _S,
+        "fault injection, YAML: {faults: [scenario-format sensor faults], loss: {topics, probability, "
+        "start_s, end_s}, delay: {topics, extra_s, start_s, end_s}}",
+    ),
+    Topic(
+        TRUTH,
+        "sensor_msgs/msg/JointState",
+        "100 Hz",
+        "SI (names)",
+        EARTH_FRAME,
+        "reliable, volatile, depth 100",
+        "true plant outputs and state (for logging only)",
+    ),
+    Topic(
+        PILOT,
+        "sensor_msgs/msg/JointState",
+        "100 Hz",
+        "g, N, rad/s, 1, bool, m/s",
+        "-",
+        _S,
+        "pilot inputs of the scenario (stick_force_n / speed_ref_mps only when given): "
+        + ", ".join(PILOT_NAMES),
+    ),
+    Topic(
+        AOA,
+        "sensor_msgs/msg/JointState",
+        "100 Hz",
+        "rad; bool",
+        WIND_FRAME,
+        _S,
+        "AoA estimate and the AoA selected for the law: " + ", ".join(AOA_NAMES),
+    ),
+    Topic(
+        COMMAND,
+        "sensor_msgs/msg/JointState",
+        "100 Hz",
+        "1, rad",
+        BODY_FRAME,
+        _S,
+        "actuator commands, stamped with the frame they answer: " + ", ".join(COMMAND_NAMES),
+    ),
+    Topic(
+        FCS_STATUS,
+        "sensor_msgs/msg/JointState",
+        "100 Hz",
+        "g; bits; bool",
+        "-",
+        _S,
+        "control-law status: " + ", ".join(STATUS_NAMES),
+    ),
+    Topic(
+        DIAGNOSTICS,
+        "diagnostic_msgs/msg/DiagnosticArray",
+        "10 Hz and on change",
+        "-",
+        "-",
+        "reliable, volatile, depth 100",
+        "vane health (estimator), failsafe and rejected inputs (controller)",
+    ),
 )
 ALL_TOPICS = SENSOR_TOPICS + OTHER_TOPICS
 
@@ -123,7 +280,9 @@ def topic_table_markdown() -> str:
     """The README's topic table."""
     rows = ["| topic | type | rate | units | frame_id | QoS | content |", "|---|---|---|---|---|---|---|"]
     for t in ALL_TOPICS:
-        rows.append(f"| `{t.name}` | `{t.type}` | {t.rate} | {t.units} | `{t.frame}` | {t.qos} | {t.description} |")
+        rows.append(
+            f"| `{t.name}` | `{t.type}` | {t.rate} | {t.units} | `{t.frame}` | {t.qos} | {t.description} |"
+        )
     return "\n".join(rows)
 
 
@@ -155,7 +314,7 @@ def values_of(m: JointState) -> dict[str, float]:
     return dict(zip(m.name, m.position))
 
 
-_SIGMA2 = {c.name: (c.noise_density ** 2) * c.rate_hz / 2.0 for c in DEFAULT_CHANNELS}   # variance, unit^2
+_SIGMA2 = {c.name: (c.noise_density**2) * c.rate_hz / 2.0 for c in DEFAULT_CHANNELS}  # variance, unit^2
 
 
 def encode(topic: Topic, ns: int, values: np.ndarray):
@@ -164,7 +323,9 @@ def encode(topic: Topic, ns: int, values: np.ndarray):
         m = Imu()
         m.orientation_covariance[0] = -1.0
         m.angular_velocity.x, m.angular_velocity.y, m.angular_velocity.z = (float(v) for v in values[:3])
-        m.linear_acceleration.x, m.linear_acceleration.y, m.linear_acceleration.z = (float(v) for v in values[3:])
+        m.linear_acceleration.x, m.linear_acceleration.y, m.linear_acceleration.z = (
+            float(v) for v in values[3:]
+        )
         for k in range(3):
             m.angular_velocity_covariance[4 * k] = _SIGMA2[topic.channels[k]]
             m.linear_acceleration_covariance[4 * k] = _SIGMA2[topic.channels[3 + k]]
@@ -190,8 +351,11 @@ def decode(topic: Topic, m) -> np.ndarray:
     return np.array([d.get(c, math.nan) for c in topic.channels])
 
 
-MSG_TYPES = {"sensor_msgs/msg/Imu": Imu, "sensor_msgs/msg/FluidPressure": FluidPressure,
-             "sensor_msgs/msg/JointState": JointState}
+MSG_TYPES = {
+    "sensor_msgs/msg/Imu": Imu,
+    "sensor_msgs/msg/FluidPressure": FluidPressure,
+    "sensor_msgs/msg/JointState": JointState,
+}
 
 
 class SampleAssembler:

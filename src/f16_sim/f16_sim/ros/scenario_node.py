@@ -27,9 +27,17 @@ from f16_sim.scenario import ScenarioError, load_scenario
 def graph_settings(sc) -> dict[str, dict]:
     """The parameters each node gets from the scenario ``sc`` (the faults go by /plant/inject)."""
     return {
-        "plant": {"altitude_m": sc.altitude_m, "airspeed_mps": sc.airspeed_mps, "gamma_rad": sc.gamma_rad,
-                  "xcg": sc.xcg, "weight_factor": sc.weight_factor, "duration_s": sc.duration_s,
-                  "plant_dt_s": sc.plant_dt_s, "sensor_seed": sc.seed, "sensor_noise": sc.noise},
+        "plant": {
+            "altitude_m": sc.altitude_m,
+            "airspeed_mps": sc.airspeed_mps,
+            "gamma_rad": sc.gamma_rad,
+            "xcg": sc.xcg,
+            "weight_factor": sc.weight_factor,
+            "duration_s": sc.duration_s,
+            "plant_dt_s": sc.plant_dt_s,
+            "sensor_seed": sc.seed,
+            "sensor_noise": sc.noise,
+        },
         "controller": {"use_estimator": sc.estimator is not None, "gain_scale": sc.gain_scale},
         "estimator": {"settings": yaml.safe_dump(sc.estimator or {}, default_flow_style=True).strip()},
     }
@@ -37,8 +45,11 @@ def graph_settings(sc) -> dict[str, dict]:
 
 def fault_injection(sc) -> str:
     """The scenario's sensor faults as the YAML text of a /plant/inject message."""
-    faults = [{"channel": f.channel, "kind": f.kind, "start_s": f.start_s, "value": f.value}
-              | ({} if math.isinf(f.duration_s) else {"duration_s": f.duration_s}) for f in sc.faults]
+    faults = [
+        {"channel": f.channel, "kind": f.kind, "start_s": f.start_s, "value": f.value}
+        | ({} if math.isinf(f.duration_s) else {"duration_s": f.duration_s})
+        for f in sc.faults
+    ]
     return yaml.safe_dump({"faults": faults}, default_flow_style=True).strip()
 
 
@@ -51,7 +62,9 @@ class ScenarioNode(CountingNode):
         except ScenarioError as e:
             raise NodeStartError(str(e)) from None
         if self.sc.extra_delay_s:
-            raise NodeStartError(f"{name}: test.extra_delay_s is an offline-runner hook, not supported in the graph")
+            raise NodeStartError(
+                f"{name}: test.extra_delay_s is an offline-runner hook, not supported in the graph"
+            )
         self.publisher(JointState, PILOT, STREAM_QOS)
         self.publisher(String, INJECT, STREAM_QOS)
         self.create_subscription(JointState, TRIM, self._on_trim, STREAM_QOS)
@@ -65,7 +78,7 @@ class ScenarioNode(CountingNode):
         self.trim = tr
         self.warm_ns, self.frame_ns = round(tr["warmup_s"] * 1e9), round(tr["frame_s"] * 1e9)
         self.ratio = int(round(tr["frame_s"] / tr["plant_dt_s"]))
-        for m in self.early:                          # ticks that came before the trim
+        for m in self.early:  # ticks that came before the trim
             self._on_frame(m)
         self.early = []
 
@@ -78,8 +91,14 @@ class ScenarioNode(CountingNode):
             return
         j = round((now - self.warm_ns) / self.frame_ns)
         p = pilot_inputs(self.sc, np.array([j * self.ratio]) * self.sc.plant_dt_s, self.trim["throttle"])(0)
-        d = {"nz_cmd_g": p.nz_cmd_g, "stick_force_n": p.stick_force_n, "roll_rate_cmd_rps": p.roll_rate_cmd_rps,
-             "throttle": p.throttle, "autothrottle": float(p.autothrottle), "speed_ref_mps": p.speed_ref_mps}
+        d = {
+            "nz_cmd_g": p.nz_cmd_g,
+            "stick_force_n": p.stick_force_n,
+            "roll_rate_cmd_rps": p.roll_rate_cmd_rps,
+            "throttle": p.throttle,
+            "autothrottle": float(p.autothrottle),
+            "speed_ref_mps": p.speed_ref_mps,
+        }
         d = {k: v for k, v in d.items() if v is not None}
         self.pub(PILOT, named(now, d, d.values()))
 
