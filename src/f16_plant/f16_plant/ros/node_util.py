@@ -81,6 +81,17 @@ class CountingNode(Node):
             Path(self._counts_file).write_text(json.dumps(dict(self.published), indent=1, sort_keys=True))
 
 
+def timing_stats(wall_ticks: list[float], latencies_s: list[float]) -> dict:
+    """Frame-tick intervals and tick-to-command latencies (wall s): median, p99, max."""
+    import numpy as np
+
+    out = {"frames": len(wall_ticks), "wall_s": wall_ticks[-1] - wall_ticks[0] if wall_ticks else float("nan")}
+    for name, x in (("frame_interval", np.diff(wall_ticks)), ("command_latency", np.asarray(latencies_s))):
+        for k, v in (("median", 50), ("p99", 99), ("max", 100)):
+            out[f"{name}_{k}_s"] = float(np.percentile(x, v)) if len(x) else float("nan")
+    return out
+
+
 def make_executor(kind: str, context=None):
     """'events' (rclpy.experimental.EventsExecutor: callbacks in arrival order, about half the
     CPU) or 'single' (SingleThreadedExecutor)."""
