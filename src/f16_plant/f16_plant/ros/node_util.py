@@ -85,7 +85,10 @@ def timing_stats(wall_ticks: list[float], latencies_s: list[float]) -> dict:
     """Frame-tick intervals and tick-to-command latencies (wall s): median, p99, max."""
     import numpy as np
 
-    out = {"frames": len(wall_ticks), "wall_s": wall_ticks[-1] - wall_ticks[0] if wall_ticks else float("nan")}
+    out = {
+        "frames": len(wall_ticks),
+        "wall_s": wall_ticks[-1] - wall_ticks[0] if wall_ticks else float("nan"),
+    }
     for name, x in (("frame_interval", np.diff(wall_ticks)), ("command_latency", np.asarray(latencies_s))):
         for k, v in (("median", 50), ("p99", 99), ("max", 100)):
             out[f"{name}_{k}_s"] = float(np.percentile(x, v)) if len(x) else float("nan")
