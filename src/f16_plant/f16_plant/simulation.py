@@ -101,5 +101,5 @@ def command_problems(cmd, params=None) -> list[str]:
     lim = [(0.0, 1.0)] + [(a.min_rad, a.max_rad) for a in (p.elevator, p.aileron, p.rudder)]
     if len(cmd) != 4:
         return [f"{len(cmd)} values instead of {names}"]
-    return [f"{n}={v!r}" for n, v, (lo, hi) in zip(names, cmd, lim)
+    return [f"{n}={float(v)!r}" for n, v, (lo, hi) in zip(names, cmd, lim)
             if not (math.isfinite(v) and lo - 1e-9 <= v <= hi + 1e-9)]

@@ -26,6 +26,7 @@ from f16_plant.ros.topics import (
     MSG_TYPES,
     SENSOR_TOPICS,
     STREAM_QOS,
+    TICK_QOS,
     TRIM,
     WIND_FRAME,
     SampleAssembler,
@@ -54,7 +55,7 @@ class EstimatorNode(CountingNode):
                 MSG_TYPES[t.type], t.name, lambda m, n=t.name: self._on_sensor(n, m), STREAM_QOS
             )
         self.create_subscription(JointState, TRIM, self._on_trim, STREAM_QOS)
-        self.create_subscription(JointState, FRAME, self._on_frame, STREAM_QOS)
+        self.create_subscription(JointState, FRAME, self._on_frame, TICK_QOS)
         self.publisher(JointState, AOA, STREAM_QOS)
         self.publisher(DiagnosticArray, DIAGNOSTICS, LOG_QOS)
         self.est, self.ticks, self.last_health = None, [], None

@@ -33,6 +33,7 @@ from f16_plant.ros.topics import (
     SENSOR_TOPICS,
     STATUS_NAMES,
     STREAM_QOS,
+    TICK_QOS,
     TRIM,
     SampleAssembler,
     named,
@@ -74,11 +75,11 @@ class ControllerNode(CountingNode):
             )
         for topic, cb in (
             (TRIM, self._on_trim),
-            (FRAME, self._on_frame),
             (PILOT, self._on_pilot),
             (AOA, self._on_aoa),
         ):
             self.create_subscription(JointState, topic, cb, STREAM_QOS)
+        self.create_subscription(JointState, FRAME, self._on_frame, TICK_QOS)
         for topic in (COMMAND, FCS_STATUS):
             self.publisher(JointState, topic, STREAM_QOS)
         self.publisher(DiagnosticArray, DIAGNOSTICS, LOG_QOS)

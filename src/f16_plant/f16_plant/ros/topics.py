@@ -36,6 +36,13 @@ STREAM_QOS = QoSProfile(
     reliability=ReliabilityPolicy.RELIABLE,
     durability=DurabilityPolicy.TRANSIENT_LOCAL,
 )
+# Frame ticks are taken volatile: a node that (re)starts acts on the ticks from then on only.
+TICK_QOS = QoSProfile(
+    history=HistoryPolicy.KEEP_LAST,
+    depth=100,
+    reliability=ReliabilityPolicy.RELIABLE,
+    durability=DurabilityPolicy.VOLATILE,
+)
 LOG_QOS = QoSProfile(
     history=HistoryPolicy.KEEP_LAST,
     depth=100,

@@ -16,7 +16,7 @@ import math
 import numpy as np
 import yaml
 from f16_plant.ros.node_util import CountingNode, NodeStartError, declare, main
-from f16_plant.ros.topics import FRAME, INJECT, PILOT, STREAM_QOS, TRIM, named, ns_of, values_of
+from f16_plant.ros.topics import FRAME, INJECT, PILOT, STREAM_QOS, TICK_QOS, TRIM, named, ns_of, values_of
 from sensor_msgs.msg import JointState
 from std_msgs.msg import String
 
@@ -70,7 +70,7 @@ class ScenarioNode(CountingNode):
         self.create_subscription(JointState, TRIM, self._on_trim, STREAM_QOS)
         self.trim, self.early = None, []
         self.pub(INJECT, String(data=fault_injection(self.sc)))
-        self.create_subscription(JointState, FRAME, self._on_frame, STREAM_QOS)
+        self.create_subscription(JointState, FRAME, self._on_frame, TICK_QOS)
         self.get_logger().info(f"scenario {self.sc.name}: {self.sc.description}")
 
     def _on_trim(self, msg: JointState) -> None:

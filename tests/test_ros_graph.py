@@ -1,0 +1,211 @@
+"""The SIL graph in one process on one executor, lockstep (issue 6): equal to the offline runner,
+the vane failure flown through the graph, bad messages rejected, a missing stream's failsafe,
+a bad gain schedule refused. Timing is sim time only (no wall-clock assertion)."""
+
+from __future__ import annotations
+
+import math
+import subprocess
+import sys
+from dataclasses import replace
+
+import numpy as np
+import pytest
+import yaml
+
+pytest.importorskip("rclpy")
+
+from f16_bringup.bag import bag_counts, flight_signals, read_bag, sensor_latency  # noqa: E402
+from f16_bringup.graph import InProcessGraph  # noqa: E402
+from f16_plant.ros.topics import INJECT, SENSOR_TOPICS, STREAM_QOS, named  # noqa: E402
+from f16_sim.runner import run  # noqa: E402
+from f16_sim.scenario import SCENARIO_DIR, load_scenario  # noqa: E402
+from std_msgs.msg import String  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def sil_default(tmp_path_factory):
+    """The default SIL flight through the in-process graph, recorded, and the offline run."""
+    bag = tmp_path_factory.mktemp("graph") / "bag"
+    with InProcessGraph("sil_default", 100, bag_dir=bag) as g:
+        g.run(timeout_s=600)
+        published = {}
+        for name, n in g.nodes.items():
+            if name != "recorder":
+                for k, v in n.published.items():
+                    published[k] = published.get(k, 0) + v
+    msgs = read_bag(bag)
+    return {
+        "bag": bag,
+        "msgs": msgs,
+        "sig": flight_signals(msgs),
+        "published": published,
+        "offline": run(load_scenario("sil_default")),
+    }
+
+
+def test_inprocess_graph_equals_the_offline_runner(sil_default):
+    """Every signal the runner records (truth, state, the sample the law read, commands, status,
+    estimator) is bit-identical through the graph: the adapters add nothing. Only t_s differs,
+    by rounding (stamp ns * 1e-9 against i * dt, < 1e-15 s)."""
+    sig, r = sil_default["sig"], sil_default["offline"]
+    assert len(sig["t_s"]) == len(r["t_s"]) == 1600
+    np.testing.assert_allclose(sig["t_s"], r["t_s"], rtol=0, atol=1e-12)
+    for k, v in r.signals.items():
+        if k != "t_s":
+            np.testing.assert_allclose(sig[k], v, rtol=1e-9, atol=0, equal_nan=True, err_msg=k)
+
+
+def test_bag_counts_equal_the_published_counts(sil_default):
+    counts = bag_counts(sil_default["bag"])
+    pub = sil_default["published"]
+    assert set(pub) >= {t.name for t in SENSOR_TOPICS} | {"/clock", "/fcs/actuator_cmd", "/estimator/aoa"}
+    assert {t: counts.get(t) for t in pub} == pub
+    assert pub["/fcs/actuator_cmd"] == 1600 and pub["/sensors/imu"] == 2 * 1608  # 200 Hz incl. warm-up
+
+
+def test_sensor_latency_in_the_bag_is_the_configured_latency(sil_default):
+    """log time (sim time at publication) - stamp (measurement time) = 20 ms for every message."""
+    for topic, lat in sensor_latency(sil_default["msgs"]).items():
+        assert len(lat) >= 1598, topic  # measured after flight time 0 and delivered
+        np.testing.assert_allclose(lat, 0.020, atol=1e-9, err_msg=topic)
+
+
+def test_vane_failure_in_the_graph(sil_default):
+    """The vane sticks at 8.8 s mid-pull-up: declared within 0.5 s (0.41 s measured; the monitor
+    needs the vane to stop following the estimate by 3 deg for 0.1 s), the law then flies the
+    estimate within 1 deg of the true AoA (0.55 deg measured), and Nz stays within 0.2 g of the
+    same flight without the fault (0.126 g measured; issue 5's switchover transient budget)."""
+    s = sil_default["sig"]
+    t, failed = s["t_s"], s["vane_failed"] > 0
+    assert not failed[t < 8.8].any()
+    t_fail = t[np.argmax(failed)]
+    assert 8.8 < t_fail <= 9.3
+    after = t >= t_fail
+    err = np.degrees(np.abs(s["alpha_used_rad"] - s["alpha_rad"]))[after]
+    assert err.max() < 1.0
+    healthy = run(replace(load_scenario("sil_default"), faults=()))
+    assert not np.any(healthy["vane_failed"] > 0)
+    assert np.max(np.abs(s["nz_g"] - healthy["nz_g"])) < 0.2
+
+
+def _scenario_file(tmp_path, base: str, **changes) -> str:
+    d = yaml.safe_load((SCENARIO_DIR / f"{base}.yaml").read_text()) | changes
+    p = tmp_path / f"{d['name']}.yaml"
+    p.write_text(yaml.safe_dump(d))
+    return str(p)
+
+
+def test_nan_and_out_of_range_messages_are_rejected(tmp_path, domain_id):
+    """NaN airspeed messages (a dropout on /sensors/air_data) and out-of-range ones (+1000 m/s)
+    are rejected by the controller with a logged error, the last good value held; a NaN command
+    and an out-of-range one on /fcs/actuator_cmd are rejected by the plant; the flight goes on."""
+    sc = _scenario_file(tmp_path, "nz_step_15kft_500fps", duration_s=3.0, name="reject_test")
+    bag = tmp_path / "bag"
+    state = {"sent": False}
+
+    def hook(g):
+        if not state["sent"] and g.flight_time_s() >= 0.5:
+            node = g.nodes["scenario"]
+            pub = node.create_publisher(String, INJECT, STREAM_QOS)
+            pub.publish(
+                String(
+                    data=yaml.safe_dump(
+                        {
+                            "faults": [
+                                {"channel": "vt_mps", "kind": "dropout", "start_s": 1.0, "duration_s": 0.05},
+                                {
+                                    "channel": "vt_mps",
+                                    "kind": "bias",
+                                    "start_s": 2.0,
+                                    "duration_s": 0.05,
+                                    "value": 1000.0,
+                                },
+                            ]
+                        }
+                    )
+                )
+            )
+            cmd = node.create_publisher(type(named(0, [], [])), "/fcs/actuator_cmd", STREAM_QOS)
+            tick = g.plant.tick_ns
+            cmd.publish(
+                named(
+                    tick, ("throttle", "elevator_rad", "aileron_rad", "rudder_rad"), (0.3, math.nan, 0.0, 0.0)
+                )
+            )
+            cmd.publish(
+                named(tick, ("throttle", "elevator_rad", "aileron_rad", "rudder_rad"), (0.3, 1.0, 0.0, 0.0))
+            )
+            state["sent"] = True
+
+    with InProcessGraph(sc, domain_id, bag_dir=bag) as g:
+        g.run(timeout_s=300, hook=hook)
+        assert g.plant.done and not g.plant.sim.aborted
+        assert g.plant.rejected == 2
+        rejected = g.nodes["controller"].fcs.status.rejected_total["vt_mps"]
+    assert 8 <= rejected <= 14  # 5 NaN + 5 biased 100-Hz samples, each held until the next
+    msgs = read_bag(bag)
+    logs = [m.msg.msg for m in msgs["/rosout"]]
+    assert any("rejected command" in x and "elevator_rad=nan" in x for x in logs)
+    assert any("rejected command" in x and "elevator_rad=1.0" in x for x in logs)
+    assert any("rejected sensor values ['vt_mps']" in x for x in logs)
+    s = flight_signals(msgs)
+    assert np.count_nonzero(s["input_faults"]) == rejected  # flagged in /fcs/status
+    assert np.max(np.abs(s["nz_g"] - 1.0 - s["nz_cmd_g"])) < 0.6
+
+
+def test_missing_sensor_stream_puts_the_law_in_failsafe_hold(tmp_path, domain_id):
+    """/sensors/imu lost from 1.0 to 1.5 s: once its newest sample is older than 60 ms the law
+    holds its last command (failsafe, diagnostics ERROR), and re-engages when the IMU is back."""
+    sc = _scenario_file(tmp_path, "nz_step_15kft_500fps", duration_s=4.0, name="failsafe_test")
+    state = {"sent": False}
+
+    def hook(g):
+        if not state["sent"] and g.flight_time_s() >= 0.2:
+            pub = g.nodes["scenario"].create_publisher(String, INJECT, STREAM_QOS)
+            pub.publish(
+                String(
+                    data=yaml.safe_dump(
+                        {
+                            "loss": {
+                                "topics": ["/sensors/imu"],
+                                "probability": 1.0,
+                                "start_s": 1.0,
+                                "end_s": 1.5,
+                            }
+                        }
+                    )
+                )
+            )
+            state["sent"] = True
+
+    bag = tmp_path / "bag"
+    with InProcessGraph(sc, domain_id, bag_dir=bag) as g:
+        g.run(timeout_s=300, hook=hook)
+        assert g.plant.done and not g.plant.sim.aborted
+    msgs = read_bag(bag)
+    s = flight_signals(msgs)
+    t, fs = s["t_s"], s["failsafe"] > 0
+    # the last IMU message before the loss is published at 0.995 s, measured at 0.975 s: stale
+    # (older than 60 ms) from the 1.04 s tick; the first one after it is published at 1.5 s
+    assert fs.any() and t[fs][0] == pytest.approx(1.04, abs=1e-9)
+    assert t[fs][-1] == pytest.approx(1.49, abs=1e-9) and np.count_nonzero(fs) == 46
+    assert np.ptp(s["elevator_cmd_rad"][fs]) == 0.0  # held
+    diag = [st for m in msgs["/diagnostics"] for st in m.msg.status if st.name == "f16_fcs: control law"]
+    assert any(st.level == 2 and "failsafe" in st.message for st in diag)
+    end = t > 3.0
+    assert np.max(np.abs(s["nz_g"][end] - 1.0 - s["nz_cmd_g"][end])) < 0.1
+
+
+def test_bad_gain_schedule_refuses_to_start(tmp_path, ros_env):
+    bad = tmp_path / "bad_schedule.yaml"
+    bad.write_text("schema_version: 1\nunits: {}\n")
+    p = subprocess.run(
+        [sys.executable, "-m", "f16_fcs.ros.controller_node", "--ros-args", "-p", f"schedule_file:={bad}"],
+        env=ros_env,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert p.returncode == 2
+    assert "refusing to start" in p.stderr and str(bad) in p.stderr
