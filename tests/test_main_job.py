@@ -1,4 +1,5 @@
-"""Integration: the README's main job (f16-scenario, the offline SIL flight) as a user runs it."""
+"""Integration: the offline scenario runner (f16-scenario) as a user runs it; the README's main
+job, f16-sil through the ROS graph, is tested in test_ros_launcher.py."""
 
 import json
 import os

@@ -7,8 +7,9 @@ plant:
     frame_s: 0.01                  # control frame (s) = the controller's period
     clock_resend_s: 0.05           # lockstep: re-send /clock after this much wall time without a command
     exit_when_done: true
-    # start when these nodes have subscribed (topic:node+node or topic:count)
-    ready_subscriptions: "/plant/frame:estimator+controller+scenario+recorder,/clock:recorder,/truth/state:recorder,/diagnostics:recorder"
+    # start when these nodes have subscribed (topic:node+node or topic:count): the graph's nodes
+    # the frame ticks, the recorder every topic it must log from the first message
+    ready_subscriptions: "/plant/frame:estimator+controller+scenario+recorder,/clock:recorder,/truth/state:recorder,/diagnostics:recorder,/fcs/actuator_cmd:recorder,/fcs/status:recorder,/estimator/aoa:recorder,/pilot/input:recorder"
     # ROS-level faults (sensor faults: parameter `faults`, set by the scenario)
     loss_topics: ""
     loss_probability: 0.0

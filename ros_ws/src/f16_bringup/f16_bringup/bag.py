@@ -78,7 +78,7 @@ def _named(msgs: list[Msg]) -> tuple[dict[int, dict[str, float]]]:
 def flight_signals(msgs: dict[str, list[Msg]]) -> dict[str, np.ndarray]:
     """Time histories at the frame ticks from flight time 0, named as ``RunResult.signals``."""
     warm = _warm_ns(msgs)
-    ticks = [m for m in msgs[FRAME] if m.stamp_ns >= warm]
+    ticks = list({m.stamp_ns: m for m in reversed(msgs[FRAME]) if m.stamp_ns >= warm}.values())[::-1]
     truth, aoa = _named(msgs[TRUTH]), _named(msgs.get(AOA, []))
     cmd, st = _named(msgs.get(COMMAND, [])), _named(msgs.get(FCS_STATUS, []))
     by_stamp = {t.name: {m.stamp_ns: m.msg for m in msgs.get(t.name, [])} for t in SENSOR_TOPICS}

@@ -50,8 +50,17 @@ class InProcessGraph:
             for n in ("plant", "estimator", "controller", "scenario", "recorder")
         }
         rec = bag_dir is not None
+        logged = (
+            "/clock",
+            "/truth/state",
+            "/diagnostics",
+            "/fcs/actuator_cmd",
+            "/fcs/status",
+            "/estimator/aoa",
+            "/pilot/input",
+        )
         ready = "/plant/frame:estimator+controller+scenario" + (
-            "+recorder,/clock:recorder,/truth/state:recorder,/diagnostics:recorder" if rec else ""
+            "+recorder," + ",".join(f"{t}:recorder" for t in logged) if rec else ""
         )
         sim = {"use_sim_time": True}
         spec = {

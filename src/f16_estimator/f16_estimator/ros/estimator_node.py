@@ -58,7 +58,7 @@ class EstimatorNode(CountingNode):
         self.create_subscription(JointState, FRAME, self._on_frame, TICK_QOS)
         self.publisher(JointState, AOA, STREAM_QOS)
         self.publisher(DiagnosticArray, DIAGNOSTICS, LOG_QOS)
-        self.est, self.ticks, self.last_health = None, [], None
+        self.est, self.ticks, self.last_health, self.last_tick = None, [], None, -1
 
     def _on_trim(self, msg: JointState) -> None:
         tr = values_of(msg)
@@ -82,7 +82,9 @@ class EstimatorNode(CountingNode):
         self._process()
 
     def _on_frame(self, msg: JointState) -> None:
-        self.ticks.append(msg)
+        if ns_of(msg.header.stamp) > self.last_tick:  # a re-sent tick is not a new frame
+            self.last_tick = ns_of(msg.header.stamp)
+            self.ticks.append(msg)
         self._process()
 
     def _process(self) -> None:

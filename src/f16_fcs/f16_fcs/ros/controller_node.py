@@ -86,7 +86,7 @@ class ControllerNode(CountingNode):
         self.create_timer(0.05, self._watchdog, clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.fcs, self.ticks, self.pilot, self.aoa = None, [], (-1, None), (-1, math.nan)
         self.engaged, self.last_cmd, self.failsafe, self.rejected, self.last_diag = False, None, "", 0, None
-        self.late_frames = 0
+        self.late_frames, self.last_tick = 0, -1
 
     def _on_trim(self, msg: JointState) -> None:
         self.trim = values_of(msg)
@@ -138,7 +138,9 @@ class ControllerNode(CountingNode):
         self._process()
 
     def _on_frame(self, msg: JointState) -> None:
-        self.ticks.append((msg, time.monotonic()))
+        if ns_of(msg.header.stamp) > self.last_tick:  # a re-sent tick is not a new frame
+            self.last_tick = ns_of(msg.header.stamp)
+            self.ticks.append((msg, time.monotonic()))
         self._process()
 
     def _watchdog(self) -> None:
@@ -185,9 +187,8 @@ class ControllerNode(CountingNode):
             )
             thr = self.trim["throttle"] if first else (self.last_cmd[0] if self.last_cmd else pilot.throttle)
             try:
-                self.fcs.engage(
-                    sample, elevator_rad=elev, throttle=thr if math.isfinite(thr) else self.trim["throttle"]
-                )
+                thr = thr if math.isfinite(thr) else self.trim["throttle"]
+                self.fcs.engage(sample, elevator_rad=elev, throttle=thr)
                 self.engaged = True
                 if not first:
                     self.get_logger().warning(f"engaged at t = {(now - self.warm_ns) * 1e-9:.2f} s")

@@ -217,6 +217,7 @@ class PlantNode(CountingNode):
         m = named(self.tick_ns, list(self.last), [v[0] * 1e-9 for v in self.last.values()])
         m.velocity = [float(v[1]) for v in self.last.values()]
         self.pub(FRAME, m)
+        self.tick_msg, self.tick_resent = m, 0.0
         self.tick_wall = time.monotonic()
         self.wall_ticks.append(self.tick_wall)
 
@@ -268,8 +269,12 @@ class PlantNode(CountingNode):
                 self._start()
             return
         if self.mode == "lockstep":
-            if time.monotonic() - self.tick_wall > self.resend_s:
+            waited = time.monotonic() - self.tick_wall
+            if waited > self.resend_s:
                 self.pub(CLOCK, Clock(clock=stamp(self.tick_ns)))
+            if waited - self.tick_resent > 0.5:  # for a node that (re)started after the tick
+                self.pub(FRAME, self.tick_msg)
+                self.tick_resent = waited
             return
         while (
             not self.done

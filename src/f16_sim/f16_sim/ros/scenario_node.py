@@ -68,7 +68,7 @@ class ScenarioNode(CountingNode):
         self.publisher(JointState, PILOT, STREAM_QOS)
         self.publisher(String, INJECT, STREAM_QOS)
         self.create_subscription(JointState, TRIM, self._on_trim, STREAM_QOS)
-        self.trim, self.early = None, []
+        self.trim, self.early, self.last_tick = None, [], -1
         self.pub(INJECT, String(data=fault_injection(self.sc)))
         self.create_subscription(JointState, FRAME, self._on_frame, TICK_QOS)
         self.get_logger().info(f"scenario {self.sc.name}: {self.sc.description}")
@@ -83,6 +83,9 @@ class ScenarioNode(CountingNode):
         self.early = []
 
     def _on_frame(self, msg: JointState) -> None:
+        if ns_of(msg.header.stamp) <= self.last_tick:  # a re-sent tick: answered already
+            return
+        self.last_tick = ns_of(msg.header.stamp)
         if self.trim is None:
             self.early.append(msg)
             return

@@ -1,0 +1,69 @@
+"""Benchmark of the ROS 2 SIL graph (issue 6): lockstep real-time factor of the multi-process
+graph (with and without the recorder) and of the in-process graph; in real-time mode the
+control-period jitter and the frame-tick-to-command latency (median, p99). Prints figures, asserts
+nothing.  Run: .venv/bin/python bench/bench_ros_graph.py [--scenario NAME] [--repeat N]"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import random
+import tempfile
+from pathlib import Path
+
+import numpy as np
+from f16_bringup.graph import InProcessGraph
+from f16_bringup.launcher import SilLaunch, fly
+from f16_sim.scenario import load_scenario
+
+
+def multi(scenario: str, mode: str, record: bool) -> dict:
+    with tempfile.TemporaryDirectory() as d:
+        lc = SilLaunch(scenario, Path(d) / "sil", domain_id=random.randint(1, 101), mode=mode, record=record)
+        res = fly(lc, progress=False)
+        if res["error"]:
+            raise RuntimeError(res["error"])
+        timing = json.loads((lc.out / "counts" / "plant_timing.json").read_text())
+    return {"wall_s": res["wall_s"]} | timing
+
+
+def inprocess(scenario: str, record: bool) -> float:
+    with tempfile.TemporaryDirectory() as d:
+        with InProcessGraph(
+            scenario, random.randint(1, 101), bag_dir=Path(d) / "bag" if record else None
+        ) as g:
+            return g.run()
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--scenario", default="sil_default")
+    ap.add_argument("--repeat", type=int, default=2)
+    a = ap.parse_args()
+    T = load_scenario(a.scenario).duration_s
+    rows = []
+    for rec in (True, False):
+        w = [multi(a.scenario, "lockstep", rec)["wall_s"] for _ in range(a.repeat)]
+        rows.append(
+            (f"multi-process lockstep, recorder {'on' if rec else 'off'}", T / np.median(w), T / max(w))
+        )
+        w = [inprocess(a.scenario, rec) for _ in range(a.repeat)]
+        rows.append((f"in-process lockstep, recorder {'on' if rec else 'off'}", T / np.median(w), T / max(w)))
+    print(f"{a.scenario}: {T:.0f} s of flight, 100 Hz control, 200 Hz plant, {a.repeat} runs each")
+    print("| graph | real-time factor (median) | worst |\n|---|---|---|")
+    for name, m, worst in rows:
+        print(f"| {name} | {m:.2f} | {worst:.2f} |")
+    rt = multi(a.scenario, "realtime", True)
+    print("\nreal-time mode, multi-process with recorder (wall clock):")
+    print(
+        f"  frame interval: median {1e3 * rt['frame_interval_median_s']:.2f} ms, p99 "
+        f"{1e3 * rt['frame_interval_p99_s']:.2f} ms, max {1e3 * rt['frame_interval_max_s']:.1f} ms"
+    )
+    print(
+        f"  frame tick -> command received: median {1e3 * rt['command_latency_median_s']:.2f} ms, p99 "
+        f"{1e3 * rt['command_latency_p99_s']:.2f} ms, max {1e3 * rt['command_latency_max_s']:.1f} ms"
+    )
+
+
+if __name__ == "__main__":
+    main()

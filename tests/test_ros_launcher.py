@@ -1,0 +1,91 @@
+"""The SIL graph as separate processes through the launcher (issue 6): the default flight
+completes, the bag is valid and complete, the measured latency is the configured one, the
+lockstep trajectory is the offline runner's; the controller killed and restarted mid-flight."""
+
+from __future__ import annotations
+
+import json
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+
+pytest.importorskip("rclpy")
+
+from f16_bringup.bag import bag_counts, flight_signals, read_bag, sensor_latency  # noqa: E402
+from f16_bringup.launcher import SilLaunch, fly  # noqa: E402
+from f16_sim.runner import run  # noqa: E402
+from f16_sim.scenario import load_scenario  # noqa: E402
+
+
+def test_launcher_flies_the_default_scenario(tmp_path, ros_env, domain_id):
+    out = tmp_path / "sil"
+    cmd = [
+        sys.executable,
+        "-m",
+        "f16_bringup.launcher",
+        "--quiet",
+        "--domain-id",
+        str(domain_id),
+        "--out",
+        str(out),
+    ]
+    p = subprocess.run(cmd, env=ros_env, capture_output=True, text=True, timeout=900)
+    assert p.returncode == 0, p.stdout[-3000:] + p.stderr[-3000:]
+    assert "counts match: yes" in p.stdout
+    for f in ("flight.png", "metrics.json", "summary.md"):
+        assert (out / f).is_file(), f
+    counts = bag_counts(out / "bag")  # re-read with rosbags
+    published = {}
+    for f in (out / "counts").glob("*.json"):
+        if f.stem not in ("recorder", "plant_timing"):
+            for k, v in json.loads(f.read_text()).items():
+                published[k] = published.get(k, 0) + v
+    assert len(published) >= 16 and {t: counts.get(t) for t in published} == published
+    msgs = read_bag(out / "bag")
+    for topic, lat in sensor_latency(msgs).items():
+        np.testing.assert_allclose(np.median(lat), 0.020, atol=1e-9, err_msg=topic)
+        assert np.mean(np.abs(lat - 0.020) < 1e-9) > 0.99, topic
+    sig, r = flight_signals(msgs), run(load_scenario("sil_default"))
+    for k in ("nz_g", "alpha_rad", "state_elevator_rad", "elevator_cmd_rad", "alpha_used_rad", "vane_failed"):
+        np.testing.assert_allclose(sig[k], r[k], rtol=1e-9, atol=0, err_msg=k)  # lockstep: deterministic
+
+
+def test_controller_killed_and_restarted_mid_flight(tmp_path, domain_id):
+    """SIGKILL the controller at 2.5 s (steady 1.5 g), restart it 1 s (wall) later. In lockstep the
+    plant waits, so no sim time passes; the new controller engages from the measured elevator and
+    the pilot's throttle. Measured: elevator-command step 0.11-0.23 deg at the restart; the new law
+    starts its command model from zero, so the pilot's held +0.5 g is flown again as a new step:
+    Nz dips toward 1 g (0.52-0.73 g below the uninterrupted flight in three runs; which tick the
+    new process engages on varies), and the re-captured references keep it 0.2-0.4 g off the
+    uninterrupted flight for the rest of the manoeuvres. Bounds: command step < 0.5 deg, Nz
+    deviation < 1 g."""
+    launch = SilLaunch("sil_default", tmp_path / "sil", domain_id=domain_id)
+    state = {"killed": None}
+
+    def hook(lc, mon):
+        if state["killed"] is None and mon.t_s >= 2.5:
+            lc.kill("controller", signal.SIGKILL)
+            state["killed"] = mon.t_s
+            time.sleep(1.0)
+            lc.restart("controller")
+
+    res = fly(launch, timeout_s=900, progress=False, hook=hook)
+    assert res["error"] == "" and state["killed"] is not None
+    assert res["exit"]["plant"] == 0
+    s, r = flight_signals(read_bag(launch.bag)), run(load_scenario("sil_default"))
+    t = s["t_s"]
+    k = int(np.argmax(t >= state["killed"]))
+    de = np.degrees(np.abs(np.diff(s["elevator_cmd_rad"][k - 5 : k + 20])))
+    print(
+        f"restart at {state['killed']:.2f} s: max elevator-command step {de.max():.3f} deg, "
+        f"max |dNz| vs uninterrupted {np.max(np.abs(s['nz_g'] - r['nz_g'])):.4f} g"
+    )
+    assert de.max() < 0.5
+    w = (t >= state["killed"]) & (t <= state["killed"] + 3.0)
+    assert np.max(np.abs(s["nz_g"][w] - r["nz_g"][w])) < 1.0
+    assert np.all((s["nz_g"][k:] > -0.5) & (s["nz_g"][k:] < 5.0))          # flying, no upset
+    assert np.all(np.isfinite(s["nz_g"])) and len(t) == 1600
