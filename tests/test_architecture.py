@@ -87,3 +87,12 @@ def test_no_bare_unit_factors_outside_units_py():
         if p.name != "units.py" and pattern.search(p.read_text())
     ]
     assert bad == []
+
+
+def test_readme_topic_table_is_the_topic_contract():
+    import pytest
+
+    pytest.importorskip("rclpy")
+    from f16_plant.ros.topics import topic_table_markdown
+
+    assert topic_table_markdown() in (SRC.parent / "README.md").read_text()
