@@ -1,4 +1,5 @@
-"""Architecture rules: the core never imports rclpy; unit factors live only in units.py."""
+"""Architecture rules: the core never imports rclpy (only the adapters in f16_plant/ros/ do);
+unit factors live only in units.py."""
 
 import re
 from pathlib import Path
@@ -7,7 +8,8 @@ PKG = Path(__file__).resolve().parents[1] / "f16_plant"
 
 
 def sources():
-    return sorted(PKG.rglob("*.py"))
+    """The core modules (not the ROS adapters in ros/)."""
+    return sorted(p for p in PKG.rglob("*.py") if "ros" not in p.relative_to(PKG).parts[:-1])
 
 
 def test_core_does_not_import_rclpy():
