@@ -27,35 +27,21 @@ BODY_FRAME = "f16/base_link_frd"
 EARTH_FRAME = "f16/ned"
 WIND_FRAME = "f16/wind"
 
+
+def _reliable(durability: DurabilityPolicy) -> QoSProfile:
+    return QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=100, reliability=ReliabilityPolicy.RELIABLE,
+                      durability=durability)
+
+
 # Streams: reliable + transient-local (a late or restarted node gets the recent history; tools
 # subscribing best-effort / volatile, like SensorDataQoS, are compatible); depth 100 rides out
 # stalls of a slow subscriber such as the recorder.
-STREAM_QOS = QoSProfile(
-    history=HistoryPolicy.KEEP_LAST,
-    depth=100,
-    reliability=ReliabilityPolicy.RELIABLE,
-    durability=DurabilityPolicy.TRANSIENT_LOCAL,
-)
+STREAM_QOS = _reliable(DurabilityPolicy.TRANSIENT_LOCAL)
 # Frame ticks are taken volatile: a node that (re)starts acts on the ticks from then on only.
-TICK_QOS = QoSProfile(
-    history=HistoryPolicy.KEEP_LAST,
-    depth=100,
-    reliability=ReliabilityPolicy.RELIABLE,
-    durability=DurabilityPolicy.VOLATILE,
-)
-LOG_QOS = QoSProfile(
-    history=HistoryPolicy.KEEP_LAST,
-    depth=100,
-    reliability=ReliabilityPolicy.RELIABLE,
-    durability=DurabilityPolicy.VOLATILE,
-)
+TICK_QOS = _reliable(DurabilityPolicy.VOLATILE)
+LOG_QOS = _reliable(DurabilityPolicy.VOLATILE)
 # /clock: reliable so the recorder logs every tick; rclpy's time source subscribes best-effort.
-CLOCK_QOS = QoSProfile(
-    history=HistoryPolicy.KEEP_LAST,
-    depth=100,
-    reliability=ReliabilityPolicy.RELIABLE,
-    durability=DurabilityPolicy.VOLATILE,
-)
+CLOCK_QOS = _reliable(DurabilityPolicy.VOLATILE)
 
 
 @dataclass(frozen=True)
