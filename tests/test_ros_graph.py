@@ -209,3 +209,21 @@ def test_bad_gain_schedule_refuses_to_start(tmp_path, ros_env):
     )
     assert p.returncode == 2
     assert "refusing to start" in p.stderr and str(bad) in p.stderr
+
+
+@pytest.mark.parametrize(
+    "module",
+    [
+        "f16_plant.ros.plant_node",
+        "f16_estimator.ros.estimator_node",
+        "f16_fcs.ros.controller_node",
+        "f16_sim.ros.scenario_node",
+        "f16_bringup.recorder_node",
+        "f16_bringup.launcher",
+    ],
+)
+def test_every_executable_has_help(module, ros_env):
+    p = subprocess.run(
+        [sys.executable, "-m", module, "--help"], env=ros_env, capture_output=True, text=True, timeout=120
+    )
+    assert p.returncode == 0 and "usage:" in p.stdout, p.stderr

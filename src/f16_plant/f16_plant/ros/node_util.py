@@ -111,6 +111,14 @@ def main(node_cls, args=None) -> int:
     """Run ``node_cls()`` until SIGINT / SIGTERM or ``FlightDone`` on the executor named by
     the class attribute ``EXECUTOR`` or $F16_ROS_EXECUTOR ('events', the default, or 'single'); a
     ``NodeStartError`` is printed and exits with status 2."""
+    argv = sys.argv[1:] if args is None else list(args)
+    if {"-h", "--help"} & set(argv[: argv.index("--ros-args")] if "--ros-args" in argv else argv):
+        doc = sys.modules[node_cls.__module__].__doc__ or ""
+        print(
+            f"{doc.strip()}\n\nusage: {Path(sys.argv[0]).name} [--ros-args --params-file FILE -p NAME:=VALUE "
+            f"-r FROM:=TO ...]\nparameters: ros_ws/params/*.yaml (one file per node) lists them with comments"
+        )
+        return 0
     network_safe_env()
     if "ROS_DOMAIN_ID" not in os.environ:
         print(
