@@ -48,17 +48,35 @@ def test_cores_never_import_rclpy():
     assert reach == []
 
 
+def test_rclpy_only_in_node_modules():
+    """Inside the adapters, only the node modules and the node helpers import rclpy; the topic
+    contract and the fault-injection parser stay plain Python (plus message types)."""
+    ros_modules = [p for pkg in CORES for p in sources(pkg, ros=True)]
+    with_rclpy = {p.name for p in ros_modules if "rclpy" in imports(p)}
+    assert with_rclpy <= {
+        "plant_node.py",
+        "estimator_node.py",
+        "controller_node.py",
+        "scenario_node.py",
+        "node_util.py",
+    }, with_rclpy
+    assert {"topics.py", "injection.py"} <= {p.name for p in ros_modules} - with_rclpy
+
+
 def test_ros_nodes_stay_thin():
-    """Node adapters stay thin: at most 280 code lines (the plant node is about 270, the others
-    95-225); the logic lives in the cores."""
+    """Node adapters stay thin: at most 240 code lines after the imports (the plant node has 231,
+    the others 79-182; the issue asked for about 150); the logic lives in the cores."""
     for p in (
         SRC / "f16_plant/f16_plant/ros/plant_node.py",
         SRC / "f16_fcs/f16_fcs/ros/controller_node.py",
         SRC / "f16_estimator/f16_estimator/ros/estimator_node.py",
         SRC / "f16_sim/f16_sim/ros/scenario_node.py",
     ):
-        code = [ln for ln in p.read_text().splitlines() if ln.strip() and not ln.strip().startswith("#")]
-        assert len(code) <= 280, (p.name, len(code))
+        text = p.read_text()
+        last_import = text.rindex("\nfrom ", 0, text.index("\nclass "))
+        body = text[text.index("\n", last_import) :]  # after the imports
+        code = [ln for ln in body.splitlines() if ln.strip() and not ln.strip().startswith("#")]
+        assert len(code) <= 240, (p.name, len(code))
 
 
 def test_dependencies_point_one_way():

@@ -16,17 +16,14 @@ import math
 import yaml
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from f16_plant.params import nominal
-from f16_plant.ros.node_util import CountingNode, NodeStartError, declare, main
+from f16_plant.ros.node_util import LOG_QOS, STREAM_QOS, TICK_QOS, CountingNode, NodeStartError, declare, main
 from f16_plant.ros.topics import (
     AOA,
     AOA_NAMES,
     DIAGNOSTICS,
     FRAME,
-    LOG_QOS,
     MSG_TYPES,
     SENSOR_TOPICS,
-    STREAM_QOS,
-    TICK_QOS,
     TRIM,
     WIND_FRAME,
     SampleAssembler,

@@ -13,6 +13,27 @@ import rclpy
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+
+
+def _reliable(durability: DurabilityPolicy) -> QoSProfile:
+    return QoSProfile(
+        history=HistoryPolicy.KEEP_LAST,
+        depth=100,
+        reliability=ReliabilityPolicy.RELIABLE,
+        durability=durability,
+    )
+
+
+# Streams: reliable + transient-local (a late or restarted node gets the recent history; tools
+# subscribing best-effort / volatile, like SensorDataQoS, are compatible); depth 100 rides out
+# stalls of a slow subscriber such as the recorder.
+STREAM_QOS = _reliable(DurabilityPolicy.TRANSIENT_LOCAL)
+# Frame ticks are taken volatile: a node that (re)starts acts on the ticks from then on only.
+TICK_QOS = _reliable(DurabilityPolicy.VOLATILE)
+LOG_QOS = _reliable(DurabilityPolicy.VOLATILE)
+# /clock: reliable so the recorder logs every tick; rclpy's time source subscribes best-effort.
+CLOCK_QOS = _reliable(DurabilityPolicy.VOLATILE)
 
 
 class NodeStartError(RuntimeError):

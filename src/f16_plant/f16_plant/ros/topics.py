@@ -2,7 +2,8 @@
 and the conversions between the sensor-sample contract (``f16_plant.sensors``) and messages.
 
 One source of truth for the nodes, the recorder, the bag reader and the README's topic table
-(``topic_table_markdown``). Units are SI and angles rad (REP-103); the body frame is FRD and the
+(``topic_table_markdown``); no rclpy here (the QoS profiles the table names are in
+``node_util``). Units are SI and angles rad (REP-103); the body frame is FRD and the
 earth frame NED, named in the ``frame_id`` with the REP-103 suffixes. ``sensor_msgs/JointState``
 serves as a stamped named vector where no standard message fits: ``name[i]`` carries the unit
 suffix of ``position[i]``. Header stamps are the sample's measurement time, so the latency of a
@@ -16,7 +17,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from builtin_interfaces.msg import Time
-from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import FluidPressure, Imu, JointState
 
 from f16_plant.plant import OUTPUT_NAMES
@@ -26,22 +26,6 @@ from f16_plant.state import STATE_NAMES
 BODY_FRAME = "f16/base_link_frd"
 EARTH_FRAME = "f16/ned"
 WIND_FRAME = "f16/wind"
-
-
-def _reliable(durability: DurabilityPolicy) -> QoSProfile:
-    return QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=100, reliability=ReliabilityPolicy.RELIABLE,
-                      durability=durability)
-
-
-# Streams: reliable + transient-local (a late or restarted node gets the recent history; tools
-# subscribing best-effort / volatile, like SensorDataQoS, are compatible); depth 100 rides out
-# stalls of a slow subscriber such as the recorder.
-STREAM_QOS = _reliable(DurabilityPolicy.TRANSIENT_LOCAL)
-# Frame ticks are taken volatile: a node that (re)starts acts on the ticks from then on only.
-TICK_QOS = _reliable(DurabilityPolicy.VOLATILE)
-LOG_QOS = _reliable(DurabilityPolicy.VOLATILE)
-# /clock: reliable so the recorder logs every tick; rclpy's time source subscribes best-effort.
-CLOCK_QOS = _reliable(DurabilityPolicy.VOLATILE)
 
 
 @dataclass(frozen=True)
@@ -130,6 +114,20 @@ SENSOR_TOPICS: tuple[Topic, ...] = (
     ),
 )
 SENSOR = {t.name: t for t in SENSOR_TOPICS}
+CHANNEL_INDEX = {t.name: np.array([IS_CH[c] for c in t.channels]) for t in SENSOR_TOPICS}  # in CHANNEL_NAMES
+
+
+def check_topic_grouping(channels) -> None:
+    """The channels one topic carries must share rate and latency (one message per sample);
+    ValueError naming the topic otherwise. ``channels``: the sensor suite's ``ChannelSpec``s."""
+    spec = {c.name: c for c in channels}
+    for t in SENSOR_TOPICS:
+        timing = {(spec[c].rate_hz, spec[c].latency_s) for c in t.channels}
+        if len(timing) > 1:
+            raise ValueError(
+                f"{t.name}: channels {t.channels} have different (rate Hz, latency s) {sorted(timing)}"
+            )
+
 
 CLOCK = "/clock"
 FRAME = "/plant/frame"
@@ -361,7 +359,7 @@ class SampleAssembler:
         self.values = np.full(len(CHANNEL_NAMES), np.nan)
         self.stamp_ns = {t.name: -1 for t in topics}
         self.received = {t.name: 0 for t in topics}
-        self._idx = {t.name: np.array([IS_CH[c] for c in t.channels]) for t in topics}
+        self._idx = CHANNEL_INDEX
 
     def update(self, topic_name: str, msg) -> list[str]:
         """Take one message; returns the channels whose value is not finite (to be logged)."""

@@ -15,8 +15,8 @@ import math
 
 import numpy as np
 import yaml
-from f16_plant.ros.node_util import CountingNode, NodeStartError, declare, main
-from f16_plant.ros.topics import FRAME, INJECT, PILOT, STREAM_QOS, TICK_QOS, TRIM, named, ns_of, values_of
+from f16_plant.ros.node_util import STREAM_QOS, TICK_QOS, CountingNode, NodeStartError, declare, main
+from f16_plant.ros.topics import FRAME, INJECT, PILOT, TRIM, named, ns_of, values_of
 from sensor_msgs.msg import JointState
 from std_msgs.msg import String
 
