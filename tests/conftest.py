@@ -13,10 +13,10 @@ try:
     from f16_plant.ros.node_util import network_safe_env
 
     network_safe_env()
-except ImportError:          # the ROS wheels are not installed: the ROS tests skip themselves
+except ImportError:  # the ROS wheels are not installed: the ROS tests skip themselves
     pass
 
-_BASE = (os.getpid() % 5) * 20           # a different block per pytest process, 20 IDs each
+_BASE = (os.getpid() % 5) * 20  # a different block per pytest process, 20 IDs each
 _IDS = itertools.count()
 
 
@@ -31,5 +31,11 @@ def ros_env(domain_id) -> dict:
     """The environment for ROS subprocesses of this test."""
     from f16_plant.ros.node_util import network_safe_env
 
-    return network_safe_env(dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST",
-                                 ROS_DOMAIN_ID=str(domain_id), PYTHONUNBUFFERED="1"))
+    return network_safe_env(
+        dict(
+            os.environ,
+            ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST",
+            ROS_DOMAIN_ID=str(domain_id),
+            PYTHONUNBUFFERED="1",
+        )
+    )

@@ -17,7 +17,8 @@ pytest.importorskip("rclpy")
 
 from f16_bringup.bag import bag_counts, flight_signals, read_bag, sensor_latency  # noqa: E402
 from f16_bringup.graph import InProcessGraph  # noqa: E402
-from f16_plant.ros.topics import INJECT, SENSOR_TOPICS, STREAM_QOS, named  # noqa: E402
+from f16_plant.ros.node_util import STREAM_QOS
+from f16_plant.ros.topics import INJECT, SENSOR_TOPICS, named  # noqa: E402
 from f16_sim.runner import run  # noqa: E402
 from f16_sim.scenario import SCENARIO_DIR, load_scenario  # noqa: E402
 from std_msgs.msg import String  # noqa: E402
@@ -84,6 +85,15 @@ def test_vane_failure_in_the_graph(sil_default):
     after = t >= t_fail
     err = np.degrees(np.abs(s["alpha_used_rad"] - s["alpha_rad"]))[after]
     assert err.max() < 1.0
+    est = [
+        (m.stamp_ns, st)
+        for m in sil_default["msgs"]["/diagnostics"]
+        for st in m.msg.status
+        if st.name == "f16_estimator: AoA vane"
+    ]
+    first_error = min(ns for ns, st in est if st.level == 2)  # DiagnosticStatus.ERROR
+    assert (first_error - 100_000_000) * 1e-9 == pytest.approx(t_fail, abs=1e-9)  # flight time 0 = 0.1 s
+    assert all(st.level == 0 for ns, st in est if ns < first_error)
     healthy = run(replace(load_scenario("sil_default"), faults=()))
     assert not np.any(healthy["vane_failed"] > 0)
     assert np.max(np.abs(s["nz_g"] - healthy["nz_g"])) < 0.2
@@ -195,6 +205,15 @@ def test_missing_sensor_stream_puts_the_law_in_failsafe_hold(tmp_path, domain_id
     assert any(st.level == 2 and "failsafe" in st.message for st in diag)
     end = t > 3.0
     assert np.max(np.abs(s["nz_g"][end] - 1.0 - s["nz_cmd_g"][end])) < 0.1
+
+
+def test_topic_channels_share_rate_and_latency():
+    from f16_plant.ros.topics import check_topic_grouping
+    from f16_plant.sensors import DEFAULT_CHANNELS, channels_with
+
+    check_topic_grouping(DEFAULT_CHANNELS)
+    with pytest.raises(ValueError, match="/sensors/vanes"):
+        check_topic_grouping(channels_with(beta_rad={"latency_s": 0.03}))
 
 
 def test_bad_gain_schedule_refuses_to_start(tmp_path, ros_env):

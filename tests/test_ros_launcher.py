@@ -38,6 +38,8 @@ def test_launcher_flies_the_default_scenario(tmp_path, ros_env, domain_id):
     assert "counts match: yes" in p.stdout
     for f in ("flight.png", "metrics.json", "summary.md"):
         assert (out / f).is_file(), f
+    meta = (out / "bag" / "metadata.yaml").read_text()  # written when the recorder closed the bag
+    assert "storage_identifier: mcap" in meta and list((out / "bag").glob("*.mcap"))
     counts = bag_counts(out / "bag")  # re-read with rosbags
     published = {}
     for f in (out / "counts").glob("*.json"):
@@ -87,5 +89,5 @@ def test_controller_killed_and_restarted_mid_flight(tmp_path, domain_id):
     assert de.max() < 0.5
     w = (t >= state["killed"]) & (t <= state["killed"] + 3.0)
     assert np.max(np.abs(s["nz_g"][w] - r["nz_g"][w])) < 1.0
-    assert np.all((s["nz_g"][k:] > -0.5) & (s["nz_g"][k:] < 5.0))          # flying, no upset
+    assert np.all((s["nz_g"][k:] > -0.5) & (s["nz_g"][k:] < 5.0))  # flying, no upset
     assert np.all(np.isfinite(s["nz_g"])) and len(t) == 1600

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from f16_plant.ros.topics import AOA, COMMAND, FCS_STATUS, FRAME, SENSOR, SENSOR_TOPICS, TRIM, TRUTH
+from f16_plant.ros.topics import AOA, COMMAND, FCS_STATUS, FRAME, SENSOR, SENSOR_TOPICS, TRIM, TRUTH, decode
 from f16_plant.sensors import CHANNEL_NAMES, IS, IS_CH, SAMPLE_NAMES, assemble_sample
 from rosbags.highlevel import AnyReader
 
@@ -71,7 +71,8 @@ def _warm_ns(msgs) -> int:
     return round(dict(zip(tr.name, tr.position))["warmup_s"] * 1e9)
 
 
-def _named(msgs: list[Msg]) -> tuple[dict[int, dict[str, float]]]:
+def _named(msgs: list[Msg]) -> dict[int, dict[str, float]]:
+    """stamp ns -> {name: value} of a JointState topic used as a named vector."""
     return {m.stamp_ns: dict(zip(m.msg.name, m.msg.position)) for m in msgs}
 
 
@@ -84,7 +85,6 @@ def flight_signals(msgs: dict[str, list[Msg]]) -> dict[str, np.ndarray]:
     by_stamp = {t.name: {m.stamp_ns: m.msg for m in msgs.get(t.name, [])} for t in SENSOR_TOPICS}
     tick_ns = [m.stamp_ns for m in ticks if m.stamp_ns in truth]
     sig: dict[str, list] = {"t_s": [(n - warm) * 1e-9 for n in tick_ns]}
-    from f16_plant.ros.topics import decode
 
     vals = np.full(len(CHANNEL_NAMES), np.nan)
     samples = []

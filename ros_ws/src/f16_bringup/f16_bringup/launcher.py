@@ -22,8 +22,6 @@ from pathlib import Path
 
 import yaml
 
-NODE_ORDER_STOP = ("scenario", "controller", "estimator", "plant", "recorder")
-
 
 def default_ws() -> Path:
     """ros_ws/ of the source tree this package runs from (or $F16_ROS_WS)."""
@@ -201,8 +199,8 @@ class FlightMonitor:
 
     def __init__(self, domain_id: int):
         import rclpy
-        from f16_plant.ros.node_util import network_safe_env
-        from f16_plant.ros.topics import FRAME, STREAM_QOS, TRIM, ns_of, values_of
+        from f16_plant.ros.node_util import STREAM_QOS, network_safe_env
+        from f16_plant.ros.topics import FRAME, TRIM, ns_of, values_of
         from sensor_msgs.msg import JointState
 
         os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"

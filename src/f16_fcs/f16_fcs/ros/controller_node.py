@@ -18,7 +18,7 @@ import math
 import time
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from f16_plant.ros.node_util import CountingNode, NodeStartError, declare, main
+from f16_plant.ros.node_util import LOG_QOS, STREAM_QOS, TICK_QOS, CountingNode, NodeStartError, declare, main
 from f16_plant.ros.topics import (
     AOA,
     BODY_FRAME,
@@ -27,17 +27,15 @@ from f16_plant.ros.topics import (
     DIAGNOSTICS,
     FCS_STATUS,
     FRAME,
-    LOG_QOS,
     MSG_TYPES,
     PILOT,
     SENSOR_TOPICS,
     STATUS_NAMES,
-    STREAM_QOS,
-    TICK_QOS,
     TRIM,
     SampleAssembler,
     named,
     ns_of,
+    stamp,
     values_of,
 )
 from f16_plant.sensors import IS
@@ -234,7 +232,7 @@ class ControllerNode(CountingNode):
             if v
         ]
         d = DiagnosticArray(status=[st])
-        d.header.stamp = named(now, [], []).header.stamp
+        d.header.stamp = stamp(now)
         self.pub(DIAGNOSTICS, d)
 
 

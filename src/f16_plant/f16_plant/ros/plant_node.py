@@ -23,30 +23,40 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import String
 
 from f16_plant.ros.injection import TRANSPORT_FAULTS, parse_faults, parse_injection, transport_fault_active
-from f16_plant.ros.node_util import CountingNode, FlightDone, NodeStartError, declare, main, timing_stats
-from f16_plant.ros.topics import (
-    CLOCK,
+from f16_plant.ros.node_util import (
     CLOCK_QOS,
+    LOG_QOS,
+    STREAM_QOS,
+    CountingNode,
+    FlightDone,
+    NodeStartError,
+    declare,
+    main,
+    timing_stats,
+)
+from f16_plant.ros.topics import (
+    CHANNEL_INDEX,
+    CLOCK,
     COMMAND,
     COMMAND_NAMES,
     EARTH_FRAME,
     FRAME,
     INJECT,
-    LOG_QOS,
     MSG_TYPES,
+    SENSOR,
     SENSOR_TOPICS,
-    STREAM_QOS,
     TRIM,
     TRIM_NAMES,
     TRUTH,
     TRUTH_NAMES,
+    check_topic_grouping,
     encode,
     named,
     ns_of,
     stamp,
     values_of,
 )
-from f16_plant.sensors import IS_CH
+from f16_plant.sensors import DEFAULT_CHANNELS
 from f16_plant.simulation import WARMUP_S, PlantSimulation, command_problems
 
 _IC = {
@@ -136,8 +146,8 @@ class PlantNode(CountingNode):
         fresh, lat = sensors.delivered()
         vals = sensors.channel_values()
         for t in SENSOR_TOPICS:
-            idx = [IS_CH[c] for c in t.channels]
-            if not fresh[idx].any():
+            idx = CHANNEL_INDEX[t.name]
+            if not fresh[idx[0]]:  # the channels of a topic share rate and latency (checked at start)
                 continue
             if (
                 transport_fault_active(self.rf, "loss", t.name, t_s)
@@ -156,7 +166,7 @@ class PlantNode(CountingNode):
             if release > now:
                 keep.append(item)
                 continue
-            self.pub(name, encode(next(t for t in SENSOR_TOPICS if t.name == name), meas_ns, v))
+            self.pub(name, encode(SENSOR[name], meas_ns, v))
             self.last[name] = [meas_ns, self.last[name][1] + 1]
         self.outbox = keep
 
@@ -170,6 +180,7 @@ class PlantNode(CountingNode):
         self.dt_ns, self.n_steps = round(self.dt_s * 1e9), int(round(self.duration_s / self.dt_s))
         self.rng = np.random.default_rng(g["sensor_seed"] + 7)
         try:
+            check_topic_grouping(DEFAULT_CHANNELS)
             self.sim = PlantSimulation(
                 **self.ic,
                 dt_s=self.dt_s,
