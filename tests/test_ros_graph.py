@@ -207,6 +207,35 @@ def test_missing_sensor_stream_puts_the_law_in_failsafe_hold(tmp_path, domain_id
     assert np.max(np.abs(s["nz_g"][end] - 1.0 - s["nz_cmd_g"][end])) < 0.1
 
 
+def test_added_latency_shows_in_the_bag(tmp_path, domain_id):
+    """30 ms of added latency on /sensors/air_data from 1.0 to 2.0 s: the 100 messages due in that
+    second are logged 50 ms after their measurement time; the topic stays in order, so the two due
+    at 2.00 and 2.01 s wait for the last delayed one (40 and 30 ms); all others 20 ms. No
+    failsafe (its limit is 60 ms)."""
+    sc = _scenario_file(tmp_path, "nz_step_15kft_500fps", duration_s=3.0, name="delay_test")
+    state = {"sent": False}
+
+    def hook(g):
+        if not state["sent"] and g.flight_time_s() >= 0.2:
+            pub = g.nodes["scenario"].create_publisher(String, INJECT, STREAM_QOS)
+            delay = {"topics": ["/sensors/air_data"], "extra_s": 0.03, "start_s": 1.0, "end_s": 2.0}
+            pub.publish(String(data=yaml.safe_dump({"delay": delay})))
+            state["sent"] = True
+
+    bag = tmp_path / "bag"
+    with InProcessGraph(sc, domain_id, bag_dir=bag) as g:
+        g.run(timeout_s=300, hook=hook)
+    msgs = read_bag(bag)
+    lat = sensor_latency(msgs)
+    air = lat["/sensors/air_data"]
+    for latency_s, n in ((0.050, 100), (0.040, 1), (0.030, 1), (0.020, len(air) - 102)):
+        assert np.count_nonzero(np.abs(air - latency_s) < 1e-9) == n, latency_s
+    stamps = [m.stamp_ns for m in msgs["/sensors/air_data"]]
+    assert stamps == sorted(stamps)
+    np.testing.assert_allclose(lat["/sensors/vanes"], 0.020, atol=1e-9)
+    assert not np.any(flight_signals(msgs)["failsafe"] > 0)
+
+
 def test_topic_channels_share_rate_and_latency():
     from f16_plant.ros.topics import check_topic_grouping
     from f16_plant.sensors import DEFAULT_CHANNELS, channels_with

@@ -117,6 +117,7 @@ class PlantNode(CountingNode):
         self.warm_ns = round(WARMUP_S * 1e9)
         self.pending: dict[int, np.ndarray] = {}
         self.outbox: list = []
+        self.released = {t.name: 0 for t in SENSOR_TOPICS}  # latest release time (ns) per topic
         self.last = {t.name: [-1, 0] for t in SENSOR_TOPICS}  # last stamp ns, count published
         self.tick_ns, self.tick_wall, self.ready_wall = -1, 0.0, None
         self.wall_ticks: list[float] = []
@@ -159,7 +160,9 @@ class PlantNode(CountingNode):
                 if transport_fault_active(self.rf, "delay", t.name, t_s)
                 else 0
             )
-            self.outbox.append((now + extra, t.name, now - int(lat[idx[0]]) * self.dt_ns, vals[idx]))
+            release = max(now + extra, self.released[t.name])  # a topic stays in order (FIFO link)
+            self.released[t.name] = release
+            self.outbox.append((release, t.name, now - int(lat[idx[0]]) * self.dt_ns, vals[idx]))
         keep = []
         for item in self.outbox:
             release, name, meas_ns, v = item
