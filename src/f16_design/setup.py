@@ -20,5 +20,6 @@ setup(
     description="Offline F-16 longitudinal design: EMF synthesis model, LQRy, margins, schedule",
     license="Apache-2.0",
     tests_require=["pytest"],
-    entry_points={"console_scripts": ["f16-design = f16_design.cli.design_cli:main"]},
+    entry_points={"console_scripts": ["f16-design = f16_design.cli.design_cli:main",
+                                    "f16-clear = f16_design.cli.clear_cli:main"]},
 )

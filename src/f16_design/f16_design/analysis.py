@@ -70,6 +70,9 @@ class LoopMargins:
     phase_margin_deg: float
     crossover_rad_s: float
     delay_margin_s: float = math.inf   # min over gain crossings of PM_i / w_i: extra delay to instability
+    # every crossing: (kind, margin, frequency rad/s), kind 'gain_increase' (dB), 'gain_reduction'
+    # (dB) or 'phase' (deg); for limits that depend on the band (MIL-F-9490D Table III)
+    crossings: tuple[tuple[str, float, float], ...] = ()
 
     @property
     def crossover_band(self) -> str:
@@ -191,7 +194,9 @@ def loop_margins(l_jw: np.ndarray, w: np.ndarray) -> LoopMargins:
     gr = min(down, default=(math.inf, math.nan))
     pmin = min(pms, default=(math.inf, math.nan))
     dm = min((math.radians(p) / f for p, f in pms if f > 0), default=math.inf)
-    return LoopMargins(gi[0], gi[1], gr[0], gr[1], pmin[0], pmin[1], dm)
+    crossings = tuple([("gain_increase", v, f) for v, f in up] + [("gain_reduction", v, f) for v, f in down]
+                      + [("phase", v, f) for v, f in pms])
+    return LoopMargins(gi[0], gi[1], gr[0], gr[1], pmin[0], pmin[1], dm, crossings)
 
 
 def _pade_ss(tau: float, order: int):

@@ -12,6 +12,7 @@ from f16_plant.units import LBF
 
 from f16_design.analysis import AnalysisSettings, SensorSpec
 from f16_design.controller import MEASUREMENTS
+from f16_design.grid import GridPoint
 
 DEFAULT_DESIGN = Path(__file__).resolve().parent / "config" / "design.yaml"
 
@@ -39,6 +40,28 @@ class Tuning:
 
 
 @dataclass(frozen=True)
+class ClearanceSettings:
+    """The clearance box (SI) and sample."""
+
+    altitude_m: tuple[float, float]
+    mach: tuple[float, float]
+    xcg: tuple[float, float]
+    weight_factor: tuple[float, float]
+    trim_alpha_max_deg: float
+    points: int
+    seed: int
+    stability_real_max_1_s: float
+
+    def draw(self, rng: np.random.Generator, n: int) -> list[GridPoint]:
+        """``n`` uniform draws in the box, in a fixed order (reproducible by seed)."""
+        u = rng.random((n, 4))
+        lo = np.array([self.altitude_m[0], self.mach[0], self.xcg[0], self.weight_factor[0]])
+        hi = np.array([self.altitude_m[1], self.mach[1], self.xcg[1], self.weight_factor[1]])
+        x = lo + u * (hi - lo)
+        return [GridPoint(*map(float, r)) for r in x]
+
+
+@dataclass(frozen=True)
 class DesignConfig:
     """Everything of design.yaml; the synthesis part in SI (elevator_max_rad)."""
 
@@ -53,6 +76,7 @@ class DesignConfig:
     requirements: Requirements
     tuning: Tuning
     source: str
+    clearance: ClearanceSettings | None = None
 
 
 class ConfigError(ValueError):
@@ -88,6 +112,29 @@ def _list(d: dict, path: str, n: int | None = None) -> tuple[float, ...]:
     if np.any(a <= 0):
         raise ConfigError(f"{path!r} entries must be positive, got {v!r}")
     return tuple(float(x) for x in a)
+
+
+def _range(d: dict, path: str) -> tuple[float, float]:
+    lo, hi = _list(d, path, 2)
+    if not lo < hi:
+        raise ConfigError(f"{path!r} must be [low, high] with low < high, got {[lo, hi]}")
+    return lo, hi
+
+
+def _clearance(d: dict) -> ClearanceSettings:
+    n = _num(d, "clearance.points")
+    seed = _get(d, "clearance.seed")
+    if n != int(n) or not isinstance(seed, int) or isinstance(seed, bool) or seed < 0:
+        raise ConfigError("'clearance.points' and 'clearance.seed' must be non-negative integers")
+    stab = _num(d, "clearance.stability_real_max_1_s", allow_negative=True)
+    if stab > 0:
+        raise ConfigError(f"'clearance.stability_real_max_1_s' must be <= 0 1/s, got {stab}")
+    mach = _range(d, "clearance.mach")
+    if mach[1] > 0.6:
+        raise ConfigError(f"'clearance.mach' must stay within the aero database (<= 0.6), got {list(mach)}")
+    return ClearanceSettings(_range(d, "clearance.altitude_m"), mach, _range(d, "clearance.xcg"),
+                             _range(d, "clearance.weight_factor"), _num(d, "clearance.trim_alpha_max_deg"),
+                             int(n), seed, stab)
 
 
 def load_design_config(path: str | Path = DEFAULT_DESIGN, *, actuator_bandwidth_rad_s: float
@@ -131,10 +178,12 @@ def load_design_config(path: str | Path = DEFAULT_DESIGN, *, actuator_bandwidth_
         if c_v >= 0:
             raise ConfigError("'synthesis.speed_term_g_per_mps' must be negative (stable stick "
                               "force per knot: pull to fly slower)")
+        clear = _clearance(d)
         return DesignConfig(delay, _num(d, "synthesis.filter_pole_ratio"), c_v,
                             _num(d, "synthesis.error_max_g"),
                             math.radians(_num(d, "synthesis.elevator_max_deg")),
                             _num(d, "synthesis.lp_crossover_rad_s"),
-                            _num(d, "synthesis.generator_slow_zeta_min"), analysis, req, tun, str(path))
+                            _num(d, "synthesis.generator_slow_zeta_min"), analysis, req, tun, str(path),
+                            clear)
     except ConfigError as e:
         raise ConfigError(f"{path}: {e}") from None

@@ -60,3 +60,13 @@ tuning:
   cap_preferred: 1.0             # also the command model M(s): omega_m = sqrt(1.0 n/alpha), zeta_z
   buffer_gain_margin_db: 0.5     # kept in hand for the cell-centre check with interpolated gains
   buffer_phase_margin_deg: 3.0
+
+clearance:                       # f16-clear: the flown (interpolated) schedule between the nodes (issue 11)
+  altitude_m: [1500.0, 12000.0]  # the box the random points are drawn in (uniform)
+  mach: [0.2, 0.6]               # 0.6: the TP-1538 database's limit
+  xcg: [0.25, 0.38]              # fraction of c-bar
+  weight_factor: [0.9, 1.2]      # relative to 20 500 lb; 0.9 = after fuel burn
+  trim_alpha_max_deg: 15.0       # inside the envelope: 1-g level trim at or below this (the grid's limit)
+  points: 300                    # points inside the envelope
+  seed: 2026
+  stability_real_max_1_s: -0.005 # every closed-loop eigenvalue at least this far left

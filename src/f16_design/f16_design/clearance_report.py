@@ -1,0 +1,174 @@
+"""Clearance report: a CSV table (one row per drawn point), a Markdown summary (pass counts and
+the worst case of every requirement with its location) and PNG maps of the worst cases."""
+
+from __future__ import annotations
+
+import csv
+import math
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from f16_design.clearance import GROUPS, ClearancePoint, ClearanceRun  # noqa: E402
+
+
+def _excess_norm(p: ClearancePoint, g: str) -> float:
+    r = p.worst(g)
+    if r is None:
+        return math.nan
+    return r.excess / max(abs(r.check.limit), 1e-3)
+
+
+def write_table(run: ClearanceRun, path: Path) -> None:
+    """One row per draw: location, trim, status and, per requirement group, the worst value, its
+    limit and where it occurs."""
+    cols = ["index", "altitude_m", "mach", "xcg", "weight_factor", "alpha_trim_deg", "qbar_pa",
+            "status", "clamped"]
+    for g in GROUPS:
+        cols += [f"{g}_value", f"{g}_limit", f"{g}_passed", f"{g}_where"]
+    with path.open("w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(cols)
+        for p in run.points:
+            pt = p.point
+            status = p.outside or ("pass" if p.passed else "FAIL")
+            row = [p.index, f"{pt.altitude_m:.1f}", f"{pt.mach:.4f}", f"{pt.xcg:.4f}",
+                   f"{pt.weight_factor:.4f}", f"{p.alpha_trim_deg:.3f}", f"{p.qbar_pa:.1f}", status,
+                   " ".join(p.clamped)]
+            for g in GROUPS:
+                r = p.worst(g)
+                row += (["", "", "", ""] if r is None else
+                        [f"{r.check.value:.6g}", f"{r.check.limit:g}", r.check.passed, r.where])
+            w.writerow(row)
+
+
+def _where(p: ClearancePoint) -> str:
+    pt = p.point
+    return (f"h {pt.altitude_m:.0f} m, M {pt.mach:.3f}, xcg {pt.xcg:.3f}, W {pt.weight_factor:.3f} "
+            f"(trim alpha {p.alpha_trim_deg:.1f} deg, qbar {p.qbar_pa / 1000:.1f} kPa)")
+
+
+def write_maps(run: ClearanceRun, out: Path) -> list[str]:
+    """Maps over (Mach, altitude) and (xcg, weight): the normalised worst excess of the margins,
+    the short period and stability (red: failed), and the pass / fail map."""
+    ins, outs = run.inside, [p for p in run.points if p.outside]
+    if not ins:
+        return []
+    m = np.array([p.point.mach for p in ins])
+    h = np.array([p.point.altitude_m for p in ins]) / 1000
+    x = np.array([p.point.xcg for p in ins])
+    wf = np.array([p.point.weight_factor for p in ins])
+    names = []
+    panels = [("gain_margin", "gain margin excess / limit"), ("phase_margin", "phase margin excess / limit"),
+              ("disk_gain_margin", "disk GM excess / limit"), ("stability", "stability excess / |limit|"),
+              ("cap", "CAP excess / limit"), ("zeta_sp", "zeta_sp excess / limit")]
+    fig, axes = plt.subplots(2, 3, figsize=(14, 8), sharex=True, sharey=True)
+    for ax, (g, title) in zip(axes.ravel(), panels):
+        v = np.array([_excess_norm(p, g) for p in ins])
+        sc = ax.scatter(m, h, c=np.clip(v, -1, 2), cmap="RdYlGn", vmin=-1, vmax=2, s=22, edgecolors="none")
+        bad = v < 0
+        ax.scatter(m[bad], h[bad], facecolors="none", edgecolors="k", s=60, linewidths=1.2, label="fails")
+        if outs:
+            ax.scatter([p.point.mach for p in outs], [p.point.altitude_m / 1000 for p in outs], marker="x",
+                       c="0.7", s=12, label="outside the envelope")
+        ax.set_title(title, fontsize=10)
+        fig.colorbar(sc, ax=ax)
+    for ax in axes[1]:
+        ax.set_xlabel("Mach")
+    for ax in axes[:, 0]:
+        ax.set_ylabel("altitude (km)")
+    axes[0, 0].legend(fontsize=7, loc="upper left")
+    names.append(_save(fig, axes.ravel(), out, "clearance_map_mach_altitude.png"))
+
+    fig, axes = plt.subplots(1, 2, figsize=(12, 5))
+    ok = np.array([p.passed for p in ins])
+    alpha = np.array([p.alpha_trim_deg for p in ins])
+    views = ((m, h, "Mach", "altitude (km)"), (x, wf, "xcg (c-bar)", "weight factor"))
+    for ax, (xs, ys, xl, yl) in zip(axes, views):
+        sc = ax.scatter(xs[ok], ys[ok], c=alpha[ok], cmap="viridis", vmin=0, vmax=15, s=20, label="meets all")
+        ax.scatter(xs[~ok], ys[~ok], c="r", marker="s", s=36, label="fails at least one")
+        ax.set_xlabel(xl)
+        ax.set_ylabel(yl)
+        ax.legend(fontsize=8)
+    fig.colorbar(sc, ax=axes, label="1-g trim alpha (deg)")
+    names.append(_save(fig, axes, out, "clearance_pass_fail.png", tight=False))
+    return names
+
+
+def _save(fig, axes, out: Path, name: str, tight: bool = True) -> str:
+    for a in axes:
+        a.grid(True, alpha=0.3)
+    if tight:
+        fig.tight_layout()
+    fig.savefig(out / name, dpi=100)
+    plt.close(fig)
+    return name
+
+
+def write_clearance_report(run: ClearanceRun, out: Path) -> Path:
+    """``out``/clearance.csv, clearance.md and the maps; returns the Markdown path."""
+    out.mkdir(parents=True, exist_ok=True)
+    write_table(run, out / "clearance.csv")
+    figs = write_maps(run, out)
+    ins = run.inside
+    st = run.settings
+    n_pass = sum(p.passed for p in ins)
+    lines = [
+        "# Clearance of the flown gain schedule",
+        "",
+        f"Schedule `{Path(run.schedule_path).name}`, seed {st.seed}: {len(ins)} random points inside the "
+        f"envelope (1-g trim alpha <= {st.trim_alpha_max_deg:g} deg) of {len(run.points)} drawn in altitude "
+        f"{st.altitude_m[0]:.0f}-{st.altitude_m[1]:.0f} m, Mach {st.mach[0]:g}-{st.mach[1]:g}, xcg "
+        f"{st.xcg[0]:g}-{st.xcg[1]:g}, weight {st.weight_factor[0]:g}-{st.weight_factor[1]:g}; "
+        f"wall time {run.wall_time_s:.1f} s.",
+        "",
+        "Every point flies the schedule's *interpolated* law, analysed with the analysis model "
+        "(actuator, sensors, exact 80 ms for classical margins, Pade 5 for eigenvalues and disk margins). "
+        "Classical margins apply MIL-F-9490D Table III by band: crossings below 0.06 Hz need 4.5 dB / "
+        "30 deg, crossings at or above it 6 dB / 45 deg.",
+        "",
+        f"**{n_pass} of {len(ins)} points meet every requirement.**",
+        "",
+        "| requirement | points meeting it | worst value | limit | where (loop / mode) | at |",
+        "|---|---|---|---|---|---|",
+    ]
+    worst = run.worst_cases()
+    for g, title in GROUPS.items():
+        have = [p for p in ins if p.worst(g) is not None]
+        if g not in worst:
+            lines.append(f"| {title} | - | - | - | - | - |")
+            continue
+        p, r = worst[g]
+        n_ok = sum(p2.worst(g).check.passed for p2 in have)
+        lines.append(f"| {title} | {n_ok}/{len(have)} | {r.check.value:.4g} {r.check.unit} | "
+                     f"{r.check.sense} {r.check.limit:g} | {r.where} | {_where(p)} |")
+    fails = [p for p in ins if not p.passed]
+    if fails:
+        lines += ["", "## Points that fail", "",
+                  "| # | location | what fails (value vs limit) |", "|---|---|---|"]
+        for p in fails:
+            what = "; ".join(f"{r.check.name} {r.check.value:.3g} {r.check.unit} ({r.check.sense} "
+                             f"{r.check.limit:g}) at {r.where}" for r in p.requirements if not r.check.passed)
+            lines.append(f"| {p.index} | {_where(p)} | {what} |")
+    clamped = [p for p in ins if p.clamped]
+    if clamped:
+        lines += ["", f"{len(clamped)} points lie outside the schedule's grid in "
+                      f"{sorted({c for p in clamped for c in p.clamped})} (edge gains held; the FCS flags "
+                      "this in its status)."]
+    reasons: dict[str, int] = {}
+    for p in run.points:
+        if p.outside:
+            key = "1-g trim alpha above the limit" if "above" in p.outside else "no 1-g trim"
+            reasons[key] = reasons.get(key, 0) + 1
+    if reasons:
+        lines += ["", "Draws outside the envelope (not analysed): "
+                  + ", ".join(f"{v} {k}" for k, v in reasons.items()) + "."]
+    lines += ["", "Table: `clearance.csv` (one row per draw)."]
+    lines += [""] + [f"![{f}]({f})" for f in figs]
+    path = out / "clearance.md"
+    path.write_text("\n".join(lines) + "\n")
+    return path

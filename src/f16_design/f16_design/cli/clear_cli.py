@@ -1,0 +1,83 @@
+"""f16-clear: clear the flown (interpolated) gain schedule at seeded random points between the
+design nodes: stability, classical margins at every break (exact 80 ms), disk margin,
+closed-loop short period and commanded response; writes clearance.md / .csv and maps. Exit 0 when
+every point meets every requirement, 1 when one does not, 2 on a usage error."""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import os
+import signal
+import sys
+from pathlib import Path
+
+from f16_fcs.schedule import DEFAULT_SCHEDULE, ScheduleError
+
+from f16_design.config import DEFAULT_DESIGN, ConfigError
+
+
+def parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="f16-clear", description=__doc__,
+                                epilog="Example: f16-clear --points 300 --jobs 2 --out out/clearance")
+    p.add_argument("--schedule", type=Path, default=DEFAULT_SCHEDULE,
+                   help="gain schedule to clear (default: the shipped one, %(default)s)")
+    p.add_argument("--config", type=Path, default=DEFAULT_DESIGN,
+                   help="design settings YAML with the analysis model, requirements and the clearance box "
+                        "(default: %(default)s)")
+    p.add_argument("--points", type=int, default=None,
+                   help="points inside the envelope (default: the config's 'clearance.points')")
+    p.add_argument("--seed", type=int, default=None, help="random seed (default: the config's)")
+    p.add_argument("--jobs", "-j", type=int, default=min(2, os.cpu_count() or 1),
+                   help="worker processes (default: %(default)s)")
+    p.add_argument("--out", type=Path, default=Path("out/clearance"),
+                   help="report directory (default: %(default)s)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    if args.jobs < 1:
+        parser().error(f"--jobs must be at least 1, got {args.jobs}")
+    if args.points is not None and not 1 <= args.points <= 100_000:
+        parser().error(f"--points must be in 1..100000, got {args.points}")
+    if args.seed is not None and args.seed < 0:
+        parser().error(f"--seed must be non-negative, got {args.seed}")
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+    from f16_fcs.schedule import load_schedule
+
+    from f16_design.clearance import run_clearance
+    from f16_design.clearance_report import write_clearance_report
+    from f16_design.config import load_design_config
+    from f16_plant import nominal
+
+    try:
+        cfg = load_design_config(args.config, actuator_bandwidth_rad_s=nominal().elevator.bandwidth_rad_s)
+        load_schedule(args.schedule)                       # refuse a bad file before any work
+        st = cfg.clearance
+        if st is None:
+            raise ConfigError(f"{args.config}: no 'clearance' block")
+        st = dataclasses.replace(st, points=args.points or st.points,
+                                 seed=st.seed if args.seed is None else args.seed)
+        args.out.mkdir(parents=True, exist_ok=True)
+        if not os.access(args.out, os.W_OK):
+            raise OSError(f"output directory {args.out} is not writable")
+    except (ConfigError, ScheduleError, OSError) as e:
+        print(f"f16-clear: {e}", file=sys.stderr)
+        return 2
+    try:
+        run = run_clearance(args.schedule.resolve(), cfg, st, jobs=args.jobs, progress=not args.quiet)
+    except KeyboardInterrupt:
+        print("f16-clear: interrupted", file=sys.stderr)
+        return 130
+    md = write_clearance_report(run, args.out)
+    ins = run.inside
+    n_pass = sum(p.passed for p in ins)
+    print(f"{n_pass}/{len(ins)} points meet every requirement ({len(run.points) - len(ins)} draws outside "
+          f"the envelope); {run.wall_time_s:.1f} s; report: {md}")
+    return 0 if n_pass == len(ins) else 1
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
