@@ -115,6 +115,11 @@ class PointAnalysis:
     step: StepMetrics | None
     stick_force_per_g_n: float
     stick_force_per_knot_n: float
+    # the eigenvalues split: the feedback loop (plant, sensors, delay and the feedback part of the
+    # law: what a gust or a model error sees) and the command path (the command generator's poles,
+    # uncontrollable from the loop; they shape the command response only)
+    feedback_eigenvalues: np.ndarray = field(default_factory=lambda: np.zeros(0, complex))
+    command_path_eigenvalues: np.ndarray = field(default_factory=lambda: np.zeros(0, complex))
 
 
 def _sensor_block(specs: dict[str, SensorSpec]):
@@ -316,11 +321,15 @@ def analyse(plant: PlantModel, k: Controller, st: AnalysisSettings, *, n_alpha: 
     b_dist_full = np.vstack([b_dist, np.zeros((a.shape[0] - b_dist.shape[0], 1))])
     sp, slow, lam = identify_modes(a, b_dist_full, c_out[1:2])
     stable = bool(np.max(lam.real) < 0.0)
+    a_fb = closed_loop(plant, fb, st)[0]
+    lam_fb = np.linalg.eigvals(a_fb)
+    gen = [i for i, n in enumerate(k.state_names) if n.startswith("generator")]
+    lam_gen = np.linalg.eigvals(k.a[np.ix_(gen, gen)]) if gen else np.zeros(0, complex)
     per_knot = st.stick_force_per_g_n * speed_term_g_per_mps * KNOT
     cap_cl = cap(sp.wn_rad_s, n_alpha) if math.isfinite(sp.wn_rad_s) else math.nan
     if not full:
         return PointAnalysis(margins, math.nan, math.nan, lam, stable, sp, cap_cl, slow, None,
-                             math.nan, per_knot)
+                             math.nan, per_knot, lam_fb, lam_gen)
     # disk margin at the actuator input with the Pade delay (python-control, SISO)
     ap, bp, cp, dp = _pade_ss(st.delay_s, st.pade_order)
     npd, ng = ap.shape[0], ag.shape[0]
@@ -330,4 +339,4 @@ def analyse(plant: PlantModel, k: Controller, st: AnalysisSettings, *, n_alpha: 
     _, dgm, dpm = ct.disk_margins(loop, w[w > 1e-2][::4])
     step = step_metrics(a, b_r, c_out, st)
     return PointAnalysis(margins, float(dgm), float(dpm), lam, stable, sp, cap_cl, slow, step,
-                         st.stick_force_per_g_n / (1.0 + step.error_at_5s_g), per_knot)
+                         st.stick_force_per_g_n / (1.0 + step.error_at_5s_g), per_knot, lam_fb, lam_gen)

@@ -8,8 +8,10 @@ schedule's **interpolated** law at the measured (static pressure, Mach) and the 
 weight, exactly what ``f16_fcs`` flies, analysed on the analysis model (actuator, sensors, exact
 80 ms for classical margins, Pade for eigenvalues and disk margins) of ``f16_design.analysis``.
 
-Requirements at every point (``clearance_checks``):
-- closed loop stable with margin: every eigenvalue real part <= ``stability_real_max_1_s``;
+Requirements at every point (``f16_design.requirements.requirement_checks``, the same list the
+design nodes are tuned against):
+- closed loop stable with margin: every eigenvalue real part <= ``stability_real_max_1_s``
+  (requirements block);
 - classical margins at the actuator input and every sensor break, both gain directions and phase,
   with MIL-F-9490D Table III by band: crossings below 0.06 Hz need 4.5 dB / 30 deg, crossings at
   or above it 6 dB / 45 deg (each crossing against its own band);
@@ -27,105 +29,15 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+from f16_fcs.schedule import GainSchedule
 from f16_plant.atmosphere import isa1976
 
-from f16_design.analysis import LOW_BAND_RAD_S, PointAnalysis, analyse
+from f16_design.analysis import PointAnalysis, analyse
 from f16_design.config import ClearanceSettings, DesignConfig
 from f16_design.controller import LawPoint, linear_controller
 from f16_design.grid import GridPoint
-from f16_design.handling import cap, n_alpha_g_per_rad
-from f16_design.requirements import Check
-
-# MIL-F-9490D Table III below 0.06 Hz (design-reference.md sec. 3.3)
-LOW_BAND_GAIN_MARGIN_DB = 4.5
-LOW_BAND_PHASE_MARGIN_DEG = 30.0
-
-GROUPS: dict[str, str] = {
-    "stability": "closed-loop stability (largest eigenvalue real part)",
-    "gain_margin": "classical gain margin, both ways, actuator + every sensor break",
-    "phase_margin": "classical phase margin, actuator + every sensor break",
-    "disk_gain_margin": "disk gain margin at the actuator input",
-    "zeta_sp": "closed-loop short-period damping",
-    "cap": "closed-loop short-period CAP",
-    "zeta_cmd": "commanded-response (command model) damping",
-    "cap_cmd": "commanded-response (command model) CAP",
-    "slow_zeta": "slow oscillatory modes damping",
-}
-
-
-@dataclass(frozen=True)
-class Requirement:
-    """One checked requirement at a point: its group (``GROUPS``), where it was evaluated (loop
-    and band, or mode) and the check."""
-
-    group: str
-    where: str
-    check: Check
-
-    @property
-    def excess(self) -> float:
-        """Signed distance to the limit in the check's unit, >= 0 when met."""
-        c = self.check
-        if not math.isfinite(c.value):
-            return math.inf if (c.value > 0) == (c.sense == ">=") else -math.inf
-        return c.value - c.limit if c.sense == ">=" else c.limit - c.value
-
-
-def _band(freq: float) -> tuple[str, float, float]:
-    if math.isfinite(freq) and freq < LOW_BAND_RAD_S:
-        return "below 0.06 Hz", LOW_BAND_GAIN_MARGIN_DB, LOW_BAND_PHASE_MARGIN_DEG
-    return "0.06 Hz and above", math.nan, math.nan
-
-
-def clearance_checks(an: PointAnalysis, law: LawPoint, cfg: DesignConfig, *, n_alpha: float,
-                     stability_real_max_1_s: float) -> list[Requirement]:
-    """Every clearance requirement of the module docstring at one analysed point."""
-    req = cfg.requirements
-    out = [Requirement("stability", "all closed-loop eigenvalues",
-                       Check("largest eigenvalue real part", float(max(an.closed_loop_eigenvalues.real)),
-                             stability_real_max_1_s, "<=", "1/s"))]
-    for loop, m in an.margins.items():
-        where = "actuator input" if loop == "actuator" else f"{loop} sensor"
-        worst: dict[str, Requirement] = {}
-        for kind, value, freq in m.crossings:
-            band, gm_lo, pm_lo = _band(freq)
-            group = "phase_margin" if kind == "phase" else "gain_margin"
-            if kind == "phase":
-                limit, unit = (pm_lo if math.isfinite(pm_lo) else req.phase_margin_deg), "deg"
-            else:
-                limit, unit = (gm_lo if math.isfinite(gm_lo) else req.gain_margin_db), "dB"
-            r = Requirement(group, f"{where}, {kind.replace('_', ' ')} at {freq:.3g} rad/s ({band})",
-                            Check(f"{kind.replace('_', ' ')} margin", value, limit, ">=", unit))
-            if group not in worst or r.excess < worst[group].excess:
-                worst[group] = r
-        out += list(worst.values())
-    out.append(Requirement("disk_gain_margin", "actuator input",
-                           Check("disk gain margin", an.disk_gain_margin_db, req.disk_gain_margin_db, ">=",
-                                 "dB")))
-    sp = an.short_period
-    zlo, zhi = req.zeta_sp
-    clo, chi = req.cap
-    sp_where = f"closed-loop pair {sp.wn_rad_s:.3g} rad/s"
-    out += [Requirement("zeta_sp", sp_where, Check("zeta_sp (min)", sp.zeta, zlo, ">=", "")),
-            Requirement("zeta_sp", sp_where, Check("zeta_sp (max)", sp.zeta, zhi, "<=", "")),
-            Requirement("cap", sp_where, Check("CAP (min)", an.cap, clo, ">=", "1/(g s^2)")),
-            Requirement("cap", sp_where, Check("CAP (max)", an.cap, chi, "<=", "1/(g s^2)"))]
-    cap_cmd = cap(law.model_omega_rad_s, n_alpha)
-    cm_where = f"command model {law.model_omega_rad_s:.3g} rad/s"
-    zm, cu = law.model_zeta, "1/(g s^2)"
-    out += [Requirement("zeta_cmd", cm_where, Check("command model zeta (min)", zm, zlo, ">=", "")),
-            Requirement("zeta_cmd", cm_where, Check("command model zeta (max)", zm, zhi, "<=", "")),
-            Requirement("cap_cmd", cm_where, Check("command model CAP (min)", cap_cmd, clo, ">=", cu)),
-            Requirement("cap_cmd", cm_where, Check("command model CAP (max)", cap_cmd, chi, "<=", cu))]
-    for mode in an.slow_modes:
-        lam = mode.eigenvalues[0]
-        if abs(lam.imag) > 1e-9:
-            out.append(Requirement("slow_zeta", f"slow mode {abs(lam):.3g} rad/s",
-                                   Check("slow mode zeta", mode.zeta, req.phugoid_zeta_min, ">=", "")))
-    return [r if not math.isnan(r.check.value) else
-            Requirement(r.group, r.where + " (not found)",
-                        Check(r.check.name, -math.inf, r.check.limit, r.check.sense, r.check.unit))
-            for r in out]
+from f16_design.handling import n_alpha_g_per_rad
+from f16_design.requirements import GROUPS, Requirement, requirement_checks
 
 
 @dataclass(frozen=True)
@@ -146,7 +58,38 @@ class ClearancePoint:
 
     def worst(self, group: str) -> Requirement | None:
         rs = [r for r in self.requirements if r.group == group]
-        return min(rs, key=lambda r: r.excess / max(abs(r.check.limit), 1e-3), default=None)
+        return min(rs, key=lambda r: r.normalised_excess, default=None)
+
+
+@dataclass(frozen=True)
+class FlownPoint:
+    """The schedule's interpolated law at one trimmed flight condition and its analysis."""
+
+    point: GridPoint
+    alpha_trim_rad: float
+    qbar_pa: float
+    law: LawPoint
+    analysis: PointAnalysis
+    requirements: tuple[Requirement, ...]
+
+    @property
+    def passed(self) -> bool:
+        return all(r.check.passed for r in self.requirements)
+
+
+def analyse_flown(gs: GainSchedule, cfg: DesignConfig, pt: GridPoint, trimmed=None) -> FlownPoint:
+    """Trim at ``pt`` (or take ``trimmed`` = ``plant_at(pt)``), interpolate the schedule there as
+    the FCS does (measured static pressure and Mach, the point's xcg and weight) and analyse it."""
+    from f16_design.design import plant_at
+
+    tr, plant, plant_an = trimmed or plant_at(pt)
+    p_s = float(isa1976(pt.altitude_m)[1])
+    law = LawPoint.from_schedule(gs.at(p_s, tr.mach, pt.xcg, pt.weight_factor), gs.constants)
+    n_a = n_alpha_g_per_rad(plant.a, plant.airspeed_mps)
+    an = analyse(plant_an, linear_controller(law), cfg.analysis, n_alpha=n_a,
+                 speed_term_g_per_mps=gs.constants["speed_term_g_per_mps"])
+    reqs = tuple(requirement_checks(an, cfg.requirements, law=law, n_alpha=n_a))
+    return FlownPoint(pt, tr.alpha_rad, tr.qbar_pa, law, an, reqs)
 
 
 def evaluate_point(args: tuple) -> ClearancePoint:
@@ -166,14 +109,10 @@ def evaluate_point(args: tuple) -> ClearancePoint:
     if alpha_deg > st.trim_alpha_max_deg:
         return ClearancePoint(index, pt, f"1-g trim alpha {alpha_deg:.1f} deg above "
                                          f"{st.trim_alpha_max_deg:g} deg", alpha_deg, tr.qbar_pa)
+    fp = analyse_flown(gs, cfg, pt, (tr, plant, plant_an))
     p_s = float(isa1976(pt.altitude_m)[1])
-    law = LawPoint.from_schedule(gs.at(p_s, pt.mach, pt.xcg, pt.weight_factor), gs.constants)
-    n_a = n_alpha_g_per_rad(plant.a, plant.airspeed_mps)
-    an = analyse(plant_an, linear_controller(law), cfg.analysis, n_alpha=n_a,
-                 speed_term_g_per_mps=cfg.speed_term_g_per_mps)
-    reqs = clearance_checks(an, law, cfg, n_alpha=n_a, stability_real_max_1_s=st.stability_real_max_1_s)
-    return ClearancePoint(index, pt, "", alpha_deg, tr.qbar_pa, tuple(reqs),
-                          tuple(gs.clamped(p_s, pt.mach, pt.xcg, pt.weight_factor)))
+    return ClearancePoint(index, pt, "", alpha_deg, tr.qbar_pa, fp.requirements,
+                          tuple(gs.clamped(p_s, tr.mach, pt.xcg, pt.weight_factor)))
 
 
 _schedule_cache: dict = {}
@@ -196,7 +135,7 @@ class ClearanceRun:
         for g in GROUPS:
             cands = [(p, p.worst(g)) for p in self.inside if p.worst(g) is not None]
             if cands:
-                out[g] = min(cands, key=lambda pr: pr[1].excess / max(abs(pr[1].check.limit), 1e-3))
+                out[g] = min(cands, key=lambda pr: pr[1].normalised_excess)
         return out
 
 

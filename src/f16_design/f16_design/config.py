@@ -25,6 +25,7 @@ class Requirements:
     zeta_sp: tuple[float, float]
     cap: tuple[float, float]
     phugoid_zeta_min: float
+    stability_real_max_1_s: float
 
 
 @dataclass(frozen=True)
@@ -37,6 +38,8 @@ class Tuning:
     cap_preferred: float
     buffer_gain_margin_db: float
     buffer_phase_margin_deg: float
+    buffer_zeta: float
+    buffer_cap_ratio: float
 
 
 @dataclass(frozen=True)
@@ -50,7 +53,6 @@ class ClearanceSettings:
     trim_alpha_max_deg: float
     points: int
     seed: int
-    stability_real_max_1_s: float
 
     def draw(self, rng: np.random.Generator, n: int) -> list[GridPoint]:
         """``n`` uniform draws in the box, in a fixed order (reproducible by seed)."""
@@ -71,6 +73,7 @@ class DesignConfig:
     error_max_g: float
     elevator_max_rad: float
     lp_crossover_rad_s: float
+    theta_washout_s: float
     generator_slow_zeta_min: float
     analysis: AnalysisSettings
     requirements: Requirements
@@ -121,20 +124,31 @@ def _range(d: dict, path: str) -> tuple[float, float]:
     return lo, hi
 
 
+def _cap_ratio(d: dict) -> float:
+    r = _num(d, "tuning.buffer_cap_ratio")
+    if r < 1.0:
+        raise ConfigError(f"'tuning.buffer_cap_ratio' must be >= 1, got {r}")
+    return r
+
+
+def _stability_limit(d: dict) -> float:
+    stab = _num(d, "requirements.stability_real_max_1_s", allow_negative=True)
+    if stab > 0:
+        raise ConfigError(f"'requirements.stability_real_max_1_s' must be <= 0 1/s, got {stab}")
+    return stab
+
+
 def _clearance(d: dict) -> ClearanceSettings:
     n = _num(d, "clearance.points")
     seed = _get(d, "clearance.seed")
     if n != int(n) or not isinstance(seed, int) or isinstance(seed, bool) or seed < 0:
         raise ConfigError("'clearance.points' and 'clearance.seed' must be non-negative integers")
-    stab = _num(d, "clearance.stability_real_max_1_s", allow_negative=True)
-    if stab > 0:
-        raise ConfigError(f"'clearance.stability_real_max_1_s' must be <= 0 1/s, got {stab}")
     mach = _range(d, "clearance.mach")
     if mach[1] > 0.6:
         raise ConfigError(f"'clearance.mach' must stay within the aero database (<= 0.6), got {list(mach)}")
     return ClearanceSettings(_range(d, "clearance.altitude_m"), mach, _range(d, "clearance.xcg"),
                              _range(d, "clearance.weight_factor"), _num(d, "clearance.trim_alpha_max_deg"),
-                             int(n), seed, stab)
+                             int(n), seed)
 
 
 def load_design_config(path: str | Path = DEFAULT_DESIGN, *, actuator_bandwidth_rad_s: float
@@ -168,21 +182,23 @@ def load_design_config(path: str | Path = DEFAULT_DESIGN, *, actuator_bandwidth_
                            _num(d, "requirements.phase_margin_deg"),
                            _num(d, "requirements.disk_gain_margin_db"),
                            _list(d, "requirements.zeta_sp", 2), _list(d, "requirements.cap", 2),
-                           _num(d, "requirements.phugoid_zeta_min"))
+                           _num(d, "requirements.phugoid_zeta_min"), _stability_limit(d))
         tun = Tuning(_list(d, "tuning.cap_target"), _num(d, "tuning.zeta_z"),
                      _list(d, "tuning.a_over_theta2"), _list(d, "tuning.weight_scale"),
                      _list(d, "tuning.speed_max_mps"), _num(d, "tuning.cap_preferred"),
                      _num(d, "tuning.buffer_gain_margin_db", positive=False),
-                     _num(d, "tuning.buffer_phase_margin_deg", positive=False))
+                     _num(d, "tuning.buffer_phase_margin_deg", positive=False),
+                     _num(d, "tuning.buffer_zeta", positive=False), _cap_ratio(d))
         c_v = _num(d, "synthesis.speed_term_g_per_mps", allow_negative=True)
         if c_v >= 0:
             raise ConfigError("'synthesis.speed_term_g_per_mps' must be negative (stable stick "
                               "force per knot: pull to fly slower)")
-        clear = _clearance(d)
+        clear = _clearance(d) if "clearance" in d else None
         return DesignConfig(delay, _num(d, "synthesis.filter_pole_ratio"), c_v,
                             _num(d, "synthesis.error_max_g"),
                             math.radians(_num(d, "synthesis.elevator_max_deg")),
                             _num(d, "synthesis.lp_crossover_rad_s"),
+                            _num(d, "synthesis.theta_washout_s"),
                             _num(d, "synthesis.generator_slow_zeta_min"), analysis, req, tun, str(path),
                             clear)
     except ConfigError as e:

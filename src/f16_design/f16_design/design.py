@@ -121,6 +121,7 @@ def design_candidate(plant: PlantModel, cfg: DesignConfig, cand: Candidate, *, f
                     speed_term_g_per_mps=cfg.speed_term_g_per_mps,
                     delay_s=cfg.delay_s, actuator_bandwidth_rad_s=st.actuator_bandwidth_rad_s,
                     filter_pole_ratio=cfg.filter_pole_ratio,
+                    theta_washout_s=cfg.theta_washout_s,
                     generator_slow_zeta_min=cfg.generator_slow_zeta_min)
     an = analyse(analysis_plant or plant, linear_controller(law), cfg.analysis, n_alpha=n_a,
                  speed_term_g_per_mps=cfg.speed_term_g_per_mps, full=full)
@@ -151,7 +152,8 @@ def evaluate_candidates(point: GridPoint, cfg: DesignConfig) -> list[CandidateRe
             results.append(CandidateResult(cand, False, math.inf, math.nan, math.nan, -math.inf, -math.inf))
             continue
         buffered = check_point(an, req, buffer_gm_db=tun.buffer_gain_margin_db,
-                               buffer_pm_deg=tun.buffer_phase_margin_deg, include_disk=False)
+                               buffer_pm_deg=tun.buffer_phase_margin_deg, buffer_zeta=tun.buffer_zeta,
+                               buffer_cap_ratio=tun.buffer_cap_ratio, include_disk=False)
         plain = check_point(an, req, include_disk=False)
         gm, pm = _worst(an)
         results.append(CandidateResult(cand, all(c.passed for c in buffered), total_shortfall(plain),

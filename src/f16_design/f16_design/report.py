@@ -15,8 +15,9 @@ from f16_plant.atmosphere import isa1976  # noqa: E402
 from f16_plant.units import FT  # noqa: E402
 
 from f16_design.analysis import AnalysisSettings, frequency_response, plant_side  # noqa: E402
+from f16_design.clearance import FlownPoint, analyse_flown  # noqa: E402
 from f16_design.controller import linear_controller, model_step_response  # noqa: E402
-from f16_design.design import PointDesign, design_point, plant_at  # noqa: E402
+from f16_design.design import PointDesign, plant_at  # noqa: E402
 from f16_design.grid import GridPoint  # noqa: E402
 from f16_design.run import DesignRun  # noqa: E402
 
@@ -156,11 +157,11 @@ def _picks(run: DesignRun) -> list[PointDesign]:
     return [nominal[i] for i in idx]
 
 
-def published_point_design(run: DesignRun) -> PointDesign:
-    """A design at the published point itself, 15 000 ft / 500 ft/s, xcg 0.30, nominal weight
-    (between grid nodes), tuned on its own as every point is."""
+def published_point_flown(run: DesignRun) -> FlownPoint:
+    """What flies at the published point, 15 000 ft / 500 ft/s, xcg 0.30, nominal weight (between
+    grid nodes): the schedule's interpolated law there, analysed."""
     h = 15000 * FT
-    return design_point(GridPoint(h, 500 * FT / float(isa1976(h)[3]), 0.30, 1.0), run.cfg)
+    return analyse_flown(run.schedule, run.cfg, GridPoint(h, 500 * FT / float(isa1976(h)[3]), 0.30, 1.0))
 
 
 def reference_point(run: DesignRun) -> PointDesign:
@@ -211,7 +212,7 @@ def write_report(run: DesignRun, out_dir: str | Path, schedule_path: str | Path)
     out.mkdir(parents=True, exist_ok=True)
     picks = _picks(run)
     ref = reference_point(run)
-    pub = published_point_design(run)
+    pub = published_point_flown(run)
     figs = {"bode": _fig_bode_nichols(run, picks, out), "maps": _fig_maps(run, out),
             "steps": _fig_steps(picks, out), "zeros": _fig_zeros(ref, out)}
     n_pass = sum(d.passed for d in run.designs)
@@ -230,16 +231,20 @@ def write_report(run: DesignRun, out_dir: str | Path, schedule_path: str | Path)
          f"**Requirements met at {n_pass} of {len(run.designs)} designed points; at {cells_ok} of "
          f"{len(cells_in)} cell centres (inside the trim envelope) with interpolated gains.** "
          "Every shortfall is listed with its size.",
-         "", "Requirements (80 ms delay in the loop): GM >= 6 dB both ways and PM >= 45 deg at the actuator "
-         "input and at each sensor break; disk GM >= 6 dB at the actuator input; zeta_sp 0.35..1.30; "
-         "CAP 0.28..3.6 1/(g s^2); every slow oscillatory mode zeta >= 0.04. Crossings below 0.06 Hz "
-         "(0.38 rad/s) are held to the same 6 dB / 45 deg although MIL-F-9490D asks 4.5 dB / 30 deg there; "
-         "the table gives each crossover so the band can be read.", "",
+         "", "Requirements (80 ms delay in the loop): every closed-loop eigenvalue real part <= "
+         f"{run.cfg.requirements.stability_real_max_1_s:g} 1/s; GM >= 6 dB both ways and PM >= 45 deg at the "
+         "actuator input and at each sensor break, crossings below 0.06 Hz (0.38 rad/s) against MIL-F-9490D "
+         "Table III's 4.5 dB / 30 deg for that band; disk GM >= 6 dB at the actuator input; zeta_sp "
+         "0.35..1.30; CAP 0.28..3.6 1/(g s^2); every slow oscillatory mode zeta >= 0.04. Between the nodes "
+         "the same requirements are checked at seeded random points by `f16-clear` (its report: "
+         "`docs/clearance/clearance.md`).", "",
          "## Worst cases over the envelope", "", "| quantity | worst | where |", "|---|---|---|"]
     L += [f"| {q} | {v:.3g} | {w} |" for q, v, w in worst_cases(run)]
     L += ["", f"## Every loop break at the published point, {pub.point} (500 ft/s)", "",
-          f"Designed on its own (not a grid node); meets every requirement: {pub.passed}"
-          + ("" if pub.passed else " - " + "; ".join(str(c) for c in pub.failures)) + ".", "",
+          "The shipped schedule's gains interpolated at this point (what the FCS flies there; not a "
+          f"grid node); meets every requirement: {pub.passed}"
+          + ("" if pub.passed else " - " + "; ".join(str(r.check) for r in pub.requirements
+                                                     if not r.check.passed)) + ".", "",
           "| break | gain increase dB (at rad/s) | gain reduction dB (at rad/s) | PM deg | crossover rad/s |"
           " band |", "|---|---|---|---|---|---|"]
     for k, m in pub.analysis.margins.items():
@@ -253,8 +258,7 @@ def write_report(run: DesignRun, out_dir: str | Path, schedule_path: str | Path)
           f"{an.short_period.wn_rad_s:.2f} rad/s, "
           f"zeta {an.short_period.zeta:.2f}, CAP {an.cap:.2f}; slow modes " +
           ", ".join(f"{m.wn_rad_s:.3f} rad/s zeta {m.zeta:.2f}" for m in an.slow_modes) + ". Command model "
-          f"{pub.law.model_omega_rad_s:.2f} rad/s, zeta {pub.law.model_zeta:.2f}; target zeros "
-          f"{pub.zeros.omega_rad_s:.2f} rad/s, zeta {pub.zeros.zeta:.2f}, a_z {pub.zeros.a_rad_s:.2f} rad/s; "
+          f"{pub.law.model_omega_rad_s:.2f} rad/s, zeta {pub.law.model_zeta:.2f}; "
           f"step: rise {an.step.rise_time_s:.2f} s, overshoot {an.step.overshoot_pct:.1f} %, settling "
           f"{an.step.settling_time_s:.2f} s, Nz error at 5 s {an.step.error_at_5s_g:+.4f} g; stick force "
           f"{an.stick_force_per_g_n:.1f} N/g, {an.stick_force_per_knot_n:+.4f} N/kt.",

@@ -64,7 +64,10 @@ def run_design(grid_path: str | Path = DEFAULT_GRID, design_path: str | Path = D
             "model_settings": _settings_record(cfg),
             "common_candidate": vars(common) if common else None}
     schedule = build_schedule(grid, designs, cfg, meta)
-    cells = cell_centre_checks(schedule, cfg, trim_alpha_max_deg=grid.trim_alpha_max_deg)
+    # cell centres are checked inside the flight envelope (the clearance's 1-g trim alpha limit);
+    # the grid's own limit may be higher so that nodes just beyond the envelope are designed
+    envelope = cfg.clearance.trim_alpha_max_deg if cfg.clearance else grid.trim_alpha_max_deg
+    cells = cell_centre_checks(schedule, cfg, trim_alpha_max_deg=min(envelope, grid.trim_alpha_max_deg))
     return DesignRun(grid, cfg, designs, skipped, schedule, cells, time.perf_counter() - t0, t2 - t1)
 
 
@@ -95,6 +98,7 @@ def _settings_record(cfg: DesignConfig) -> dict:
     return {"delay_s": cfg.delay_s, "filter_pole_ratio": cfg.filter_pole_ratio,
             "speed_term_g_per_mps": cfg.speed_term_g_per_mps, "error_max_g": cfg.error_max_g,
             "elevator_max_rad": round(cfg.elevator_max_rad, 9), "lp_crossover_rad_s": cfg.lp_crossover_rad_s,
+            "theta_washout_s": cfg.theta_washout_s,
             "generator_slow_zeta_min": cfg.generator_slow_zeta_min,
             "actuator_bandwidth_rad_s": a.actuator_bandwidth_rad_s, "pade_order": a.pade_order,
             "sensors": {n: {"kind": s.kind, "bandwidth_rad_s": s.bandwidth_rad_s, "zeta": s.zeta}

@@ -19,21 +19,32 @@ def zoh(a: np.ndarray, b: np.ndarray, dt_s: float) -> tuple[np.ndarray, np.ndarr
 class DiscreteLti:
     """x_{k+1} = Phi x_k + Gamma u_k, y_k = C x_k + D u_k, from continuous (A, B, C, D).
 
-    ``reschedule`` replaces the matrices and keeps x: the states of the canonical realisations
-    in the schedule keep their meaning between neighbouring points, so the output moves with the
-    coefficients and does not jump."""
+    ``reschedule`` replaces the matrices and keeps x, or, given the input ``hold_u`` that is
+    being applied, keeps x's distance from the equilibrium of that input: x_new = x_ss,new(u) +
+    (x - x_ss,old(u)). For the command generator this is what keeps its target on the command
+    during a sustained input while the coefficients move (keeping x itself let the target drift
+    15-20 % below a sustained command, because a canonical state's equilibrium depends on the
+    coefficients); the transient part is carried over unchanged."""
 
     def __init__(self, a, b, c, d, dt_s: float):
         self.dt_s = float(dt_s)
         self.x = np.zeros(np.asarray(a).shape[0])
         self.reschedule(a, b, c, d)
 
-    def reschedule(self, a, b, c, d) -> None:
+    def reschedule(self, a, b, c, d, *, hold_u=None) -> None:
         a, b = np.atleast_2d(np.asarray(a, float)), np.asarray(b, float).reshape(len(a), -1)
+        x_ss_old = self.steady(hold_u) if hold_u is not None else None
         self.phi, self.gamma = zoh(a, b, self.dt_s)
         self.c, self.d = np.atleast_2d(np.asarray(c, float)), np.atleast_2d(np.asarray(d, float))
         if self.x.shape[0] != a.shape[0]:
             raise ValueError(f"rescheduled block has {a.shape[0]} states, had {self.x.shape[0]}")
+        if x_ss_old is not None:
+            self.x = self.steady(hold_u) + (self.x - x_ss_old)
+
+    def steady(self, u) -> np.ndarray:
+        """The equilibrium state of a constant input u."""
+        u = np.atleast_1d(np.asarray(u, float))
+        return np.linalg.solve(np.eye(self.x.shape[0]) - self.phi, self.gamma @ u)
 
     def output(self, u: np.ndarray) -> np.ndarray:
         """y_k for the input vector u (shape (m,))."""
@@ -44,9 +55,7 @@ class DiscreteLti:
 
     def set_steady(self, u) -> None:
         """Put the block at the equilibrium of a constant input (for initialisation)."""
-        u = np.atleast_1d(np.asarray(u, float))
-        n = self.x.shape[0]
-        self.x = np.linalg.solve(np.eye(n) - self.phi, self.gamma @ u)
+        self.x = self.steady(u)
 
 
 def filter_matrices(kind: str, bandwidth_rad_s: float, zeta: float):

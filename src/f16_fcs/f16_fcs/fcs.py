@@ -1,15 +1,20 @@
-"""The flight control system: input validation, the scheduled longitudinal EMF law, the lateral
-SAS and the throttle (hold or autothrottle), at a fixed frame rate.
+"""The flight control system: input validation, envelope protection (AoA and g limits on the Nz
+command), the scheduled longitudinal EMF law, the lateral SAS and the throttle (hold or
+autothrottle), at a fixed frame rate.
 
 ``FlightControlSystem.step(sample, pilot)`` takes a sensor sample (``f16_plant.sensors``
 ``SAMPLE_NAMES`` order, or a dict of those names) and the pilot inputs, and returns the
 commands [throttle, elevator, aileron, rudder] (1, rad, rad, rad) and a status. A measurement
 that is NaN, Inf or outside ``valid_ranges`` is rejected: the last good value is used and its
 bit is set in ``status.input_faults``; nothing invalid reaches a filter or the integral.
+A scheduling variable outside the schedule's grid (edge gains held) sets its bit in
+``status.schedule_out_of_range`` (``f16_fcs.schedule.VARIABLES`` order) and logs one warning per
+excursion (on entry, with the value and the designed range) and one line on return.
 """
 
 from __future__ import annotations
 
+import logging
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -21,22 +26,25 @@ from f16_plant.sensors import IS
 from f16_fcs.autothrottle import Autothrottle, AutothrottleGains
 from f16_fcs.lateral import LateralGains, LateralSas
 from f16_fcs.longitudinal import LongitudinalLaw, LongitudinalSettings
-from f16_fcs.schedule import DEFAULT_SCHEDULE, GainSchedule, load_schedule
+from f16_fcs.protection import EnvelopeProtection, ProtectionSettings
+from f16_fcs.schedule import DEFAULT_SCHEDULE, VARIABLES, GainSchedule, load_schedule
 
 DEFAULT_FCS = Path(__file__).resolve().parent / "config" / "fcs.yaml"
 INPUTS = ("vt_mps", "alpha_rad", "q_rps", "theta_rad", "nz_g", "ps_pa", "mach", "p_rps", "r_rps",
           "phi_rad")
 _SAMPLE_INDEX = [IS[n] for n in INPUTS]       # positions in the sensor-sample contract
+log = logging.getLogger("f16_fcs")
+EXCURSION_HYSTERESIS = 0.01      # fraction of a scheduling variable's grid span
 
 
 @dataclass(frozen=True)
 class FcsConfig:
     rate_hz: float
     reschedule_s: float
-    theta_washout_s: float
     lateral: LateralGains
     autothrottle: AutothrottleGains
     valid_ranges: dict[str, tuple[float, float]]
+    protection: ProtectionSettings = ProtectionSettings()
 
     @property
     def dt_s(self) -> float:
@@ -58,7 +66,7 @@ def load_fcs_config(path: str | Path = DEFAULT_FCS) -> FcsConfig:
             raise ValueError(f"{path}: {name!r} must be positive and finite, got {v!r}")
         return x
 
-    for key in ("rate_hz", "reschedule_s", "theta_washout_s", "lateral", "autothrottle", "valid_ranges"):
+    for key in ("rate_hz", "reschedule_s", "lateral", "autothrottle", "valid_ranges", "protection"):
         if key not in d:
             raise ValueError(f"{path}: missing key {key!r}")
     ranges = {}
@@ -70,8 +78,23 @@ def load_fcs_config(path: str | Path = DEFAULT_FCS) -> FcsConfig:
         ranges[name] = (float(r[0]), float(r[1]))
     lat = LateralGains(**{k: num(v, f"lateral.{k}") for k, v in d["lateral"].items()})
     at = AutothrottleGains(**{k: num(v, f"autothrottle.{k}") for k, v in d["autothrottle"].items()})
-    return FcsConfig(num(d["rate_hz"], "rate_hz"), num(d["reschedule_s"], "reschedule_s"),
-                     num(d["theta_washout_s"], "theta_washout_s"), lat, at, ranges)
+    pr = d["protection"]
+    want = {"alpha_limit_rad", "nz_max_g", "nz_min_g", "design_weight_factor"}
+    if not isinstance(pr, dict) or set(pr) != want:
+        raise ValueError(f"{path}: 'protection' must have exactly the keys {sorted(want)}, got "
+                         f"{sorted(pr) if isinstance(pr, dict) else pr!r}")
+    vals = {}
+    for k in want:
+        v = pr[k]
+        if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v):
+            raise ValueError(f"{path}: 'protection.{k}' must be a finite number, got {v!r}")
+        vals[k] = float(v)
+    try:
+        prot = ProtectionSettings(**vals)
+    except ValueError as e:
+        raise ValueError(f"{path}: protection: {e}") from None
+    return FcsConfig(num(d["rate_hz"], "rate_hz"), num(d["reschedule_s"], "reschedule_s"), lat, at, ranges,
+                     prot)
 
 
 @dataclass
@@ -94,6 +117,9 @@ class FcsStatus:
     rejected_total: dict[str, int] = field(default_factory=dict)
     elevator_saturated: bool = False
     scheduling_clamped: list[str] = field(default_factory=list)
+    schedule_out_of_range: int = 0              # bit i: VARIABLES[i] outside the schedule's grid
+    protection_active: int = 0                  # f16_fcs.protection bits: 1 AoA, 2 +g, 4 -g limit
+    nz_cmd_limited_g: float = 0.0               # the command increment after the limiters (g)
 
     def faulted(self) -> list[str]:
         return [n for i, n in enumerate(INPUTS) if self.input_faults >> i & 1]
@@ -106,8 +132,11 @@ class FlightControlSystem:
         self.schedule = schedule or load_schedule(DEFAULT_SCHEDULE)
         dt = self.cfg.dt_s
         self.lon = LongitudinalLaw(self.schedule, LongitudinalSettings(dt, self.cfg.reschedule_s,
-                                                                        self.cfg.theta_washout_s,
                                                                         xcg, weight_factor))
+        from f16_plant.params import nominal
+
+        params = nominal().with_weight_factor(weight_factor).with_xcg(xcg)
+        self.protection = EnvelopeProtection(self.cfg.protection, params, weight_factor)
         self.lat = LateralSas(self.cfg.lateral, dt)
         self.at = Autothrottle(self.cfg.autothrottle, dt)
         self.last_good = np.full(len(INPUTS), np.nan)
@@ -162,6 +191,10 @@ class FlightControlSystem:
         self._at_on = pilot.autothrottle
         y = np.array([d["vt_mps"], d["alpha_rad"], d["q_rps"], d["theta_rad"], d["nz_g"], d["ps_pa"],
                       d["mach"]])
+        n_c = self.protection.limit(n_c, vt_mps=d["vt_mps"], ps_pa=d["ps_pa"], mach=d["mach"],
+                                    elevator_rad=self.lon.cmd, q_rps=d["q_rps"])
+        self.status.protection_active = self.protection.active
+        self.status.nz_cmd_limited_g = n_c
         de = self.lon.step(y, n_c)
         da, dr = self.lat.step(d["p_rps"], d["r_rps"], d["phi_rad"], pilot.roll_rate_cmd_rps)
         if self._at_on:
@@ -170,16 +203,38 @@ class FlightControlSystem:
             self.throttle = min(max(pilot.throttle, 0.0), 1.0)
         self.status.elevator_saturated = self.lon.saturated
         st = self.lon.st
-        self.status.scheduling_clamped = self.schedule.clamped(d["ps_pa"], d["mach"], st.xcg,
-                                                               st.weight_factor)
+        self._track_excursions((d["ps_pa"], d["mach"], st.xcg, st.weight_factor))
         return np.array([self.throttle, de, da, dr])
+
+    def _track_excursions(self, x: tuple) -> None:
+        """Out-of-range bits with hysteresis: a variable is out when it leaves the grid and back
+        when it is inside by ``EXCURSION_HYSTERESIS`` of the grid's span (so measurement noise at
+        an edge is one excursion, not one per frame); one warning per excursion, one info line on
+        return."""
+        out = set(self.status.scheduling_clamped)
+        for i, (name, unit) in enumerate(VARIABLES):
+            bp = self.schedule.breakpoints[name]
+            lo, hi = float(bp[0]), float(bp[-1])
+            band = EXCURSION_HYSTERESIS * (hi - lo)
+            if name not in out and not lo <= x[i] <= hi:
+                out.add(name)
+                log.warning("scheduling variable %s = %.5g %s outside the designed range [%.5g, %.5g]: "
+                            "edge gains held", name, x[i], unit, lo, hi)
+            elif name in out and lo + band <= x[i] <= hi - band:
+                out.discard(name)
+                log.info("scheduling variable %s = %.5g %s back inside the designed range", name, x[i], unit)
+        self.status.scheduling_clamped = [n for n, _ in VARIABLES if n in out]
+        self.status.schedule_out_of_range = sum(1 << i for i, (n, _) in enumerate(VARIABLES) if n in out)
 
     def frame_record(self, pilot: PilotInput, cmd: np.ndarray) -> tuple:
         """What a frame logs after ``step``: (Nz command g, command-model target of the next frame g,
         throttle, elevator rad, aileron rad, rudder rad, input-fault bits, elevator saturated,
-        autothrottle on)."""
+        autothrottle on, Nz command after the limiters g, protection bits, schedule out-of-range
+        bits)."""
         n_c = pilot.nz_cmd_g if pilot.stick_force_n is None else self.lon.stick_to_nz(pilot.stick_force_n)
         g_out = self.lon.gen.output(np.zeros(1))
-        return (n_c, float(g_out[5]), cmd[0], cmd[1], cmd[2], cmd[3], self.status.input_faults,
-                self.lon.saturated, pilot.autothrottle)
+        s = self.status
+        return (n_c, float(g_out[5]), cmd[0], cmd[1], cmd[2], cmd[3], s.input_faults,
+                self.lon.saturated, pilot.autothrottle, s.nz_cmd_limited_g, s.protection_active,
+                s.schedule_out_of_range)
 

@@ -5,10 +5,13 @@ Each frame of ``dt_s`` (default 10 ms, 100 Hz):
 1. the measurements [V, alpha, q, theta, Nz] pass the input filters (the analysis model's sensor
    blocks, from the schedule's model settings), then become deviations:
    V - V_ref (V_ref: the reference speed, set at engagement or by the autothrottle), alpha minus
-   the scheduled 1-g trim alpha, q, theta washed out (time constant ``theta_washout_s``: the
-   attitude term acts on manoeuvres, not on a climb angle), Nz - 1 g;
+   the scheduled 1-g trim alpha, q, theta washed out (the schedule's constant ``theta_washout_s``,
+   the same washout as the command generator's theta_r: the attitude term acts on manoeuvres,
+   not on a climb angle), Nz - 1 g;
 2. every ``reschedule_s`` the law's numbers are interpolated at the measured static pressure and
-   Mach (and the configured xcg and weight) and the discrete blocks are rebuilt, states kept;
+   Mach (and the configured xcg and weight) and the discrete blocks are rebuilt, states kept
+   (the command generator's relative to the equilibrium of the command it is flying, so its
+   target stays on a sustained command while the coefficients move);
 3. the command generator (pilot Nz command n_c in g) gives u_ff, the reference states and the
    target n_t; e = dNz + c_V dV - n_t goes through W(s);
 4. u = u_ff - K_p (dy - x_r) - K_a d_a - K_d d_d - K_w x_w - u_I, elevator command
@@ -36,7 +39,6 @@ from f16_fcs.schedule import MEASUREMENTS, GainSchedule
 class LongitudinalSettings:
     dt_s: float = 0.01
     reschedule_s: float = 0.1
-    theta_washout_s: float = 10.0
     xcg: float = 0.30
     weight_factor: float = 1.0
 
@@ -54,6 +56,7 @@ class LongitudinalLaw:
         self.de_min, self.de_max = c["elevator_min_rad"], c["elevator_max_rad"]
         self.de_rate = c["elevator_rate_rad_s"]
         self.force_per_g = c["stick_force_per_g_n"]
+        self.theta_washout_s = c["theta_washout_s"]
         self.gain_scale = 1.0
         sensors = schedule.metadata.get("model_settings", {}).get("sensors")
         if not isinstance(sensors, dict) or set(sensors) != set(MEASUREMENTS):
@@ -66,6 +69,7 @@ class LongitudinalLaw:
         self.theta_lp = math.nan
         self.v_ref = math.nan
         self.cmd = math.nan
+        self.n_c_last = 0.0              # the command the generator was last driven with (g)
         self._t_sched = -math.inf
         self.t = 0.0
         self.saturated = False
@@ -136,6 +140,7 @@ class LongitudinalLaw:
         yf = self.filters.output(y5)
         self.filters.advance(y5)
         u, u_ff, w, _ = self._demand(yf, n_c, advance=True)
+        self.n_c_last = float(n_c)
         trim = self.fields["elevator_trim_rad"]
         demand = trim + u
         limited = rate_limit(self.cmd, demand, self.de_min, self.de_max, self.de_rate, dt)
@@ -144,7 +149,7 @@ class LongitudinalLaw:
         if not (self.saturated and (-du_i) * (demand - limited) > 0):
             self.u_i += du_i
         self.dev.advance(np.array([((limited - trim) - u_ff) / self.gain_scale]))   # applied feedback
-        self.theta_lp += dt / self.st.theta_washout_s * (yf[3] - self.theta_lp)
+        self.theta_lp += dt / self.theta_washout_s * (yf[3] - self.theta_lp)
         self.cmd = limited
         self.t += dt
         return limited

@@ -26,7 +26,8 @@ from f16_sim.scenario import Scenario
 
 __all__ = ["RECORD_EXTRA", "TRANSPORT_S", "RunResult", "run", "pilot_inputs"]
 RECORD_EXTRA = ("t_s", "nz_cmd_g", "nz_target_g", "throttle_cmd", "elevator_cmd_rad", "aileron_cmd_rad",
-                "rudder_cmd_rad", "input_faults", "elevator_saturated", "autothrottle_on", "alpha_hat_rad",
+                "rudder_cmd_rad", "input_faults", "elevator_saturated", "autothrottle_on", "nz_cmd_limited_g",
+                "protection_active", "schedule_out_of_range", "alpha_hat_rad",
                 "alpha_used_rad", "alpha_model_rad", "aoa_residual_rad", "vane_failed")
 
 

@@ -13,9 +13,10 @@ synthesis:
   error_max_g: 0.1               # Bryson scaling of the shaped Nz error
   elevator_max_deg: 5.0          # Bryson scaling of the elevator command (per g of error)
   lp_crossover_rad_s: 0.5        # sqrt(q_lp / q_sp): integral vs proportional error penalty
+  theta_washout_s: 4.0
   generator_slow_zeta_min: 0.08  # command generator: slow zeros of (Nz + c_V V)/elevator with less
                                  # damping get this much (>= the 0.04 phugoid floor); more damping
-                                 # costs Nz tracking at 5 s (0.15 gives -0.03 g at 15 000 ft / 500 ft/s)
+                                 # costs Nz tracking at 5 s (0.7 gives -0.16 g 5 s after a 1 g step)
 
 analysis:
   pade_order: 5                  # eigenvalues, disk margins, step responses (>= 3: issue 3)
@@ -45,6 +46,8 @@ requirements:                    # issue 3; MIL-F-9490D 3.1.3.6, MIL-F-8785C Cat
   zeta_sp: [0.35, 1.30]
   cap: [0.28, 3.6]               # 1/(g s^2)
   phugoid_zeta_min: 0.04         # every slow (< 0.3 rad/s) oscillatory closed-loop mode
+  stability_real_max_1_s: -0.005 # every closed-loop eigenvalue at least this far left (issue 11): a
+                                 # neutral mode is not a cleared one; time to half amplitude <= 139 s
 
 tuning:
   # The knob is the target zeros (design-reference sec. 3.4): the short-period pair from a CAP
@@ -61,3 +64,5 @@ tuning:
   cap_preferred: 1.0             # also the command model M(s): omega_m = sqrt(1.0 n/alpha), zeta_z
   buffer_gain_margin_db: 0.5     # kept in hand for the cell-centre check with interpolated gains
   buffer_phase_margin_deg: 3.0
+  buffer_zeta: 0.05              # damping band narrowed by this on both sides, and the CAP band by
+  buffer_cap_ratio: 1.15         # this factor, for the interpolated gains between the nodes

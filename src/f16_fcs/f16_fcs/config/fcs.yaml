@@ -2,12 +2,16 @@
 schema_version: 1
 rate_hz: 100.0                 # controller frame rate
 reschedule_s: 0.2              # how often the gains are re-interpolated at the measured ps, Mach
-theta_washout_s: 1.0e9          # no washout (see longitudinal.py)
 lateral:                       # f16_fcs.lateral
   k_p: 0.2
   k_phi: 0.15
   k_r: 0.5
   washout_s: 1.0
+protection:                    # f16_fcs.protection: AoA and g limits on the Nz command
+  alpha_limit_rad: 0.4363      # 25 deg, the F-16 FLCS AoA limit (TP-1538; Stevens & Lewis)
+  nz_max_g: 9.0                # total load factor limits at the design weight (F-16: +9 / -3 g)
+  nz_min_g: -3.0
+  design_weight_factor: 1.0    # above it the limits scale with design / actual weight (n W const)
 autothrottle:                  # f16_fcs.autothrottle (off unless the scenario switches it on)
   k_p_per_mps: 0.02
   k_i_per_m: 0.002

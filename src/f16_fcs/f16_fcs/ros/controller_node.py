@@ -175,7 +175,7 @@ class ControllerNode(CountingNode):
             lost.append(AOA)
         pilot = self.pilot[1] or PilotInput(throttle=self.trim["throttle"])
         sample = self.asm.sample(stale)
-        rec = (pilot.nz_cmd_g, math.nan, 0, False, pilot.autothrottle)
+        rec = (pilot.nz_cmd_g, math.nan, 0, False, pilot.autothrottle, math.nan, 0, 0)
         if not lost and not self.engaged:
             first = self.last_cmd is None and now == self.warm_ns
             elev = (
@@ -201,8 +201,9 @@ class ControllerNode(CountingNode):
             if self.use_est:
                 sample[IS["alpha_rad"]] = self.aoa[1]
             cmd = list(self.fcs.step(sample, pilot))
-            n_c, target, _, _, _, _, faults, sat, at_on = self.fcs.frame_record(pilot, cmd)
-            rec = (n_c, target, faults, sat, at_on)
+            n_c, target, _, _, _, _, faults, sat, at_on, n_lim, prot, sched = self.fcs.frame_record(
+                pilot, cmd)
+            rec = (n_c, target, faults, sat, at_on, n_lim, prot, sched)
             if faults:
                 self.get_logger().error(
                     f"rejected sensor values {self.fcs.status.faulted()}: last good held",

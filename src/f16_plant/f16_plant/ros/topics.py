@@ -165,6 +165,9 @@ STATUS_NAMES = (
     "input_faults",
     "elevator_saturated",
     "autothrottle_on",
+    "nz_cmd_limited_g",
+    "protection_active",
+    "schedule_out_of_range",
     "failsafe",
 )
 PILOT_NAMES = ("nz_cmd_g", "stick_force_n", "roll_rate_cmd_rps", "throttle", "autothrottle", "speed_ref_mps")

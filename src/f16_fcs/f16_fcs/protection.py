@@ -1,0 +1,97 @@
+"""Envelope protection of the pitch axis: the AoA limiter and the g limiter, acting on the pilot's
+Nz command before the EMF command generator (design-reference.md sec. 5b; NASA TP-1538 and
+Stevens & Lewis describe the F-16 FLCS blending a g command with an AoA limit near 25 deg and
++9 / -3 g command limits).
+
+The F-16's own AoA limiter feeds alpha back into the command with a high gain; with the 80 ms
+loop delay of this EMF law such a loop (about 45 g/rad against n/alpha of 5-30 g/rad) would
+cross over near 15 rad/s and go unstable. Here the limit is a *command* limit from the on-board
+aerodynamic model instead (the TP-1538 database of ``f16_plant``, as the AoA estimator uses):
+
+    Nz_alpha_lim = -qbar S C_Z(alpha_lim, beta 0, elevator, LEF(alpha_lim), q) / (m g0)
+
+the load factor the aircraft makes at the AoA limit at the present dynamic pressure. The pilot's
+command increment is clipped to Nz_alpha_lim - 1 and to the g limits, scaled for weight above
+the design weight (n_max W = constant): n_max = 9 g * min(1, W_design / W), n_min = -3 g * min(1,
+W_design / W). The limit moves only with qbar, elevator and q (slow, or inside the command path),
+not with the measured alpha, so it adds no fast feedback path and leaves the margins of the
+analysis model unchanged; the integral sees the limited command as its reference, so anti-windup
+stays as it is. As speed decays in a sustained pull the limit falls with qbar, which keeps
+alpha at the limit in a low-energy turn.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from f16_plant.actuators import lef_command
+from f16_plant.aero import coefficients
+from f16_plant.params import AircraftParams
+from f16_plant.units import DEG, G0_MPS2
+
+AOA_LIMIT, G_MAX, G_MIN = 1, 2, 4          # bits of ``ProtectionState.active``
+
+
+@dataclass(frozen=True)
+class ProtectionSettings:
+    """Limits (SI, radians): AoA limit, total load-factor limits at the design weight and that
+    weight (limits scale with design / actual weight above it)."""
+
+    alpha_limit_rad: float = 25.0 * DEG
+    nz_max_g: float = 9.0
+    nz_min_g: float = -3.0
+    design_weight_factor: float = 1.0
+
+    def __post_init__(self):
+        if not 5 * DEG <= self.alpha_limit_rad <= 40 * DEG:
+            raise ValueError(f"alpha_limit_rad must be 5..40 deg, got {self.alpha_limit_rad / DEG:.3g} deg")
+        if not (1.0 < self.nz_max_g <= 12.0 and -6.0 <= self.nz_min_g < 1.0):
+            raise ValueError(f"nz limits must satisfy 1 < nz_max_g <= 12 and -6 <= nz_min_g < 1, got "
+                             f"{self.nz_max_g}, {self.nz_min_g}")
+        if not 0.5 <= self.design_weight_factor <= 2.0:
+            raise ValueError(f"design_weight_factor must be 0.5..2, got {self.design_weight_factor}")
+
+
+class EnvelopeProtection:
+    """Clips the Nz command increment (g) to the AoA and g limits of the module docstring."""
+
+    def __init__(self, settings: ProtectionSettings, params: AircraftParams, weight_factor: float):
+        """``params``: the aircraft as the FCS knows it (mass, wing area, LEF law, aero database);
+        ``weight_factor`` its weight relative to the nominal one."""
+        self.st = settings
+        self.prm = params.packed
+        self.mass_kg, self.s_m2 = params.mass_kg, params.wing_area_m2
+        scale = min(1.0, settings.design_weight_factor / weight_factor)
+        self.nz_max_g, self.nz_min_g = settings.nz_max_g * scale, settings.nz_min_g * scale
+        self.active = 0
+        self.nz_alpha_limit_g = math.nan
+
+    def nz_at_alpha_limit(self, qbar_pa: float, vt_mps: float, ps_pa: float, elevator_rad: float,
+                          q_rps: float) -> float:
+        """Total load factor (g) at the AoA limit and the present flight condition."""
+        a = self.st.alpha_limit_rad
+        lef = lef_command(a, qbar_pa / max(ps_pa, 1.0), self.prm)
+        de_deg = min(max(elevator_rad / DEG, -25.0), 25.0)
+        cz = coefficients(a / DEG, 0.0, de_deg, 0.0, 0.0, lef / DEG, 0.0, q_rps, 0.0, max(vt_mps, 1.0),
+                          self.prm)[2]
+        return -qbar_pa * self.s_m2 * cz / (self.mass_kg * G0_MPS2)
+
+    def limit(self, n_c_g: float, *, vt_mps: float, ps_pa: float, mach: float, elevator_rad: float,
+              q_rps: float) -> float:
+        """The limited command increment (g); sets ``active`` (bits AOA_LIMIT, G_MAX, G_MIN)."""
+        qbar = 0.7 * ps_pa * mach * mach
+        n_a = self.nz_at_alpha_limit(qbar, vt_mps, ps_pa, elevator_rad, q_rps)
+        self.nz_alpha_limit_g = n_a
+        hi_alpha, hi_g, lo_g = n_a - 1.0, self.nz_max_g - 1.0, self.nz_min_g - 1.0
+        out, self.active = n_c_g, 0
+        if out > hi_g:
+            out, self.active = hi_g, G_MAX
+        if out > hi_alpha:
+            out, self.active = hi_alpha, AOA_LIMIT
+        if out < lo_g:
+            out, self.active = lo_g, G_MIN
+        return float(out)
+
+
+__all__ = ["AOA_LIMIT", "G_MAX", "G_MIN", "EnvelopeProtection", "ProtectionSettings"]
