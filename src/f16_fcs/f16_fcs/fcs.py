@@ -79,7 +79,8 @@ def load_fcs_config(path: str | Path = DEFAULT_FCS) -> FcsConfig:
     lat = LateralGains(**{k: num(v, f"lateral.{k}") for k, v in d["lateral"].items()})
     at = AutothrottleGains(**{k: num(v, f"autothrottle.{k}") for k, v in d["autothrottle"].items()})
     pr = d["protection"]
-    want = {"alpha_limit_rad", "nz_max_g", "nz_min_g", "design_weight_factor"}
+    want = {"alpha_limit_rad", "nz_max_g", "nz_min_g", "design_weight_factor", "alpha_gain_g_per_rad",
+            "alpha_onset_rad"}
     if not isinstance(pr, dict) or set(pr) != want:
         raise ValueError(f"{path}: 'protection' must have exactly the keys {sorted(want)}, got "
                          f"{sorted(pr) if isinstance(pr, dict) else pr!r}")
@@ -192,7 +193,7 @@ class FlightControlSystem:
         y = np.array([d["vt_mps"], d["alpha_rad"], d["q_rps"], d["theta_rad"], d["nz_g"], d["ps_pa"],
                       d["mach"]])
         n_c = self.protection.limit(n_c, vt_mps=d["vt_mps"], ps_pa=d["ps_pa"], mach=d["mach"],
-                                    elevator_rad=self.lon.cmd, q_rps=d["q_rps"])
+                                    elevator_rad=self.lon.cmd, q_rps=d["q_rps"], alpha_rad=d["alpha_rad"])
         self.status.protection_active = self.protection.active
         self.status.nz_cmd_limited_g = n_c
         de = self.lon.step(y, n_c)

@@ -42,6 +42,8 @@ class ProtectionSettings:
     nz_max_g: float = 9.0
     nz_min_g: float = -3.0
     design_weight_factor: float = 1.0
+    alpha_gain_g_per_rad: float = 0.0
+    alpha_onset_rad: float = 0.0
 
     def __post_init__(self):
         if not 5 * DEG <= self.alpha_limit_rad <= 40 * DEG:
@@ -49,6 +51,10 @@ class ProtectionSettings:
         if not (1.0 < self.nz_max_g <= 12.0 and -6.0 <= self.nz_min_g < 1.0):
             raise ValueError(f"nz limits must satisfy 1 < nz_max_g <= 12 and -6 <= nz_min_g < 1, got "
                              f"{self.nz_max_g}, {self.nz_min_g}")
+        if not 0.0 <= self.alpha_gain_g_per_rad <= 50.0:
+            raise ValueError(f"alpha_gain_g_per_rad must be 0..50, got {self.alpha_gain_g_per_rad}")
+        if not 0.0 <= self.alpha_onset_rad <= 10 * DEG:
+            raise ValueError(f"alpha_onset_rad must be 0..10 deg, got {self.alpha_onset_rad / DEG:.3g} deg")
         if not 0.5 <= self.design_weight_factor <= 2.0:
             raise ValueError(f"design_weight_factor must be 0.5..2, got {self.design_weight_factor}")
 
@@ -78,10 +84,13 @@ class EnvelopeProtection:
         return -qbar_pa * self.s_m2 * cz / (self.mass_kg * G0_MPS2)
 
     def limit(self, n_c_g: float, *, vt_mps: float, ps_pa: float, mach: float, elevator_rad: float,
-              q_rps: float) -> float:
+              q_rps: float, alpha_rad: float = math.nan) -> float:
         """The limited command increment (g); sets ``active`` (bits AOA_LIMIT, G_MAX, G_MIN)."""
         qbar = 0.7 * ps_pa * mach * mach
         n_a = self.nz_at_alpha_limit(qbar, vt_mps, ps_pa, elevator_rad, q_rps)
+        excess = alpha_rad - (self.st.alpha_limit_rad - self.st.alpha_onset_rad)
+        if excess > 0.0:                       # the model's error and the entry overshoot
+            n_a -= self.st.alpha_gain_g_per_rad * excess
         self.nz_alpha_limit_g = n_a
         hi_alpha, hi_g, lo_g = n_a - 1.0, self.nz_max_g - 1.0, self.nz_min_g - 1.0
         out, self.active = n_c_g, 0

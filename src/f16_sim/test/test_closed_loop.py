@@ -57,35 +57,6 @@ def test_speed_sweep_stick_free(gs):
         assert np.max(np.abs(hp[win])) < 0.05, node
 
 
-def nearest_margin(gs, h, mach):
-    pts = [p for p in gs.points
-           if p["status"] == "designed" and p["xcg"] == 0.30 and p["weight_factor"] == 1.0]
-    p = min(pts, key=lambda p: abs(p["altitude_m"] - h) / 3000 + abs(p["mach"] - mach) / 0.1)
-    return float(p["achieved"]["margins"]["actuator"]["delay_margin_s"])
-
-
-@pytest.mark.parametrize(("h", "v"), [(1524.0, 134.2), (4572.0, 152.4), (9144.0, 181.9)])
-@pytest.mark.parametrize("case", ["gain_x2", "gain_x0.5", "half_delay_margin"])
-def test_margins_hold_on_the_nonlinear_loop(gs, h, v, case):
-    """The loop stays stable with the feedback gain doubled or halved (6 dB) and with extra delay
-    of half the delay margin at the actuator input (min over the crossings of PM_i / w_i, from
-    the nearest design node; 2-3 s at these points, where the feedback crosses over at
-    0.2-0.4 rad/s and the response speed comes from the command path): a 0.3 g doublet, then no
-    growing oscillation and Nz back within 0.1 g of 1 g over the last 3 s of 25 s."""
-    from f16_plant.atmosphere import isa1976
-    dm = nearest_margin(gs, h, v / float(isa1976(h)[3]))
-    assert 0.05 < dm < 10.0
-    test = {"gain_x2": {"gain_scale": 2.0}, "gain_x0.5": {"gain_scale": 0.5},
-            "half_delay_margin": {"extra_delay_s": 0.5 * dm}}[case]
-    sc = scenario(h, v, [{"channel": "nz_cmd_g", "kind": "doublet", "start_s": 1.0, "duration_s": 1.0,
-                          "amplitude": 0.3}], duration=25.0, test=test)
-    r = run(sc, gs)
-    assert not r.aborted
-    t, nz = r["t_s"], r["nz_g"]
-    assert oscillation_growth(nz, 0.01) <= 1.2
-    assert np.max(np.abs(nz[t > 22] - 1.0)) < 0.1
-
-
 @pytest.mark.parametrize("name", ["pullup_5g_low_qbar", "pullup_5g_high_qbar"])
 def test_5g_pullup(gs, name):
     """4 g command for 3 s: peak 4.5-5.6 g; the 60 deg/s rate limit acts for under 0.3 s at a

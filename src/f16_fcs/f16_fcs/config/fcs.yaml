@@ -12,6 +12,10 @@ protection:                    # f16_fcs.protection: AoA and g limits on the Nz 
   nz_max_g: 9.0                # total load factor limits at the design weight (F-16: +9 / -3 g)
   nz_min_g: -3.0
   design_weight_factor: 1.0    # above it the limits scale with design / actual weight (n W const)
+  alpha_gain_g_per_rad: 5.7    # 0.1 g/deg: the command falls further as alpha passes the onset
+  alpha_onset_rad: 0.0         # at the limit: the on-board model's error near stall. An onset 3 deg
+                               # below it trimmed the entry overshoot by 0.3 deg but let a 10 deg vane
+                               # bias cut the command before the monitor caught it (0.59 g transient)
 autothrottle:                  # f16_fcs.autothrottle (off unless the scenario switches it on)
   k_p_per_mps: 0.02
   k_i_per_m: 0.002
