@@ -146,9 +146,8 @@ def run_clearance(schedule_path: str | Path, cfg: DesignConfig, st: ClearanceSet
     import contextlib
     import time
 
+    from f16_plant.parallel import process_pool as _pool
     from tqdm import tqdm
-
-    from f16_design.run import _pool
 
     t0 = time.perf_counter()
     rng = np.random.default_rng(st.seed)

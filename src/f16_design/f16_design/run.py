@@ -3,14 +3,12 @@
 from __future__ import annotations
 
 import contextlib
-import multiprocessing
-import os
 import time
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 
 from f16_fcs.schedule import GENERATOR_OUTPUTS, MEASUREMENTS, GainSchedule
+from f16_plant.parallel import process_pool as _pool
 from tqdm import tqdm
 
 import f16_design
@@ -69,28 +67,6 @@ def run_design(grid_path: str | Path = DEFAULT_GRID, design_path: str | Path = D
     envelope = cfg.clearance.trim_alpha_max_deg if cfg.clearance else grid.trim_alpha_max_deg
     cells = cell_centre_checks(schedule, cfg, trim_alpha_max_deg=min(envelope, grid.trim_alpha_max_deg))
     return DesignRun(grid, cfg, designs, skipped, schedule, cells, time.perf_counter() - t0, t2 - t1)
-
-
-_THREAD_VARS = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
-
-
-@contextlib.contextmanager
-def _pool(jobs: int):
-    """Worker processes with single-threaded BLAS: the matrices are tiny (< 40 states), and N
-    processes each running a multi-threaded OpenBLAS on N cores run 3x slower (measured: 68 s vs
-    20 s for the default envelope on 2 cores). The variables only act in a fresh interpreter,
-    hence 'spawn', and they stay set while the pool may start workers."""
-    saved = {k: os.environ.get(k) for k in _THREAD_VARS}
-    os.environ.update({k: "1" for k in _THREAD_VARS})
-    try:
-        with ProcessPoolExecutor(max_workers=jobs, mp_context=multiprocessing.get_context("spawn")) as ex:
-            yield ex
-    finally:
-        for k, v in saved.items():
-            if v is None:
-                os.environ.pop(k, None)
-            else:
-                os.environ[k] = v
 
 
 def _settings_record(cfg: DesignConfig) -> dict:

@@ -1,0 +1,65 @@
+"""f16-sweep: the nonlinear sweep of the flown schedule at the clearance's sampled points (step,
+2 g pull, full aft stick, 4 g banked turn at each), against the issue-11 criteria; writes
+sweep.csv and sweep.md. Exit 0 when every flight meets every criterion, 1 when one does not,
+2 on a usage error."""
+
+from __future__ import annotations
+
+import argparse
+import os
+import signal
+import sys
+from pathlib import Path
+
+
+def parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="f16-sweep", description=__doc__,
+                                epilog="Example: f16-sweep --clearance docs/clearance/clearance.csv "
+                                       "--points 30")
+    p.add_argument("--clearance", type=Path, default=Path("docs/clearance/clearance.csv"),
+                   help="clearance table with the sampled points (f16-clear writes it; default: %(default)s)")
+    p.add_argument("--points", type=int, default=30, help="how many of its points (default: %(default)s)")
+    p.add_argument("--schedule", type=Path, default=None, help="gain schedule (default: the shipped one)")
+    p.add_argument("--jobs", "-j", type=int, default=min(2, os.cpu_count() or 1),
+                   help="worker processes (default: %(default)s)")
+    p.add_argument("--out", type=Path, default=Path("out/sweep"),
+                   help="report directory (default: %(default)s)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    if args.jobs < 1:
+        parser().error(f"--jobs must be at least 1, got {args.jobs}")
+    if not 1 <= args.points <= 10_000:
+        parser().error(f"--points must be in 1..10000, got {args.points}")
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+    from f16_fcs.schedule import ScheduleError, load_schedule
+
+    from f16_sim.sweep import points_from_clearance, run_sweep, write_sweep_report
+
+    try:
+        if args.schedule is not None:
+            load_schedule(args.schedule)
+        points = points_from_clearance(args.clearance, args.points)
+        if not points:
+            raise ValueError(f"{args.clearance}: no point inside the envelope")
+        args.out.mkdir(parents=True, exist_ok=True)
+    except (OSError, ValueError, KeyError, ScheduleError) as e:
+        print(f"f16-sweep: {e}", file=sys.stderr)
+        return 2
+    try:
+        rows = run_sweep(points, str(args.schedule.resolve()) if args.schedule else None, jobs=args.jobs,
+                         progress=not args.quiet)
+    except KeyboardInterrupt:
+        print("f16-sweep: interrupted", file=sys.stderr)
+        return 130
+    md = write_sweep_report(rows, args.out)
+    ok = sum(not r["failed"] for r in rows)
+    print(f"{ok}/{len(rows)} flights meet every criterion ({len(points)} points); report: {md}")
+    return 0 if ok == len(rows) else 1
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

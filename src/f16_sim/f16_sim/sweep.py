@@ -1,0 +1,175 @@
+"""Nonlinear sweep of the flown schedule (issue 11, item 7): four manoeuvres at each of the
+clearance's sampled points (``f16-clear`` writes them, one row per draw, in ``clearance.csv``),
+flown by the offline runner with sensor noise off:
+
+- ``step``: 0.5 g Nz command held 8 s, then released;
+- ``pull2g``: 2 g total (1 g increment) for 3 s, then released;
+- ``full_aft``: an 8 g command (full aft stick) held 8 s;
+- ``turn4g``: roll to about 75 deg of bank, a 4 g command (3 g increment) for 8 s while the speed
+  bleeds, roll back out.
+
+Criteria (``CRITERIA``): overshoot <= 15 % and |error| <= 0.02 g 5 s after a feasible step
+(the step's alpha stays below 20 deg); |Nz - command| <= 0.05 g 3 s after a release; alpha <=
+limit + 2 deg; no departure: |beta| <= 5 deg, bank within 5 deg of wings level from 6 s after the
+roll-out to the end (18.2-22 s). Each run is a pure function of (point, manoeuvre).
+"""
+
+from __future__ import annotations
+
+import csv
+import logging
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from f16_sim.runner import run
+from f16_sim.scenario import parse
+
+MANOEUVRES = ("step", "pull2g", "full_aft", "turn4g")
+FEASIBLE_ALPHA_DEG = 20.0
+CRITERIA = {                                   # name -> (limit, sense, unit)
+    "overshoot_pct": (15.0, "<=", "%"),
+    "error_5s_g": (0.02, "<=", "g"),
+    "release_error_g": (0.05, "<=", "g"),
+    "alpha_excess_deg": (2.0, "<=", "deg"),
+    "beta_max_deg": (5.0, "<=", "deg"),
+    "bank_after_rollout_deg": (5.0, "<=", "deg"),
+}
+
+
+@dataclass(frozen=True)
+class SweepPoint:
+    index: int
+    altitude_m: float
+    mach: float
+    xcg: float
+    weight_factor: float
+
+
+def points_from_clearance(csv_path: str | Path, n: int) -> list[SweepPoint]:
+    """The first ``n`` points inside the envelope of a ``clearance.csv``."""
+    out = []
+    with Path(csv_path).open() as f:
+        for row in csv.DictReader(f):
+            if row["status"] in ("pass", "FAIL"):
+                out.append(SweepPoint(int(row["index"]), float(row["altitude_m"]), float(row["mach"]),
+                                      float(row["xcg"]), float(row["weight_factor"])))
+            if len(out) == n:
+                break
+    return out
+
+
+def _inputs(kind: str) -> tuple[list[dict], float, float]:
+    """(inputs, duration s, release time s) of a manoeuvre."""
+    nz = {"channel": "nz_cmd_g", "kind": "pulse", "start_s": 1.0}
+    roll = {"channel": "roll_rate_cmd_rps", "kind": "pulse", "duration_s": 2.2}
+    if kind == "step":
+        return [nz | {"amplitude": 0.5, "duration_s": 8.0}], 15.0, 9.0
+    if kind == "pull2g":
+        return [nz | {"amplitude": 1.0, "duration_s": 3.0}], 10.0, 4.0
+    if kind == "full_aft":
+        return [nz | {"amplitude": 8.0, "duration_s": 8.0}], 10.0, math.inf
+    if kind == "turn4g":
+        return ([roll | {"start_s": 1.0, "amplitude": 0.6}, nz | {"start_s": 1.5, "amplitude": 3.0,
+                                                                  "duration_s": 8.0},
+                 roll | {"start_s": 10.0, "amplitude": -0.6}], 22.0, math.inf)
+    raise ValueError(f"unknown manoeuvre {kind!r}; known: {list(MANOEUVRES)}")
+
+
+def fly_point(args: tuple[SweepPoint, str, str | None]) -> dict:
+    """Fly one manoeuvre at one point; returns its row (inputs, metrics, pass / fail)."""
+    from f16_fcs.fcs import load_fcs_config
+    from f16_fcs.schedule import load_schedule
+    from f16_plant.atmosphere import isa1976
+
+    pt, kind, schedule_path = args
+    inputs, duration, t_rel = _inputs(kind)
+    v = pt.mach * float(isa1976(pt.altitude_m)[3])
+    sc = parse({"schema_version": 1, "name": f"sweep_{pt.index}_{kind}", "duration_s": duration,
+                "initial": {"altitude_m": pt.altitude_m, "airspeed_mps": v, "xcg": pt.xcg,
+                            "weight_factor": pt.weight_factor},
+                "inputs": inputs, "sensors": {"noise": False}})
+    logging.getLogger("f16_fcs").setLevel(logging.ERROR)
+    row = {"index": pt.index, "altitude_m": pt.altitude_m, "mach": pt.mach, "xcg": pt.xcg,
+           "weight_factor": pt.weight_factor, "manoeuvre": kind}
+    try:
+        r = run(sc, load_schedule(schedule_path) if schedule_path else None)
+    except ValueError as e:                           # TrimError, EnvelopeError at the start
+        return row | {"aborted": f"{type(e).__name__}: {str(e).splitlines()[0]}"}
+    row["aborted"] = r.aborted
+    t, nz, cmd = r["t_s"], r["nz_g"], 1.0 + r["nz_cmd_limited_g"]
+    alpha = np.degrees(r["alpha_rad"])
+    limit = math.degrees(load_fcs_config().protection.alpha_limit_rad)
+    row["alpha_max_deg"] = float(alpha.max())
+    row["alpha_excess_deg"] = float(alpha.max() - limit)
+    row["beta_max_deg"] = float(np.degrees(np.abs(r["beta_rad"])).max())
+    if kind in ("step", "pull2g"):
+        amp = {"step": 0.5, "pull2g": 1.0}[kind]
+        held = (t > 1.0) & (t < t_rel)
+        feasible = alpha[held].max() < FEASIBLE_ALPHA_DEG
+        row["feasible"] = bool(feasible)
+        if feasible:
+            row["overshoot_pct"] = float(100.0 * (nz[held].max() - 1.0 - amp) / amp)
+            t5 = min(6.0, t_rel - 0.05)
+            k = (t >= t5 - 0.05) & (t < t5 + 0.05)
+            row["error_5s_g"] = float(abs(np.mean(nz[k] - cmd[k])))
+        after = t >= t_rel + 3.0
+        if np.any(after):
+            row["release_error_g"] = float(np.max(np.abs(nz[after] - cmd[after])))
+    if kind == "turn4g":
+        late = t > 18.2                                # 6 s after the roll-out ends
+        if np.any(late):
+            row["bank_after_rollout_deg"] = float(np.degrees(np.abs(r["phi_rad"][late])).max())
+    failed = [c for c, (lim, _, _) in CRITERIA.items() if c in row and not row[c] <= lim]
+    if row["aborted"]:
+        failed.append("aborted")
+    row["failed"] = " ".join(failed)
+    return row
+
+
+def run_sweep(points: list[SweepPoint], schedule_path: str | None = None, *, jobs: int = 1,
+              progress: bool = True) -> list[dict]:
+    """Every manoeuvre at every point (process pool for ``jobs`` > 1), in a fixed order."""
+    import contextlib
+
+    from f16_plant.parallel import process_pool
+    from tqdm import tqdm
+
+    work = [(p, k, schedule_path) for p in points for k in MANOEUVRES]
+    with process_pool(jobs) if jobs > 1 else contextlib.nullcontext() as ex:
+        it = ex.map(fly_point, work, chunksize=1) if ex else map(fly_point, work)
+        return list(tqdm(it, total=len(work), desc="nonlinear sweep", unit="flight", disable=not progress))
+
+
+def write_sweep_report(rows: list[dict], out: Path) -> Path:
+    """``out``/sweep.csv (one row per flight) and sweep.md (worst case per criterion, where)."""
+    out.mkdir(parents=True, exist_ok=True)
+    keys = ["index", "altitude_m", "mach", "xcg", "weight_factor", "manoeuvre", "aborted", "feasible",
+            "alpha_max_deg", *CRITERIA, "failed"]
+    with (out / "sweep.csv").open("w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
+        w.writeheader()
+        w.writerows(rows)
+    n_pts = len({r["index"] for r in rows})
+    lines = ["# Nonlinear sweep of the flown schedule", "",
+             f"{n_pts} clearance points x {len(MANOEUVRES)} manoeuvres ({', '.join(MANOEUVRES)}), offline "
+             "runner, sensor noise off. Criteria of issue 11 (see `f16_sim.sweep`).", "",
+             f"**{sum(not r['failed'] for r in rows)} of {len(rows)} flights meet every criterion.**", "",
+             "| criterion | limit | flights meeting it | worst | where |", "|---|---|---|---|---|"]
+    for c, (lim, sense, unit) in CRITERIA.items():
+        have = [r for r in rows if c in r]
+        if not have:
+            continue
+        worst = max(have, key=lambda r: r[c])
+        where = (f"#{worst['index']} {worst['manoeuvre']}: h {worst['altitude_m']:.0f} m, "
+                 f"M {worst['mach']:.3f}, xcg {worst['xcg']:.3f}, W {worst['weight_factor']:.3f}")
+        lines.append(f"| {c} | {sense} {lim:g} {unit} | {sum(r[c] <= lim for r in have)}/{len(have)} | "
+                     f"{worst[c]:.3g} {unit} | {where} |")
+    aborted = [r for r in rows if r.get("aborted")]
+    lines += ["", f"Aborted flights (envelope limit or no trim): {len(aborted)}."]
+    lines += [f"- #{r['index']} {r['manoeuvre']}: {r['aborted']}" for r in aborted[:20]]
+    path = out / "sweep.md"
+    path.write_text("\n".join(lines) + "\n")
+    return path
