@@ -1,0 +1,98 @@
+"""Clearance of the flown schedule (issue 11): the requirement set, its band relief, the
+interpolated law at the nodes, a seeded reduced sample of ``f16-clear`` and its CLI errors."""
+
+import dataclasses
+import math
+
+import pytest
+from f16_design.analysis import LoopMargins
+from f16_design.clearance import analyse_flown, run_clearance
+from f16_design.cli.clear_cli import main as clear_main
+from f16_design.config import load_design_config
+from f16_design.grid import GridPoint
+from f16_design.requirements import requirement_checks
+
+from f16_fcs import DEFAULT_SCHEDULE, load_schedule
+from f16_plant import nominal
+
+
+@pytest.fixture(scope="module")
+def cfg():
+    return load_design_config(actuator_bandwidth_rad_s=nominal().elevator.bandwidth_rad_s)
+
+
+@pytest.fixture(scope="module")
+def gs():
+    return load_schedule()
+
+
+@pytest.fixture(scope="module")
+def node(gs, cfg):
+    """A designed node of the shipped schedule that met every requirement in the design."""
+    rec = next(p for p in gs.points if p["status"] == "designed" and p["passed"] and p["xcg"] == 0.30
+               and p["altitude_m"] == 6096.0)
+    pt = GridPoint(rec["altitude_m"], rec["mach"], rec["xcg"], rec["weight_factor"])
+    return rec, analyse_flown(gs, cfg, pt)
+
+
+def test_the_interpolated_law_at_a_node_is_the_node_design(node):
+    """At a node the schedule's law is the node's: the margins the clearance computes equal the
+    design's record (rounded to 1e-6 in the file) and every requirement is met there."""
+    rec, fp = node
+    for loop, m in rec["achieved"]["margins"].items():
+        got = fp.analysis.margins[loop]
+        for key in ("gain_increase_db", "gain_reduction_db", "phase_margin_deg"):
+            want = m[key]
+            if isinstance(want, str):
+                assert math.isinf(getattr(got, key)), (loop, key)
+            else:
+                assert getattr(got, key) == pytest.approx(want, abs=2e-6), (loop, key)
+    failed = [str(r.check) for r in fp.requirements if not r.check.passed and r.group != "command_path"]
+    assert failed == []
+
+
+def test_band_relief_applies_by_crossing_frequency(node, cfg):
+    """MIL-F-9490D Table III: a 5 dB / 35 deg crossing passes below 0.06 Hz (4.5 dB / 30 deg) and
+    fails at or above it (6 dB / 45 deg); each crossing is judged in its own band."""
+    _, fp = node
+    for freq, ok in ((0.1, True), (0.5, False)):
+        m = LoopMargins(math.inf, math.nan, 5.0, freq, 35.0, freq,
+                        crossings=(("gain_reduction", 5.0, freq), ("phase", 35.0, freq)))
+        an = dataclasses.replace(fp.analysis, margins={"actuator": m})
+        reqs = [r for r in requirement_checks(an, cfg.requirements)
+                if r.group in ("gain_margin", "phase_margin")]
+        assert len(reqs) == 2 and all(r.check.passed == ok for r in reqs), [str(r.check) for r in reqs]
+
+
+def test_reduced_seeded_sample_is_reproducible_and_meets_the_command_model_requirements(gs, cfg):
+    """12 seeded points: the same sample in 1 and 2 processes, and at every point the commanded
+    response (the command model) is Level 1 and every slow oscillatory mode has zeta >= 0.04."""
+    st = dataclasses.replace(cfg.clearance, points=12)
+    a = run_clearance(DEFAULT_SCHEDULE, cfg, st, jobs=1, progress=False)
+    b = run_clearance(DEFAULT_SCHEDULE, cfg, st, jobs=2, progress=False)
+    assert [p.point for p in a.points] == [p.point for p in b.points] and len(a.inside) == 12
+    for p, q in zip(a.inside, b.inside):
+        values = [r.check.value for r in q.requirements]
+        assert [r.check.value for r in p.requirements] == pytest.approx(values)
+        for g in ("zeta_cmd", "cap_cmd", "slow_zeta"):
+            assert all(r.check.passed for r in p.requirements if r.group == g), (p.point, g)
+
+
+@pytest.mark.xfail(strict=True, reason="issue 11 open: 23 of 300 clearance points meet every requirement; "
+                   "the command generator's slow pair (-0.0014 +- 0.017j) misses -0.005 1/s at 200, the "
+                   "feedback loop at 43, margins at 19-47 (docs/clearance/clearance.md)")
+def test_reduced_seeded_sample_meets_every_requirement(gs, cfg):
+    st = dataclasses.replace(cfg.clearance, points=12)
+    run = run_clearance(DEFAULT_SCHEDULE, cfg, st, jobs=1, progress=False)
+    assert all(p.passed for p in run.inside), [str(r.check) for p in run.inside for r in p.requirements
+                                               if not r.check.passed]
+
+
+def test_cli_refuses_bad_input_by_name(tmp_path, capsys):
+    with pytest.raises(SystemExit) as e:
+        clear_main(["--points", "0"])
+    assert e.value.code == 2
+    assert "--points must be in 1..100000, got 0" in capsys.readouterr().err
+    rc = clear_main(["--schedule", str(tmp_path / "none.yaml"), "--out", str(tmp_path / "o"), "--quiet"])
+    err = capsys.readouterr().err
+    assert rc == 2 and "none.yaml" in err and len(err.strip().splitlines()) == 1
