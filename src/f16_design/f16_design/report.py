@@ -231,7 +231,7 @@ def write_report(run: DesignRun, out_dir: str | Path, schedule_path: str | Path)
          f"**Requirements met at {n_pass} of {len(run.designs)} designed points; at {cells_ok} of "
          f"{len(cells_in)} cell centres (inside the trim envelope) with interpolated gains.** "
          "Every shortfall is listed with its size.",
-         "", "Requirements (80 ms delay in the loop): every closed-loop eigenvalue real part <= "
+         "", "Requirements (80 ms delay in the loop): every feedback-loop eigenvalue real part <= "
          f"{run.cfg.requirements.stability_real_max_1_s:g} 1/s; GM >= 6 dB both ways and PM >= 45 deg at the "
          "actuator input and at each sensor break, crossings below 0.06 Hz (0.38 rad/s) against MIL-F-9490D "
          "Table III's 4.5 dB / 30 deg for that band; disk GM >= 6 dB at the actuator input; zeta_sp "
