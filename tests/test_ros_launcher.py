@@ -59,12 +59,11 @@ def test_launcher_flies_the_default_scenario(tmp_path, ros_env, domain_id):
 def test_controller_killed_and_restarted_mid_flight(tmp_path, domain_id):
     """SIGKILL the controller at 2.5 s (steady 1.5 g), restart it 1 s (wall) later. In lockstep the
     plant waits, so no sim time passes; the new controller engages from the measured elevator and
-    the pilot's throttle. Measured: elevator-command step 0.11-0.23 deg at the restart; the new law
-    starts its command model from zero, so the pilot's held +0.5 g is flown again as a new step:
-    Nz dips toward 1 g (0.52-0.73 g below the uninterrupted flight in three runs; which tick the
-    new process engages on varies), and the re-captured references keep it 0.2-0.4 g off the
-    uninterrupted flight for the rest of the manoeuvres. Bounds: command step < 0.5 deg, Nz
-    deviation < 1 g."""
+    the pilot's throttle. The new law starts its command model from zero and fades the pilot's
+    held +0.5 g in over 1 s (``f16_fcs.fcs.ENGAGE_FADE_S``; flown as a step it gave a 0.55 deg
+    command step at 190 m/s). Measured: elevator-command step 0.04 deg at the restart, Nz 0.33 g
+    off the uninterrupted flight at most (the re-captured references). Bounds: command step
+    < 0.2 deg (bumpless), Nz deviation < 1 g."""
     launch = SilLaunch("sil_default", tmp_path / "sil", domain_id=domain_id)
     state = {"killed": None}
 
@@ -86,7 +85,7 @@ def test_controller_killed_and_restarted_mid_flight(tmp_path, domain_id):
         f"restart at {state['killed']:.2f} s: max elevator-command step {de.max():.3f} deg, "
         f"max |dNz| vs uninterrupted {np.max(np.abs(s['nz_g'] - r['nz_g'])):.4f} g"
     )
-    assert de.max() < 0.5
+    assert de.max() < 0.2
     w = (t >= state["killed"]) & (t <= state["killed"] + 3.0)
     assert np.max(np.abs(s["nz_g"][w] - r["nz_g"][w])) < 1.0
     assert np.all((s["nz_g"][k:] > -0.5) & (s["nz_g"][k:] < 5.0))  # flying, no upset

@@ -35,6 +35,7 @@ INPUTS = ("vt_mps", "alpha_rad", "q_rps", "theta_rad", "nz_g", "ps_pa", "mach", 
 _SAMPLE_INDEX = [IS[n] for n in INPUTS]       # positions in the sensor-sample contract
 log = logging.getLogger("f16_fcs")
 EXCURSION_HYSTERESIS = 0.01      # fraction of a scheduling variable's grid span
+ENGAGE_FADE_S = 1.0              # pilot command faded in after (re-)engagement
 
 
 @dataclass(frozen=True)
@@ -146,6 +147,7 @@ class FlightControlSystem:
         self.status = FcsStatus(rejected_total={n: 0 for n in INPUTS})
         self.throttle = math.nan
         self._at_on = False
+        self._frames_engaged = 0
 
     def _validate(self, sample) -> np.ndarray:
         if isinstance(sample, dict):
@@ -179,6 +181,7 @@ class FlightControlSystem:
         self.lat.engage(d["phi_rad"], d["r_rps"])
         self.throttle = float(throttle)
         self.at.engage(self.throttle, self.lon.v_ref)
+        self._frames_engaged = 0
 
     def step(self, sample, pilot: PilotInput) -> np.ndarray:
         """One frame: commands [throttle, elevator rad, aileron rad, rudder rad]."""
@@ -186,6 +189,10 @@ class FlightControlSystem:
         n_c = self.lon.stick_to_nz(pilot.stick_force_n) if pilot.stick_force_n is not None else pilot.nz_cmd_g
         if not math.isfinite(n_c):
             n_c = 0.0
+        # the law engages with its command model at rest: a command already held then (a restart
+        # mid-manoeuvre) is faded in over ENGAGE_FADE_S instead of being flown as a step
+        self._frames_engaged += 1
+        n_c *= min(1.0, self._frames_engaged * self.cfg.dt_s / ENGAGE_FADE_S)
         if pilot.autothrottle and not self._at_on:       # switching on: bumpless from the current throttle
             self.at.engage(self.throttle, pilot.speed_ref_mps or d["vt_mps"])
             self.lon.v_ref = self.at.v_ref
