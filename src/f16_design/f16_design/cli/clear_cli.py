@@ -13,6 +13,7 @@ import sys
 from pathlib import Path
 
 from f16_fcs.schedule import DEFAULT_SCHEDULE, ScheduleError
+from f16_plant.cli.common import add_batch_args, check_count
 
 from f16_design.config import DEFAULT_DESIGN, ConfigError
 
@@ -28,22 +29,15 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--points", type=int, default=None,
                    help="points inside the envelope (default: the config's 'clearance.points')")
     p.add_argument("--seed", type=int, default=None, help="random seed (default: the config's)")
-    p.add_argument("--jobs", "-j", type=int, default=min(2, os.cpu_count() or 1),
-                   help="worker processes (default: %(default)s)")
-    p.add_argument("--out", type=Path, default=Path("out/clearance"),
-                   help="report directory (default: %(default)s)")
-    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    add_batch_args(p, "out/clearance")
     return p
 
 
 def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
-    if args.jobs < 1:
-        parser().error(f"--jobs must be at least 1, got {args.jobs}")
-    if args.points is not None and not 1 <= args.points <= 100_000:
-        parser().error(f"--points must be in 1..100000, got {args.points}")
-    if args.seed is not None and args.seed < 0:
-        parser().error(f"--seed must be non-negative, got {args.seed}")
+    check_count(parser(), "jobs", args.jobs, 1, 64)
+    check_count(parser(), "points", args.points, 1, 100_000)
+    check_count(parser(), "seed", args.seed, 0, 2 ** 63 - 1)
     signal.signal(signal.SIGINT, signal.default_int_handler)
     from f16_fcs.schedule import load_schedule
 

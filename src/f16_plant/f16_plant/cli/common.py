@@ -67,3 +67,21 @@ def trim_table(tr: TrimResult) -> str:
             ("Nz at accelerometer", f"{tr.nz_g:.5f}", "g"),
             ("residual norm", f"{tr.residual_norm:.2e}", "-")]
     return "\n".join(f"{name:22s} {value:>14s} {unit}" for name, value, unit in rows)
+
+
+def add_batch_args(p: argparse.ArgumentParser, out_default: str) -> None:
+    """--jobs / --out / --quiet of the batch commands (f16-clear, f16-sweep)."""
+    import os
+    from pathlib import Path
+
+    p.add_argument("--jobs", "-j", type=int, default=min(2, os.cpu_count() or 1),
+                   help="worker processes (default: %(default)s)")
+    p.add_argument("--out", type=Path, default=Path(out_default),
+                   help="report directory (default: %(default)s)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+
+
+def check_count(p: argparse.ArgumentParser, name: str, value: int | None, lo: int, hi: int) -> None:
+    """Exit 2 with one line naming ``--name`` when ``value`` (if given) is outside lo..hi."""
+    if value is not None and not lo <= value <= hi:
+        p.error(f"--{name} must be in {lo}..{hi}, got {value}")

@@ -6,10 +6,11 @@ sweep.csv and sweep.md. Exit 0 when every flight meets every criterion, 1 when o
 from __future__ import annotations
 
 import argparse
-import os
 import signal
 import sys
 from pathlib import Path
+
+from f16_plant.cli.common import add_batch_args, check_count
 
 
 def parser() -> argparse.ArgumentParser:
@@ -20,20 +21,14 @@ def parser() -> argparse.ArgumentParser:
                    help="clearance table with the sampled points (f16-clear writes it; default: %(default)s)")
     p.add_argument("--points", type=int, default=30, help="how many of its points (default: %(default)s)")
     p.add_argument("--schedule", type=Path, default=None, help="gain schedule (default: the shipped one)")
-    p.add_argument("--jobs", "-j", type=int, default=min(2, os.cpu_count() or 1),
-                   help="worker processes (default: %(default)s)")
-    p.add_argument("--out", type=Path, default=Path("out/sweep"),
-                   help="report directory (default: %(default)s)")
-    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    add_batch_args(p, "out/sweep")
     return p
 
 
 def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
-    if args.jobs < 1:
-        parser().error(f"--jobs must be at least 1, got {args.jobs}")
-    if not 1 <= args.points <= 10_000:
-        parser().error(f"--points must be in 1..10000, got {args.points}")
+    check_count(parser(), "jobs", args.jobs, 1, 64)
+    check_count(parser(), "points", args.points, 1, 10_000)
     signal.signal(signal.SIGINT, signal.default_int_handler)
     from f16_fcs.schedule import ScheduleError, load_schedule
 
