@@ -59,6 +59,7 @@ class PlantSimulation:
         self._delay = frame_s + TRANSPORT_S
         self._extra = float(extra_elevator_delay_s)
         self.aborted = ""
+        self.flags_seen = 0          # every soft status bit (f16_plant.status) set during the flight
 
     @property
     def t_s(self) -> float:
@@ -85,6 +86,7 @@ class PlantSimulation:
             self.aborted = f"t = {t:.2f} s: {status.describe(flags)}"
             return False
         self.x = x_new
+        self.flags_seen |= int(flags)
         _, _, self.y = evaluate(self.x, self.applied, self._prm, math.nan)
         self.sensors.update(t + self.dt_s, self.y)
         self.i += 1

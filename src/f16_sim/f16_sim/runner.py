@@ -42,6 +42,7 @@ class RunResult:
     aborted: str = ""
     trim: dict = field(default_factory=dict)
     wall_time_s: float = math.nan
+    plant_flags: int = 0             # every soft status bit of the plant set in the flight
 
     def __getitem__(self, name: str) -> np.ndarray:
         return self.signals[name]
@@ -103,7 +104,7 @@ def run(sc: Scenario, schedule: GainSchedule | None = None, *, progress=None) ->
         signals[n] = rec_e[:j, k]
     trim_info = {"alpha_rad": tr.alpha_rad, "elevator_rad": tr.elevator_rad, "throttle": tr.throttle,
                  "qbar_pa": tr.qbar_pa, "mach": tr.mach}
-    return RunResult(sc, signals, sim.aborted, trim_info, time.perf_counter() - t_wall)
+    return RunResult(sc, signals, sim.aborted, trim_info, time.perf_counter() - t_wall, sim.flags_seen)
 
 
 

@@ -60,3 +60,25 @@ def test_cli_writes_outputs(tmp_path):
     for f in ("nz_step_15kft_500fps.npz", "nz_step_15kft_500fps.png", "metrics.md", "metrics.json"):
         assert (tmp_path / f).is_file()
     assert "error_at_5s_g" in (tmp_path / "metrics.md").read_text()
+
+
+@pytest.mark.slow
+def test_no_shipped_scenario_leaves_the_aero_database_or_the_schedule_mach_range():
+    """Issue 11: every default flight stays at or below Mach 0.6 (the TP-1538 database's limit):
+    the plant never sets its Mach status bit and the law never holds the Mach edge gains
+    beyond the top node."""
+    import logging
+
+    from f16_sim.runner import run
+    from f16_sim.scenario import shipped
+
+    from f16_plant import status
+
+    logging.disable(logging.WARNING)
+    try:
+        for name in shipped():
+            r = run(load_scenario(name))
+            assert not r.plant_flags & status.MACH_ABOVE_DATABASE, (name, float(r["mach"].max()))
+            assert float(r["mach"].max()) <= 0.6 + 1e-9, name
+    finally:
+        logging.disable(logging.NOTSET)
