@@ -60,11 +60,11 @@ def test_lq_asymptotics_three_poles_go_to_the_zeros(ref_plant, zeros, cfg):
 
 def test_controller_reproduces_the_synthesis_closed_loop(ref_plant, zeros, cfg):
     """With ideal sensors and the analysis delay equal to the synthesis 1st-order Pade, plant +
-    linear_controller has the eigenvalues of A_s - B_s K, plus the command generator's poles,
-    plus -w_a and -2/tau once more (the difference between the true actuator / delay states and
-    the controller's models of them is uncontrollable and decays at those rates), plus the theta
-    washout's pole (a washout of 1e9 s here, so that theta is the synthesis model's): the
-    controller realisation is the LQ compensator."""
+    linear_controller has the eigenvalues of A_s - B_s K, plus the command generator's and the
+    target filter's poles, plus -w_a and -2/tau once more (the difference between the true
+    actuator / delay states and the controller's models of them is uncontrollable and decays at
+    those rates), plus the theta washout's pole (a washout of 1e9 s here, so that theta is the
+    synthesis model's): the controller realisation is the LQ compensator."""
     st_syn = settings(cfg)
     m = synthesis_model(ref_plant, zeros, st_syn)
     res = solve_gains(m, Weights.bryson(st_syn, 3e-3))
@@ -76,7 +76,8 @@ def test_controller_reproduces_the_synthesis_closed_loop(ref_plant, zeros, cfg):
                           {n: SensorSpec("none") for n in MEASUREMENTS})
     a, *_ = closed_loop(ref_plant, linear_controller(law), st)
     got = np.sort_complex(np.linalg.eigvals(a))
-    gen = np.roots(law.generator_den)
+    from f16_fcs.law_linear import target_filter_tf
+    gen = np.concatenate([np.roots(law.generator_den), np.roots(target_filter_tf(law)[1])])
     extra = [-st_syn.actuator_bandwidth_rad_s, -2.0 / cfg.delay_s, -1e-9]   # + the (here idle) theta washout
     want = np.sort_complex(np.concatenate([np.linalg.eigvals(m.a - m.b @ res.k), gen, extra]))
     assert len(got) == len(want)

@@ -240,9 +240,9 @@ class FlightControlSystem:
         autothrottle on, Nz command after the limiters g, protection bits, schedule out-of-range
         bits)."""
         n_c = pilot.nz_cmd_g if pilot.stick_force_n is None else self.lon.stick_to_nz(pilot.stick_force_n)
-        g_out = self.lon.gen.output(np.zeros(1))
+        g_out = self.lon.tgt.output(np.zeros(1))
         s = self.status
-        return (n_c, float(g_out[5]), cmd[0], cmd[1], cmd[2], cmd[3], s.input_faults,
+        return (n_c, float(g_out[0]), cmd[0], cmd[1], cmd[2], cmd[3], s.input_faults,
                 self.lon.saturated, pilot.autothrottle, s.nz_cmd_limited_g, s.protection_active,
                 s.schedule_out_of_range)
 

@@ -117,14 +117,28 @@ class Controller:
                           self.d_r, tuple(self.state_names[i] for i in keep))
 
 
+def target_filter_tf(p: LawPoint) -> tuple[np.ndarray, np.ndarray]:
+    """(num, den) of the target n_t / n_c = P(s) M(s) alone: the generator's last row with its
+    N_e factors cancelled. Its coefficients depend on the command model and the delay only, so
+    the flight computer realises it on its own and its target does not move when the plant-
+    dependent rows are re-interpolated."""
+    w, z, tau = p.model_omega_rad_s, p.model_zeta, p.delay_s
+    h = 2.0 / tau                           # monic: P(s) = (h - s) / (h + s)
+    return w * w * np.array([-1.0, h]), np.polymul([1.0, 2 * z * w, w * w], [1.0, h])
+
+
 def linear_controller(p: LawPoint) -> Controller:
     """The law of the module docstring as one LTI system."""
     ag, bg, cg, dg = realise_matrices(p.generator_num, p.generator_den)
     aw, bw, cw, dw = realise_matrices(p.shaping_num, p.shaping_den)
-    ngen, nw = ag.shape[0], aw.shape[0]
-    names = tuple(f"generator{i + 1}" for i in range(ngen)) + FEEDBACK_STATES
+    at, bt, ct, dt = realise_matrices(*target_filter_tf(p))
+    ngen, nw, nt = ag.shape[0], aw.shape[0], at.shape[0]
+    names = (tuple(f"generator{i + 1}" for i in range(ngen))
+             + tuple(f"generator_target{i + 1}" for i in range(nt)) + FEEDBACK_STATES)
     n, ny = len(names), len(MEASUREMENTS)
     G = slice(0, ngen)
+    T = slice(ngen, ngen + nt)
+    ngen += nt                              # the command path: generator + target filter
     da, dd = ngen, ngen + 1
     W = slice(ngen + 2, ngen + 2 + nw)
     xi = ngen + 2 + nw
@@ -137,7 +151,9 @@ def linear_controller(p: LawPoint) -> Controller:
         r[G], r[-1] = cg[i], dg[i, 0]
         return r
 
-    u_ff, n_t = out(0), out(5)
+    u_ff = out(0)
+    n_t = np.zeros(cols)                    # the target from its own filter P M (as flown)
+    n_t[T], n_t[-1] = ct[0], dt[0, 0]
     e = -n_t
     e[n + 4] += 1.0
     e[n + 0] += p.speed_term_g_per_mps
@@ -153,6 +169,7 @@ def linear_controller(p: LawPoint) -> Controller:
     u_fb = u - u_ff
     rows = np.zeros((n, cols))
     rows[G, G], rows[G, -1] = ag, bg[:, 0]
+    rows[T, T], rows[T, -1] = at, bt[:, 0]
     # feedback part: delay and actuator deviation models, shaping filter, integral
     rows[dd] = 2.0 / tau * u_fb
     rows[dd, dd] -= 2.0 / tau

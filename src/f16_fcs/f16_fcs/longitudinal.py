@@ -9,10 +9,11 @@ Each frame of ``dt_s`` (default 10 ms, 100 Hz):
    the same washout as the command generator's theta_r: the attitude term acts on manoeuvres,
    not on a climb angle), Nz - 1 g;
 2. every ``reschedule_s`` the law's numbers are interpolated at the measured static pressure and
-   Mach (and the configured xcg and weight) and the discrete blocks are rebuilt, states kept
-   (the command generator's relative to the equilibrium of the command it is flying, so its
-   target stays on a sustained command while the coefficients move);
-3. the command generator (pilot Nz command n_c in g) gives u_ff, the reference states and the
+   Mach (and the configured xcg and weight) and the discrete blocks are rebuilt, states kept;
+3. the command generator (pilot Nz command n_c in g) gives u_ff and the reference states, and
+   the target filter P(s) M(s) (``law_linear.target_filter_tf``, realised on its own and kept at
+   the equilibrium of the command it flies when rescheduled: its coefficients depend on the
+   command model only, so the target neither jumps nor drifts between cells) gives the
    target n_t; e = dNz + c_V dV - n_t goes through W(s);
 4. u = u_ff - K_p (dy - x_r) - K_a d_a - K_d d_d - K_w x_w - u_I, elevator command
    = scheduled trim elevator + u, then position- and rate-limited like the actuator;
@@ -31,7 +32,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from f16_fcs.discrete import DiscreteLti, input_filters, rate_limit
-from f16_fcs.law_linear import LawPoint, realise_matrices
+from f16_fcs.law_linear import LawPoint, realise_matrices, target_filter_tf
 from f16_fcs.schedule import MEASUREMENTS, GainSchedule
 
 
@@ -64,7 +65,7 @@ class LongitudinalLaw:
                              f"each of {list(MEASUREMENTS)}")
         self.filters = input_filters([(sensors[n]["kind"], float(sensors[n]["bandwidth_rad_s"]),
                                        float(sensors[n]["zeta"])) for n in MEASUREMENTS], settings.dt_s)
-        self.gen = self.w = self.dev = None
+        self.gen = self.w = self.dev = self.tgt = None
         self.u_i = 0.0
         self.theta_lp = math.nan
         self.v_ref = math.nan
@@ -82,15 +83,19 @@ class LongitudinalLaw:
         law = LawPoint.from_schedule(f, self.gs.constants)
         ag, bg, cg, dg = realise_matrices(law.generator_num, law.generator_den)
         aw, bw, cw, dw = realise_matrices(law.shaping_num, law.shaping_den)
+        at, bt, ct, dtt = realise_matrices(*target_filter_tf(law))
         a_dev = np.array([[-self.wa, 2 * self.wa], [0.0, -2.0 / self.tau]])
         b_dev = np.array([[-self.wa], [2.0 / self.tau]])
         if self.gen is None:
             dt = self.st.dt_s
             self.gen, self.w = DiscreteLti(ag, bg, cg, dg, dt), DiscreteLti(aw, bw, cw, dw, dt)
             self.dev = DiscreteLti(a_dev, b_dev, np.eye(2), np.zeros((2, 1)), dt)
+            self.tgt = DiscreteLti(at, bt, ct, dtt, dt)
         else:
             self.gen.reschedule(ag, bg, cg, dg)
             self.w.reschedule(aw, bw, cw, dw)
+            # fast, plant-independent poles: kept at the equilibrium of the command it flies
+            self.tgt.reschedule(at, bt, ct, dtt, hold_u=np.array([self.n_c_last]))
         self.law, self.fields = law, f
 
     def engage(self, y: np.ndarray, elevator_rad: float, *, v_ref_mps: float | None = None) -> None:
@@ -98,6 +103,7 @@ class LongitudinalLaw:
         at steady state, references captured, the integral set so that the first command equals
         ``elevator_rad`` (bumpless engagement)."""
         v, alpha, q, theta, nz, ps, mach = (float(x) for x in y)
+        self.n_c_last = 0.0
         self._reschedule(ps, mach)
         self._t_sched = self.t
         self.filters.set_steady(np.array([v, alpha, q, theta, nz]))
@@ -116,7 +122,7 @@ class LongitudinalLaw:
                        yf[4] - 1.0])
         nc = np.array([n_c])
         g = self.gen.output(nc)
-        u_ff, x_r, n_t = g[0], g[1:5], g[5]
+        u_ff, x_r, n_t = g[0], g[1:5], float(self.tgt.output(nc)[0])
         e = dy[4] + self.c_v * dy[0] - n_t
         ev = np.array([e])
         w = float(self.w.output(ev)[0])
@@ -124,6 +130,7 @@ class LongitudinalLaw:
                 - law.k_delay_dev * self.dev.x[1] - law.k_shaping @ self.w.x - self.u_i)
         if advance:
             self.gen.advance(nc)
+            self.tgt.advance(nc)
             self.w.advance(ev)
         return float(u_ff + self.gain_scale * u_fb), float(u_ff), w, float(u_fb)
 

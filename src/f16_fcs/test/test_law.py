@@ -181,3 +181,22 @@ def test_lateral_sas_is_stable_over_the_grid():
                 assert np.max(ev.real) < 0, (h, v, xcg, ev)
                 osc = [e for e in ev if 1.0 < abs(e) < 6.0 and e.imag > 0.5]
                 assert all(-e.real / abs(e) > 0.2 for e in osc), (h, v, xcg, osc)
+
+
+def test_target_filter_is_the_generator_target_row_at_the_nodes(gs):
+    """The flight computer's own target filter P(s) M(s) has the frequency response of the
+    design's generator row n_t (whose N_e factors cancel) at the nodes, to 1e-8. Between nodes
+    the interpolated generator row no longer cancels (measured: up to 11 % off P M), which is
+    why the law flies the target from its own filter."""
+    from f16_fcs.law_linear import target_filter_tf
+
+    s = 1j * np.logspace(-2, 2, 50)
+    bp = [gs.breakpoints[n] for n in gs.breakpoints]
+    nodes = [p for p in gs.points if p["status"] == "designed"][::40]
+    assert len(nodes) >= 4
+    for p in nodes:
+        q = [bp[i][j] for i, j in enumerate(p["index"])]
+        law = LawPoint.from_schedule(gs.at(*q), gs.constants)
+        num, den = target_filter_tf(law)
+        want = np.polyval(law.generator_num[5], s) / np.polyval(law.generator_den, s)
+        np.testing.assert_allclose(np.polyval(num, s) / np.polyval(den, s), want, rtol=1e-8, atol=1e-10)

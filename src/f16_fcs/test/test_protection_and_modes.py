@@ -54,14 +54,12 @@ def test_aoa_limit_is_the_load_factor_at_that_alpha(h, v):
     assert out == pytest.approx(nz - 1.0, abs=1e-6) and p.active == AOA_LIMIT
 
 
-@pytest.mark.xfail(strict=True, reason="issue 11 open: the shipped generator (full model, slow pair near "
-                   "0.018 rad/s) keeps its canonical states on re-interpolation; measured drift 0.148 g "
-                   "on this 2 g command (moving the states with the equilibrium destabilises it)")
 def test_generator_target_stays_on_a_sustained_command_while_the_gains_move(gs):
     """A 2 g command held while Mach sweeps 0.40 -> 0.58 (the gains re-interpolated every
-    0.2 s across two Mach nodes): the command model's target n_t stays within 0.002 g of the
-    command after the 3 s it takes to settle. (Keeping the canonical states as they were let it
-    drift by 15-20 %.)"""
+    0.2 s across two Mach nodes): the command model's target n_t stays within 0.001 g of the
+    command once settled (after 5 s). (Taken from the plant-dependent generator with its
+    canonical states kept, it drifted by 0.148 g here; the target filter P M is realised on its
+    own and kept at the equilibrium of the command it flies.)"""
     f = gs.at(PS, 0.40, 0.30, 1.0)
     law = LongitudinalLaw(gs, LongitudinalSettings(reschedule_s=0.2))
     y0 = np.array([152.4, f["alpha_trim_rad"], 0.0, 0.08, 1.0, PS, 0.40])
@@ -71,9 +69,9 @@ def test_generator_target_stays_on_a_sustained_command_while_the_gains_move(gs):
         y = y0.copy()
         y[6] = 0.40 + 0.18 * k / 1500
         law.step(y, 2.0)
-        target.append(float(law.gen.output(np.array([2.0]))[5]))
+        target.append(float(law.tgt.output(np.array([2.0]))[0]))
     target = np.array(target)
-    assert np.max(np.abs(target[300:] - 2.0)) < 0.002
+    assert np.max(np.abs(target[500:] - 2.0)) < 0.001
 
 
 def sample(**over):
