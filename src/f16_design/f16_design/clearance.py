@@ -24,6 +24,7 @@ design nodes are tuned against):
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -94,13 +95,10 @@ def analyse_flown(gs: GainSchedule, cfg: DesignConfig, pt: GridPoint, trimmed=No
 
 def evaluate_point(args: tuple) -> ClearancePoint:
     """Trim at the drawn point and, inside the envelope, analyse the interpolated law there."""
-    from f16_fcs.schedule import load_schedule
-
     from f16_design.design import plant_at
 
     index, pt, schedule_path, cfg, st = args
-    gs = _schedule_cache.get(schedule_path) or _schedule_cache.setdefault(schedule_path,
-                                                                          load_schedule(schedule_path))
+    gs = _schedule(schedule_path)
     try:
         tr, plant, plant_an = plant_at(pt)
     except ValueError as e:                               # TrimError, EnvelopeError
@@ -115,7 +113,12 @@ def evaluate_point(args: tuple) -> ClearancePoint:
                           tuple(gs.clamped(p_s, tr.mach, pt.xcg, pt.weight_factor)))
 
 
-_schedule_cache: dict = {}
+@functools.lru_cache(maxsize=4)
+def _schedule(path: str):
+    """The schedule a worker process flies, loaded once per process."""
+    from f16_fcs.schedule import load_schedule
+
+    return load_schedule(path)
 
 
 @dataclass

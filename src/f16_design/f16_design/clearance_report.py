@@ -14,6 +14,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from f16_design.clearance import GROUPS, ClearancePoint, ClearanceRun  # noqa: E402
+from f16_design.report import _save  # noqa: E402
 
 
 def _excess_norm(p: ClearancePoint, g: str) -> float:
@@ -97,16 +98,6 @@ def write_maps(run: ClearanceRun, out: Path) -> list[str]:
     fig.colorbar(sc, ax=axes, label="1-g trim alpha (deg)")
     names.append(_save(fig, axes, out, "clearance_pass_fail.png", tight=False))
     return names
-
-
-def _save(fig, axes, out: Path, name: str, tight: bool = True) -> str:
-    for a in axes:
-        a.grid(True, alpha=0.3)
-    if tight:
-        fig.tight_layout()
-    fig.savefig(out / name, dpi=100)
-    plt.close(fig)
-    return name
 
 
 def write_clearance_report(run: ClearanceRun, out: Path) -> Path:

@@ -49,11 +49,12 @@ def _loop_response(d: PointDesign, st: AnalysisSettings, w: np.ndarray) -> np.nd
     return -(kc * g).sum(axis=1)
 
 
-def _save(fig, axes, out: Path, name: str) -> str:
+def _save(fig, axes, out: Path, name: str, tight: bool = True) -> str:
     """Grid the axes, write the figure as ``out/name`` and close it; returns ``name``."""
     for a in axes:
         a.grid(True, which="both", alpha=0.3)
-    fig.tight_layout()
+    if tight:
+        fig.tight_layout()
     fig.savefig(out / name, dpi=110)
     plt.close(fig)
     return name

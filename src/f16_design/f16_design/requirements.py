@@ -125,7 +125,7 @@ def requirement_checks(an: PointAnalysis, req: Requirements, *, law: LawPoint | 
             else:
                 group, unit = "gain_margin", "dB"
                 limit = (LOW_BAND_GAIN_MARGIN_DB if low else req.gain_margin_db) + buffer_gm_db
-            label = kind.replace("_", "-") + (" margin" if kind != "phase" else " margin")
+            label = kind.replace("_", "-") + " margin"
             r = Requirement(group, f"{where}, {freq:.3g} rad/s ({band})",
                             Check(f"{label} at {where}, {freq:.3g} rad/s ({band})", value, limit, ">=", unit))
             if group not in worst or r.normalised_excess < worst[group].normalised_excess:

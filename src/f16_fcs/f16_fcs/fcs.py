@@ -21,6 +21,7 @@ from pathlib import Path
 
 import numpy as np
 import yaml
+from f16_plant.params import nominal
 from f16_plant.sensors import IS
 
 from f16_fcs.autothrottle import Autothrottle, AutothrottleGains
@@ -135,8 +136,6 @@ class FlightControlSystem:
         dt = self.cfg.dt_s
         self.lon = LongitudinalLaw(self.schedule, LongitudinalSettings(dt, self.cfg.reschedule_s,
                                                                         xcg, weight_factor))
-        from f16_plant.params import nominal
-
         params = nominal().with_weight_factor(weight_factor).with_xcg(xcg)
         self.protection = EnvelopeProtection(self.cfg.protection, params, weight_factor)
         self.lat = LateralSas(self.cfg.lateral, dt)

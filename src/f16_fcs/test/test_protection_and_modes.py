@@ -155,3 +155,17 @@ def test_lateral_sas_step_with_the_shipped_gains_flies_the_linear_aircraft():
         x = phi @ x + gam @ queue.pop(0)
     assert abs(x[3] - 0.3) < 0.015
     assert abs(math.degrees(x[0])) < 0.2
+
+
+def test_a_command_held_at_engagement_is_faded_in_over_one_second(gs):
+    """Engaged (or re-engaged) with the pilot already holding +0.5 g, the law flies the command
+    as a 1 s ramp (0.005 g per 10 ms frame), not as a step; a command that starts later is not
+    touched."""
+    f = FlightControlSystem(gs)
+    f.engage(sample(), elevator_rad=-0.0392, throttle=0.2)
+    got = []
+    for _ in range(150):
+        f.step(sample(), PilotInput(nz_cmd_g=0.5, throttle=0.2))
+        got.append(f.status.nz_cmd_limited_g)
+    assert got[0] == pytest.approx(0.005) and got[49] == pytest.approx(0.25)
+    assert got[99:] == pytest.approx([0.5] * 51)

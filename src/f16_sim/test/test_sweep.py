@@ -1,0 +1,39 @@
+"""The nonlinear sweep (f16-sweep): points read from a clearance table, a manoeuvre's metrics
+against the issue-11 criteria, the CLI's refusal of a missing table."""
+
+import pytest
+from f16_sim.cli.sweep_cli import main as sweep_main
+from f16_sim.sweep import CRITERIA, SweepPoint, fly_point, points_from_clearance
+
+PUBLISHED = SweepPoint(0, 4572.0, 0.4730, 0.30, 1.0)       # 15 000 ft / 500 ft/s
+
+
+def test_points_are_the_inside_rows_of_the_clearance_table(tmp_path):
+    p = tmp_path / "clearance.csv"
+    p.write_text("index,altitude_m,mach,xcg,weight_factor,status\n"
+                 "0,3000,0.4,0.3,1.0,pass\n1,9000,0.2,0.3,1.0,no 1-g trim: x\n2,6000,0.5,0.35,1.1,FAIL\n")
+    pts = points_from_clearance(p, 5)
+    assert [q.index for q in pts] == [0, 2] and pts[1] == SweepPoint(2, 6000.0, 0.5, 0.35, 1.1)
+
+
+def test_the_published_point_step_meets_its_criteria():
+    """0.5 g step at 15 000 ft / 500 ft/s (measured: overshoot 1 %, error 0.001 g at 5 s): feasible,
+    within the 15 % / 0.02 g criteria, and a criterion it misses would be listed in ``failed``."""
+    row = fly_point((PUBLISHED, "step", None))
+    assert row["feasible"] and not row["aborted"]
+    assert row["overshoot_pct"] <= CRITERIA["overshoot_pct"][0]
+    assert row["error_5s_g"] <= CRITERIA["error_5s_g"][0]
+    assert ("overshoot_pct" in row["failed"]) == (row["overshoot_pct"] > 15.0)
+    assert ("release_error_g" in row["failed"]) == (row["release_error_g"] > 0.05)
+
+
+def test_full_aft_stick_at_the_published_point_reports_the_aoa_excess():
+    row = fly_point((PUBLISHED, "full_aft", None))
+    assert row["alpha_excess_deg"] == pytest.approx(row["alpha_max_deg"] - 25.0, abs=0.01)
+    assert ("alpha_excess_deg" in row["failed"]) == (row["alpha_excess_deg"] > 2.0)
+
+
+def test_cli_refuses_a_missing_table(tmp_path, capsys):
+    rc = sweep_main(["--clearance", str(tmp_path / "none.csv"), "--out", str(tmp_path / "o"), "--quiet"])
+    err = capsys.readouterr().err
+    assert rc == 2 and "none.csv" in err and len(err.strip().splitlines()) == 1
