@@ -73,7 +73,6 @@ class DesignConfig:
     error_max_g: float
     elevator_max_rad: float
     lp_crossover_rad_s: float
-    theta_washout_s: float
     generator_slow_zeta_min: float
     analysis: AnalysisSettings
     requirements: Requirements
@@ -198,7 +197,6 @@ def load_design_config(path: str | Path = DEFAULT_DESIGN, *, actuator_bandwidth_
                             _num(d, "synthesis.error_max_g"),
                             math.radians(_num(d, "synthesis.elevator_max_deg")),
                             _num(d, "synthesis.lp_crossover_rad_s"),
-                            _num(d, "synthesis.theta_washout_s"),
                             _num(d, "synthesis.generator_slow_zeta_min"), analysis, req, tun, str(path),
                             clear)
     except ConfigError as e:

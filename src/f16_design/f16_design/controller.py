@@ -36,7 +36,7 @@ def _plant_with_actuator(plant: PlantModel, wa: float):
 
 
 def command_generator(plant: PlantModel, *, omega: float, zeta: float, speed_term_g_per_mps: float,
-                      delay_s: float, actuator_bandwidth_rad_s: float, theta_washout_s: float,
+                      delay_s: float, actuator_bandwidth_rad_s: float,
                       slow_zeta_min: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(num (6 x n), den (n,), moved zeros) of the command generator (``f16_fcs.law_linear``).
 
@@ -45,8 +45,7 @@ def command_generator(plant: PlantModel, *, omega: float, zeta: float, speed_ter
     (|z| < 0.3 rad/s: the speed / flight-path pair an Nz-plus-speed law leaves, near 0.02 rad/s
     with zeta 0.01-0.1) get damping ``slow_zeta_min`` at the same frequency if they have less,
     so the desired response has no lightly damped phugoid; the feedback integral absorbs the
-    slow mismatch. The theta reference is washed out like the measured theta:
-    theta_r,w = T s / (T s + 1) theta_r.
+    slow mismatch.
 
     Known limit (issue 11): that slow pair stays a generator pole pair near -0.0015 +- 0.018j,
     so the closed loop with the command path has eigenvalues within 0.005 1/s of neutral.
@@ -78,12 +77,10 @@ def command_generator(plant: PlantModel, *, omega: float, zeta: float, speed_ter
     w2 = omega * omega
     m_den = np.array([1.0, 2 * zeta * omega, w2])
     p_num, p_den = np.array([-delay_s / 2, 1.0]), np.array([delay_s / 2, 1.0])
-    t_w = np.array([theta_washout_s, 1.0])
-    g_den = np.polymul(np.polymul(np.polymul(m_den, n_e_mp), p_den), t_w)
-    rows = [w2 * np.polymul(np.polymul(den, p_den), t_w)]          # u_ff = M D / N_e
-    rows += [w2 * np.polymul(np.polymul(nums[i], p_num), t_w) for i in range(3)]   # V_r, alpha_r, q_r
-    rows += [w2 * np.polymul(np.polymul(nums[3], p_num), [theta_washout_s, 0.0])]  # theta_r washed out
-    rows += [w2 * np.polymul(np.polymul(n_e_mp, p_num), t_w)]      # n_t = P M
+    g_den = np.polymul(np.polymul(m_den, n_e_mp), p_den)
+    rows = [w2 * np.polymul(den, p_den)]                           # u_ff = M D / N_e
+    rows += [w2 * np.polymul(nums[i], p_num) for i in range(4)]    # V_r, alpha_r, q_r, theta_r
+    rows += [w2 * np.polymul(n_e_mp, p_num)]                       # n_t = P M
     n = len(g_den)
     num = np.array([np.concatenate([np.zeros(n - len(r)), r]) for r in rows])
     return num / g_den[0], g_den / g_den[0], bad
@@ -92,7 +89,7 @@ def command_generator(plant: PlantModel, *, omega: float, zeta: float, speed_ter
 def law_point(model: SynthesisModel, k: np.ndarray, plant: PlantModel, *, command_model: TargetZeros,
               speed_term_g_per_mps: float,
               delay_s: float, actuator_bandwidth_rad_s: float, filter_pole_ratio: float,
-              theta_washout_s: float, generator_slow_zeta_min: float) -> LawPoint:
+              generator_slow_zeta_min: float) -> LawPoint:
     """Collect the law's numbers from the synthesis model, its LQRy gain and the plant; the
     command model M takes (omega, zeta) of ``command_model`` (the handling-quality target), the
     shaping filter the synthesis model's target zeros (the tuning knob)."""
@@ -102,11 +99,10 @@ def law_point(model: SynthesisModel, k: np.ndarray, plant: PlantModel, *, comman
     g_num, g_den, _ = command_generator(plant, omega=cm.omega_rad_s, zeta=cm.zeta,
                                         speed_term_g_per_mps=speed_term_g_per_mps, delay_s=delay_s,
                                         actuator_bandwidth_rad_s=actuator_bandwidth_rad_s,
-                                        theta_washout_s=theta_washout_s,
                                         slow_zeta_min=generator_slow_zeta_min)
     return LawPoint(k[SL_PLANT].copy(), float(k[SL_ACT][0]), float(k[SL_PADE][0]), k[SL_W].copy(),
                     float(k[SL_I][0]), w_num, w_den, g_num, g_den, speed_term_g_per_mps, delay_s,
-                    actuator_bandwidth_rad_s, cm.omega_rad_s, cm.zeta, theta_washout_s)
+                    actuator_bandwidth_rad_s, cm.omega_rad_s, cm.zeta)
 
 
 def model_step_response(p: LawPoint, t_s: np.ndarray) -> np.ndarray:

@@ -121,7 +121,6 @@ def design_candidate(plant: PlantModel, cfg: DesignConfig, cand: Candidate, *, f
                     speed_term_g_per_mps=cfg.speed_term_g_per_mps,
                     delay_s=cfg.delay_s, actuator_bandwidth_rad_s=st.actuator_bandwidth_rad_s,
                     filter_pole_ratio=cfg.filter_pole_ratio,
-                    theta_washout_s=cfg.theta_washout_s,
                     generator_slow_zeta_min=cfg.generator_slow_zeta_min)
     an = analyse(analysis_plant or plant, linear_controller(law), cfg.analysis, n_alpha=n_a,
                  speed_term_g_per_mps=cfg.speed_term_g_per_mps, full=full)

@@ -74,7 +74,6 @@ def _settings_record(cfg: DesignConfig) -> dict:
     return {"delay_s": cfg.delay_s, "filter_pole_ratio": cfg.filter_pole_ratio,
             "speed_term_g_per_mps": cfg.speed_term_g_per_mps, "error_max_g": cfg.error_max_g,
             "elevator_max_rad": round(cfg.elevator_max_rad, 9), "lp_crossover_rad_s": cfg.lp_crossover_rad_s,
-            "theta_washout_s": cfg.theta_washout_s,
             "generator_slow_zeta_min": cfg.generator_slow_zeta_min,
             "actuator_bandwidth_rad_s": a.actuator_bandwidth_rad_s, "pade_order": a.pade_order,
             "sensors": {n: {"kind": s.kind, "bandwidth_rad_s": s.bandwidth_rad_s, "zeta": s.zeta}

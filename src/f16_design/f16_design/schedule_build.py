@@ -108,8 +108,7 @@ def build_schedule(grid: DesignGrid, designs: list[PointDesign], cfg: DesignConf
     consts = {"speed_term_g_per_mps": cfg.speed_term_g_per_mps, "delay_s": cfg.delay_s,
               "actuator_bandwidth_rad_s": cfg.analysis.actuator_bandwidth_rad_s,
               "elevator_min_rad": el.min_rad, "elevator_max_rad": el.max_rad,
-              "elevator_rate_rad_s": el.rate_rad_s, "stick_force_per_g_n": cfg.analysis.stick_force_per_g_n,
-              "theta_washout_s": cfg.theta_washout_s}
+              "elevator_rate_rad_s": el.rate_rad_s, "stick_force_per_g_n": cfg.analysis.stick_force_per_g_n}
     assert set(consts) == set(CONSTANTS)
     bps = {"static_pressure_pa": np.array([float(isa1976(h)[1]) for h in reversed(grid.altitude_m)]),
            "mach": np.array(grid.mach), "xcg": np.array(grid.xcg),

@@ -63,14 +63,13 @@ def test_controller_reproduces_the_synthesis_closed_loop(ref_plant, zeros, cfg):
     linear_controller has the eigenvalues of A_s - B_s K, plus the command generator's and the
     target filter's poles, plus -w_a and -2/tau once more (the difference between the true
     actuator / delay states and the controller's models of them is uncontrollable and decays at
-    those rates), plus the theta washout's pole (a washout of 1e9 s here, so that theta is the
-    synthesis model's): the controller realisation is the LQ compensator."""
+    those rates): the controller realisation is the LQ compensator."""
     st_syn = settings(cfg)
     m = synthesis_model(ref_plant, zeros, st_syn)
     res = solve_gains(m, Weights.bryson(st_syn, 3e-3))
     law = law_point(m, res.k, ref_plant, command_model=zeros, speed_term_g_per_mps=cfg.speed_term_g_per_mps,
                     delay_s=cfg.delay_s, actuator_bandwidth_rad_s=st_syn.actuator_bandwidth_rad_s,
-                    filter_pole_ratio=cfg.filter_pole_ratio, theta_washout_s=1e9,
+                    filter_pole_ratio=cfg.filter_pole_ratio,
                     generator_slow_zeta_min=cfg.generator_slow_zeta_min)
     st = AnalysisSettings(st_syn.actuator_bandwidth_rad_s, cfg.delay_s, 1,
                           {n: SensorSpec("none") for n in MEASUREMENTS})
@@ -78,7 +77,7 @@ def test_controller_reproduces_the_synthesis_closed_loop(ref_plant, zeros, cfg):
     got = np.sort_complex(np.linalg.eigvals(a))
     from f16_fcs.law_linear import target_filter_tf
     gen = np.concatenate([np.roots(law.generator_den), np.roots(target_filter_tf(law)[1])])
-    extra = [-st_syn.actuator_bandwidth_rad_s, -2.0 / cfg.delay_s, -1e-9]   # + the (here idle) theta washout
+    extra = [-st_syn.actuator_bandwidth_rad_s, -2.0 / cfg.delay_s]
     want = np.sort_complex(np.concatenate([np.linalg.eigvals(m.a - m.b @ res.k), gen, extra]))
     assert len(got) == len(want)
     for w in want:
@@ -86,18 +85,15 @@ def test_controller_reproduces_the_synthesis_closed_loop(ref_plant, zeros, cfg):
 
 
 def test_command_generator_references_are_consistent(ref_plant, cfg, zeros):
-    """Nz_r + c_V V_r equals the target n_t when no slow zero is re-damped (x_r from N_x / N_e),
-    and theta_r comes out washed out, T s / (T s + 1) theta_r."""
+    """Nz_r + c_V V_r equals the target n_t when no slow zero is re-damped (x_r from N_x / N_e)."""
     num, den, moved = command_generator(ref_plant, omega=zeros.omega_rad_s, zeta=0.7,
                                         speed_term_g_per_mps=cfg.speed_term_g_per_mps,
                                         delay_s=cfg.delay_s,
                                         actuator_bandwidth_rad_s=cfg.analysis.actuator_bandwidth_rad_s,
-                                        theta_washout_s=cfg.theta_washout_s, slow_zeta_min=0.0)
+                                        slow_zeta_min=0.0)
     assert len(moved) == 0
     s = 1j * np.logspace(-2, 1.5, 40)
     h = np.array([np.polyval(r, s) for r in num]) / np.polyval(den, s)
-    t_w = cfg.theta_washout_s
-    h[4] = h[4] * (t_w * s + 1) / (t_w * s)           # theta_r from its washed-out output
     # Nz of the reference model: c_nz x_r + d_nz * elevator_r, elevator_r = P * actuator * u_ff
     wa, tau = cfg.analysis.actuator_bandwidth_rad_s, cfg.delay_s
     de = h[0] * (1 - s * tau / 2) / (1 + s * tau / 2) * wa / (s + wa)

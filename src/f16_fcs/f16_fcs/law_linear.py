@@ -34,7 +34,7 @@ import numpy as np
 
 from f16_fcs.schedule import MEASUREMENTS
 
-FEEDBACK_STATES = ("elevator_dev_rad", "delay_dev", "w1", "w2", "w3", "integral", "theta_lp_rad")
+FEEDBACK_STATES = ("elevator_dev_rad", "delay_dev", "w1", "w2", "w3", "integral")
 
 
 def realise_matrices(num, den) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -85,7 +85,6 @@ class LawPoint:
     actuator_bandwidth_rad_s: float
     model_omega_rad_s: float
     model_zeta: float
-    theta_washout_s: float       # washout of the measured theta and of theta_r
 
     @classmethod
     def from_schedule(cls, fields: dict, constants: dict) -> LawPoint:
@@ -142,7 +141,6 @@ def linear_controller(p: LawPoint) -> Controller:
     da, dd = ngen, ngen + 1
     W = slice(ngen + 2, ngen + 2 + nw)
     xi = ngen + 2 + nw
-    th = xi + 1                             # theta low-pass: the washed-out theta is y_theta - th
     tau, wa = p.delay_s, p.actuator_bandwidth_rad_s
     cols = n + ny + 1                       # rows below are over [x_c, y, n_c]
 
@@ -159,7 +157,6 @@ def linear_controller(p: LawPoint) -> Controller:
     e[n + 0] += p.speed_term_g_per_mps
     u = u_ff.copy()
     u[n:n + 4] -= p.k_plant
-    u[th] += p.k_plant[3]
     for j in range(4):
         u += p.k_plant[j] * out(1 + j)      # - K_p (y - x_r)
     u[da] -= p.k_elevator_dev
@@ -181,6 +178,5 @@ def linear_controller(p: LawPoint) -> Controller:
     w_out = dw[0, 0] * e
     w_out[W] += cw[0]
     rows[xi] = w_out
-    rows[th, n + 3], rows[th, th] = 1.0 / p.theta_washout_s, -1.0 / p.theta_washout_s
     return Controller(rows[:, :n], rows[:, n:n + ny], rows[:, -1:], u[None, :n], u[None, n:n + ny],
                       u[None, -1:], names)

@@ -5,9 +5,9 @@ Each frame of ``dt_s`` (default 10 ms, 100 Hz):
 1. the measurements [V, alpha, q, theta, Nz] pass the input filters (the analysis model's sensor
    blocks, from the schedule's model settings), then become deviations:
    V - V_ref (V_ref: the reference speed, set at engagement or by the autothrottle), alpha minus
-   the scheduled 1-g trim alpha, q, theta washed out (the schedule's constant ``theta_washout_s``,
-   the same washout as the command generator's theta_r: the attitude term acts on manoeuvres,
-   not on a climb angle), Nz - 1 g;
+   the scheduled 1-g trim alpha, q, theta minus its value at engagement (a steady climb angle
+   is absorbed by the integral; no washout: the synthesis model has none, and a 4 s washout
+   left the speed mode unstable at 1-g trim alpha above 9 deg, issue 11), Nz - 1 g;
 2. every ``reschedule_s`` the law's numbers are interpolated at the measured static pressure and
    Mach (and the configured xcg and weight) and the discrete blocks are rebuilt, states kept;
 3. the command generator (pilot Nz command n_c in g) gives u_ff and the reference states, and
@@ -57,7 +57,6 @@ class LongitudinalLaw:
         self.de_min, self.de_max = c["elevator_min_rad"], c["elevator_max_rad"]
         self.de_rate = c["elevator_rate_rad_s"]
         self.force_per_g = c["stick_force_per_g_n"]
-        self.theta_washout_s = c["theta_washout_s"]
         self.gain_scale = 1.0
         sensors = schedule.metadata.get("model_settings", {}).get("sensors")
         if not isinstance(sensors, dict) or set(sensors) != set(MEASUREMENTS):
@@ -67,7 +66,7 @@ class LongitudinalLaw:
                                        float(sensors[n]["zeta"])) for n in MEASUREMENTS], settings.dt_s)
         self.gen = self.w = self.dev = self.tgt = None
         self.u_i = 0.0
-        self.theta_lp = math.nan
+        self.theta_ref = math.nan        # theta at engagement (rad); the integral absorbs a climb
         self.v_ref = math.nan
         self.cmd = math.nan
         self.n_c_last = 0.0              # the command the generator was last driven with (g)
@@ -107,7 +106,7 @@ class LongitudinalLaw:
         self._reschedule(ps, mach)
         self._t_sched = self.t
         self.filters.set_steady(np.array([v, alpha, q, theta, nz]))
-        self.theta_lp = theta
+        self.theta_ref = theta
         self.v_ref = v if v_ref_mps is None else float(v_ref_mps)
         self.cmd = float(elevator_rad)
         self.u_i = 0.0
@@ -118,7 +117,7 @@ class LongitudinalLaw:
     # -- one frame ---------------------------------------------------------------------------
     def _demand(self, yf: np.ndarray, n_c: float, *, advance: bool):
         f, law = self.fields, self.law
-        dy = np.array([yf[0] - self.v_ref, yf[1] - f["alpha_trim_rad"], yf[2], yf[3] - self.theta_lp,
+        dy = np.array([yf[0] - self.v_ref, yf[1] - f["alpha_trim_rad"], yf[2], yf[3] - self.theta_ref,
                        yf[4] - 1.0])
         nc = np.array([n_c])
         g = self.gen.output(nc)
@@ -156,7 +155,6 @@ class LongitudinalLaw:
         if not (self.saturated and (-du_i) * (demand - limited) > 0):
             self.u_i += du_i
         self.dev.advance(np.array([((limited - trim) - u_ff) / self.gain_scale]))   # applied feedback
-        self.theta_lp += dt / self.theta_washout_s * (yf[3] - self.theta_lp)
         self.cmd = limited
         self.t += dt
         return limited

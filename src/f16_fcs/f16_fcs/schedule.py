@@ -24,7 +24,7 @@ import numpy as np
 import yaml
 
 SCHEMA = "f16_gain_schedule"
-SCHEMA_VERSION = 2            # 2: constant theta_washout_s; constant-speed command generator
+SCHEMA_VERSION = 3            # 2: theta washout constant; 3: no theta washout
 DEFAULT_SCHEDULE = Path(__file__).resolve().parent / "config" / "gain_schedule.yaml"
 
 VARIABLES: tuple[tuple[str, str], ...] = (
@@ -51,7 +51,7 @@ POINT_FIELDS: dict[str, tuple[str, tuple[int, ...]]] = {
 CONSTANTS: dict[str, str] = {"speed_term_g_per_mps": "g/(m/s)", "delay_s": "s",
                              "actuator_bandwidth_rad_s": "rad/s", "elevator_min_rad": "rad",
                              "elevator_max_rad": "rad", "elevator_rate_rad_s": "rad/s",
-                             "stick_force_per_g_n": "N/g", "theta_washout_s": "s"}
+                             "stick_force_per_g_n": "N/g"}
 MEASUREMENTS = ("vt_mps", "alpha_rad", "q_rps", "theta_rad", "nz_g")
 GENERATOR_OUTPUTS = ("elevator_ff_rad", "vt_ref_mps", "alpha_ref_rad", "q_ref_rps", "theta_ref_rad",
                      "nz_target_g")

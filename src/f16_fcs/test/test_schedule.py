@@ -27,7 +27,7 @@ def synthetic() -> GainSchedule:
             int(np.prod(shp)) if shp else 1).reshape(shp or ())
     consts = {"speed_term_g_per_mps": -6.6e-4, "delay_s": 0.08, "actuator_bandwidth_rad_s": 20.2,
               "elevator_min_rad": -0.436, "elevator_max_rad": 0.436, "elevator_rate_rad_s": 1.047,
-              "stick_force_per_g_n": 22.24, "theta_washout_s": 4.0}
+              "stick_force_per_g_n": 22.24}
     return GainSchedule(dict(BP), fields, consts, [{"index": [0, 0, 0, 0], "status": "designed"}],
                         {"package": "test"})
 
@@ -90,7 +90,7 @@ def _edit(doc, path, value=None, delete=False):
     (("fields", "k_shaping", "shape"), [2, 3, 1, 2, 3, 1], False, "field 'k_shaping' has shape"),
     (("constants", "delay_s", "unit"), "ms", False, "unit mismatch in 'constants.delay_s'"),
     (("constants", "delay_s"), None, True, "missing key 'constants.delay_s'"),
-    (("schema_version",), 1, False, "'schema_version' must be 2"),
+    (("schema_version",), 1, False, "'schema_version' must be 3"),
     (("schema",), "something_else", False, "'schema' must be"),
     (("scheduling", 1, "unit"), "kt", False, "unit mismatch in 'scheduling.mach'"),
     (("scheduling", 1, "breakpoints"), [0.3, 0.5, 0.4], False, "breakpoints of 'mach' must increase"),

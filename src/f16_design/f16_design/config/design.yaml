@@ -7,19 +7,23 @@ synthesis:
   filter_pole_ratio: 1.2         # W(s) poles at ratio * omega_z: a milder shaping than the 3x of
                                  # the prototype (design-reference sec. 0); 3x costs the Nz and
                                  # alpha sensor breaks 5-8 dB of gain margin at 15 000 ft / 500 ft/s
-  speed_term_g_per_mps: -6.6e-4  # -2e-4 g per ft/s (design-reference sec. 0, lesson 4): stable
-                                 # stick force per knot; e = Nz + c_V V. Measured (issue 11): -2e-3
-                                 # moves the low-speed closed-loop speed mode from -0.0008 to -0.021 1/s
-                                 # (6 096 m, M 0.3) but gives 0.66 g of Nz in the stick-free speed sweep
-                                 # and stalls the autothrottle climb; -1.2e-3 still stalls the climb
+  speed_term_g_per_mps: -1.2e-3  # e = Nz + c_V V: stable stick force per knot (design-reference sec. 0,
+                                 # lesson 4, gave -6.6e-4 = -2e-4 g per ft/s). Measured (issue 11,
+                                 # clearance of 300 points, no theta washout): -6.6e-4 leaves the
+                                 # speed mode at -0.0001..-0.004 1/s at 1-g trim alpha above 10 deg
+                                 # (the back side of the drag curve); -1.2e-3 moves it to -0.004 or
+                                 # beyond; -2e-3 to -0.008 but doubles the Nz of a stick-free speed change.
+                                 # Tried and not adopted: an acceleration term c_A dV/dt in e
+                                 # (-0.05 g per m/s^2 cleared 273 of 300 points, but a held 1 g pull
+                                 # then lost 0.17 g by 5 s at 15 000 ft / 500 ft/s: the speed it bleeds)
   error_max_g: 0.1               # Bryson scaling of the shaped Nz error
   elevator_max_deg: 5.0          # Bryson scaling of the elevator command (per g of error)
   lp_crossover_rad_s: 0.5        # sqrt(q_lp / q_sp): integral vs proportional error penalty
-  theta_washout_s: 4.0           # washout T s/(T s + 1) of the measured theta and of the generator's
-                                 # theta_r: the attitude term acts on manoeuvres, not on a climb angle
-  generator_slow_zeta_min: 0.08  # command generator: slow zeros of (Nz + c_V V)/elevator with less
-                                 # damping get this much (>= the 0.04 phugoid floor); more damping
-                                 # costs Nz tracking at 5 s (0.7 gives -0.16 g 5 s after a 1 g step)
+  generator_slow_zeta_min: 0.25  # command generator: slow zeros of (Nz + c_V V)/elevator with less
+                                 # damping get this much, so every generator pole is left of
+                                 # -0.005 1/s (the slow pair sits near 0.02-0.035 rad/s). Measured at
+                                 # 15 000 ft / 500 ft/s: Nz 5 s after a 1 g step 0.958 g (0.08: 0.982 g,
+                                 # but generator poles at -0.002 1/s; 0.7: -0.16 g)
 
 analysis:
   pade_order: 5                  # eigenvalues, disk margins, step responses (>= 3: issue 3)

@@ -8,13 +8,12 @@ synthesis:
   filter_pole_ratio: 1.2         # W(s) poles at ratio * omega_z: a milder shaping than the 3x of
                                  # the prototype (design-reference sec. 0); 3x costs the Nz and
                                  # alpha sensor breaks 5-8 dB of gain margin at 15 000 ft / 500 ft/s
-  speed_term_g_per_mps: -6.6e-4  # -2e-4 g per ft/s (design-reference sec. 0, lesson 4): stable
+  speed_term_g_per_mps: -1.2e-3  # -2e-4 g per ft/s (design-reference sec. 0, lesson 4): stable
                                  # stick force per knot; e = Nz + c_V V
   error_max_g: 0.1               # Bryson scaling of the shaped Nz error
   elevator_max_deg: 5.0          # Bryson scaling of the elevator command (per g of error)
   lp_crossover_rad_s: 0.5        # sqrt(q_lp / q_sp): integral vs proportional error penalty
-  theta_washout_s: 4.0
-  generator_slow_zeta_min: 0.08  # command generator: slow zeros of (Nz + c_V V)/elevator with less
+  generator_slow_zeta_min: 0.25  # command generator: slow zeros of (Nz + c_V V)/elevator with less
                                  # damping get this much (>= the 0.04 phugoid floor); more damping
                                  # costs Nz tracking at 5 s (0.7 gives -0.16 g 5 s after a 1 g step)
 
