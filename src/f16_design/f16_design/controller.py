@@ -47,13 +47,11 @@ def command_generator(plant: PlantModel, *, omega: float, zeta: float, speed_ter
     so the desired response has no lightly damped phugoid; the feedback integral absorbs the
     slow mismatch.
 
-    Known limit (issue 11): that slow pair stays a generator pole pair near -0.0015 +- 0.018j,
-    so the closed loop with the command path has eigenvalues within 0.005 1/s of neutral.
-    Alternatives measured and not adopted: a constant-speed short-period generator (fast poles
-    only, and its target stays on a sustained command under re-interpolation) but the
-    nonlinear loop then left 0.13-0.27 g of phugoid-band Nz error 3-20 s after a release and
-    failed the gain x2 / x0.5 / half-delay-margin flights; damping the slow pair to 0.7 or
-    moving it to -0.05..-1 rad/s cost 0.13 and 0.3-0.8 g of error 5 s after a linear 1 g step."""
+    Measured (issue 11, ``design.yaml``): with zeta 0.08 the slow pair stayed near -0.002 1/s
+    and missed the -0.005 1/s command-path requirement at 200 of 300 clearance points; 0.25 puts
+    every generator pole left of -0.006 1/s and costs about 0.024 g of Nz 5 s after a 1 g step
+    at 15 000 ft / 500 ft/s. Not adopted: a constant-speed short-period generator (0.13-0.27 g
+    of phugoid-band error after a release), zeta 0.7 (-0.16 g at 5 s)."""
     a, b = _plant_with_actuator(plant, actuator_bandwidth_rad_s)
     c = np.zeros((5, 5))
     c[:4, :4] = np.eye(4)

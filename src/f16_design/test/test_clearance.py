@@ -64,6 +64,24 @@ def test_band_relief_applies_by_crossing_frequency(node, cfg):
         assert len(reqs) == 2 and all(r.check.passed == ok for r in reqs), [str(r.check) for r in reqs]
 
 
+@pytest.mark.parametrize("pt", [GridPoint(1607.4, 0.2434, 0.293, 1.0234), GridPoint(7620.0, 0.34, 0.264, 0.949)])
+def test_back_side_points_meet_every_requirement_with_the_flown_law(gs, cfg, pt):
+    """The worst feedback-loop points of the washout law (trim alpha 13.3 and 14.4 deg, the back
+    side of the drag curve: +0.0015 and +0.0001 1/s there) meet every requirement with the
+    interpolated law: speed mode left of -0.005 1/s, command path too, margins by band."""
+    fp = analyse_flown(gs, cfg, pt)
+    assert fp.analysis.feedback_eigenvalues.real.max() <= cfg.requirements.stability_real_max_1_s
+    assert fp.passed, [str(r.check) for r in fp.requirements if not r.check.passed]
+
+
+def test_the_issue_interior_point_is_stable(gs, cfg):
+    """5 200 m, M 0.33, xcg 0.30, W 1.0 (trim alpha 11.2 deg; +0.0007 1/s in the issue, +0.0119
+    with the washout law): feedback loop and command path left of -0.005 1/s. (Its phase margin,
+    36 deg at 0.72 rad/s, still misses 45: issue 11.)"""
+    fp = analyse_flown(gs, cfg, GridPoint(5200.0, 0.33, 0.30, 1.0))
+    assert all(r.check.passed for r in fp.requirements if r.group in ("stability", "command_path"))
+
+
 def test_reduced_seeded_sample_is_reproducible_and_meets_the_command_model_requirements(gs, cfg):
     """12 seeded points: the same sample in 1 and 2 processes, and at every point the commanded
     response (the command model) is Level 1 and every slow oscillatory mode has zeta >= 0.04."""
