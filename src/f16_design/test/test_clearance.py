@@ -64,7 +64,8 @@ def test_band_relief_applies_by_crossing_frequency(node, cfg):
         assert len(reqs) == 2 and all(r.check.passed == ok for r in reqs), [str(r.check) for r in reqs]
 
 
-@pytest.mark.parametrize("pt", [GridPoint(1607.4, 0.2434, 0.293, 1.0234), GridPoint(7620.0, 0.34, 0.264, 0.949)])
+@pytest.mark.parametrize("pt", [GridPoint(1607.4, 0.2434, 0.293, 1.0234),
+                                GridPoint(7620.0, 0.34, 0.264, 0.949)])
 def test_back_side_points_meet_every_requirement_with_the_flown_law(gs, cfg, pt):
     """The worst feedback-loop points of the washout law (trim alpha 13.3 and 14.4 deg, the back
     side of the drag curve: +0.0015 and +0.0001 1/s there) meet every requirement with the
