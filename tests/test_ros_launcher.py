@@ -93,3 +93,19 @@ def test_controller_killed_and_restarted_mid_flight(tmp_path, domain_id):
     assert np.max(np.abs(s["nz_g"][w] - r["nz_g"][w])) < 1.0
     assert np.all((s["nz_g"][k:] > -0.5) & (s["nz_g"][k:] < 5.0))  # flying, no upset
     assert np.all(np.isfinite(s["nz_g"])) and len(t) == 1600
+
+
+@pytest.mark.slow
+def test_lockstep_never_goes_without_an_input_on_wall_time(tmp_path, domain_id):
+    """Issue 12: with the controller's wall-clock input timeout at its 10 ms minimum (one frame's
+    chain plant -> estimator -> controller takes longer than that on a loaded machine), a
+    lockstep flight still waits for every input: the bag is the offline runner's bit for bit and
+    no frame went into failsafe."""
+    launch = SilLaunch("sil_default", tmp_path / "sil", domain_id=domain_id,
+                       params={"controller": {"input_timeout_s": 0.01}})
+    res = fly(launch, timeout_s=900, progress=False)
+    assert res["error"] == "", res["error"]
+    s, r = flight_signals(read_bag(launch.bag)), run(load_scenario("sil_default"))
+    assert len(s["t_s"]) == len(r["t_s"]) == 1600
+    for k in ("nz_g", "elevator_cmd_rad", "alpha_used_rad"):
+        np.testing.assert_allclose(s[k], r[k], rtol=1e-9, atol=0, err_msg=k)

@@ -5,4 +5,4 @@ controller:
     use_sim_time: true
     require_pilot: true
     max_age_s: 0.06                # an input older than this at a tick puts the law in failsafe hold
-    input_timeout_s: 0.5           # wall time a frame waits for a late input
+    input_timeout_s: 0.5           # realtime: wall time a frame waits for a late input; lockstep: log only

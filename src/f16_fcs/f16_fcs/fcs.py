@@ -21,6 +21,7 @@ from pathlib import Path
 
 import numpy as np
 import yaml
+from f16_plant.atmosphere import GAMMA_AIR
 from f16_plant.params import nominal
 from f16_plant.sensors import IS
 
@@ -32,7 +33,7 @@ from f16_fcs.schedule import DEFAULT_SCHEDULE, VARIABLES, GainSchedule, load_sch
 
 DEFAULT_FCS = Path(__file__).resolve().parent / "config" / "fcs.yaml"
 INPUTS = ("vt_mps", "alpha_rad", "q_rps", "theta_rad", "nz_g", "ps_pa", "mach", "p_rps", "r_rps",
-          "phi_rad")
+          "phi_rad", "beta_rad")
 _SAMPLE_INDEX = [IS[n] for n in INPUTS]       # positions in the sensor-sample contract
 log = logging.getLogger("f16_fcs")
 EXCURSION_HYSTERESIS = 0.01      # fraction of a scheduling variable's grid span
@@ -82,7 +83,7 @@ def load_fcs_config(path: str | Path = DEFAULT_FCS) -> FcsConfig:
     at = AutothrottleGains(**{k: num(v, f"autothrottle.{k}") for k, v in d["autothrottle"].items()})
     pr = d["protection"]
     want = {"alpha_limit_rad", "nz_max_g", "nz_min_g", "design_weight_factor", "alpha_gain_g_per_rad",
-            "alpha_onset_rad"}
+            "alpha_onset_rad", "alpha_lead_s"}
     if not isinstance(pr, dict) or set(pr) != want:
         raise ValueError(f"{path}: 'protection' must have exactly the keys {sorted(want)}, got "
                          f"{sorted(pr) if isinstance(pr, dict) else pr!r}")
@@ -177,7 +178,7 @@ class FlightControlSystem:
         d = dict(zip(INPUTS, y))
         self.lon.engage(np.array([d["vt_mps"], d["alpha_rad"], d["q_rps"], d["theta_rad"], d["nz_g"],
                                   d["ps_pa"], d["mach"]]), elevator_rad, v_ref_mps=speed_ref_mps)
-        self.lat.engage(d["phi_rad"], d["r_rps"])
+        self.lat.engage(d["phi_rad"], d["r_rps"], d["p_rps"], d["alpha_rad"])
         self.throttle = float(throttle)
         self.at.engage(self.throttle, self.lon.v_ref)
         self._frames_engaged = 0
@@ -203,7 +204,9 @@ class FlightControlSystem:
         self.status.protection_active = self.protection.active
         self.status.nz_cmd_limited_g = n_c
         de = self.lon.step(y, n_c)
-        da, dr = self.lat.step(d["p_rps"], d["r_rps"], d["phi_rad"], pilot.roll_rate_cmd_rps)
+        qbar = 0.5 * GAMMA_AIR * d["ps_pa"] * d["mach"] ** 2
+        da, dr = self.lat.step(d["p_rps"], d["r_rps"], d["phi_rad"], pilot.roll_rate_cmd_rps,
+                               alpha_rad=d["alpha_rad"], beta_rad=d["beta_rad"], qbar_pa=qbar)
         if self._at_on:
             self.throttle = self.at.step(d["vt_mps"])
         elif math.isfinite(pilot.throttle):

@@ -1,12 +1,27 @@
-"""Lateral-directional stability augmentation: roll-rate command with wings leveller, yaw damper.
+"""Lateral-directional stability augmentation: stability-axis roll-rate command with bank hold,
+yaw damper, gains scheduled with dynamic pressure.
 
-aileron = K_p (p - p_cmd) + K_phi (phi - phi_ref), phi_ref' = p_cmd (held at 0 when p_cmd = 0:
-a wings leveller); rudder = K_r r_w with r_w the yaw rate through a washout 1 - 1/(tau s + 1), so a
-steady turn is not opposed. Signs: in the TP-1538 / Stevens-Lewis convention positive aileron and
-rudder give negative roll and yaw acceleration (dp/d(aileron) = -26.5 1/s^2, dr/d(rudder) = -2.3
-1/s^2 at 15 000 ft / 500 ft/s), so positive gains damp. Fixed gains, chosen for a 5 rad/s roll
-subsidence and a 2 rad/s bank loop at mid dynamic pressure; ``test_lateral`` checks the closed
-loop (actuators, 80 ms Pade) is stable over the design grid.
+With p_s = p cos(alpha) + r sin(alpha) and r_s = r cos(alpha) - p sin(alpha), the roll and yaw
+rates about the stability axes (Stevens & Lewis, Aircraft Control and Simulation, sec. 4.5; the
+F-16 FLCS rolls about the stability axis for the same reason: a body-axis roll at 25 deg AoA
+turns alpha into sideslip, and a body-axis yaw damper opposes the yaw rate r = p_s sin(alpha) a
+velocity-vector roll needs):
+
+    aileron = k(qbar) [K_p (p_s - p_cmd) + K_phi (phi - phi_ref)],   phi_ref' = p_cmd
+    rudder  = k(qbar) (K_r r_w - K_beta beta),   r_w = r_s through the washout tau s / (tau s + 1)
+
+phi_ref integrates the pilot's roll-rate command (held where the pilot leaves it, wings level
+when engaged within 5 deg of it), so a roll-in and an equal roll-out come back to wings level.
+The sideslip term adds directional stiffness where the F-16's own Cn_beta fades (high AoA, low
+qbar): without it the 0.6 rad/s roll-out of a low-energy 4 g turn (alpha 17-20 deg, 60 m/s)
+reached 8.2 deg of sideslip; with K_beta 1.0 it stays under 5 deg (issue 11 sweep).
+k(qbar) = qbar_ref / qbar, limited to [1 / gain_scale_max, gain_scale_max], keeps the loop gain
+(control power ~ qbar) near the one the gains were chosen for at qbar_ref (15 000 ft / 500 ft/s:
+a 5 rad/s roll subsidence and a 2 rad/s bank loop). Without it, at 58 m/s in a low-energy turn
+(qbar 1.8 kPa, 1/5 of the reference) the bank loop slowed to a 5 s time constant and 17 deg of
+bank was left 8 s after the roll-out (issue 11). Signs: in the TP-1538 / Stevens-Lewis
+convention positive aileron and rudder give negative roll and yaw acceleration, so positive gains
+damp. ``test_law`` checks the closed loop (actuators, 80 ms Pade) is stable over the envelope.
 """
 
 from __future__ import annotations
@@ -17,12 +32,20 @@ from dataclasses import dataclass
 
 @dataclass(frozen=True)
 class LateralGains:
-    k_p: float = 0.2            # rad of aileron per rad/s of roll-rate error
+    k_p: float = 0.2            # rad of aileron per rad/s of stability-axis roll-rate error
     k_phi: float = 0.15         # rad of aileron per rad of bank error
-    k_r: float = 0.5            # rad of rudder per rad/s of washed-out yaw rate
+    k_r: float = 0.5            # rad of rudder per rad/s of washed-out stability-axis yaw rate
     washout_s: float = 1.0
+    k_beta: float = 1.0         # rad of rudder per rad of sideslip (directional stiffness)
+    qbar_ref_pa: float = 8955.0  # 15 000 ft / 500 ft/s, where k(qbar) = 1
+    gain_scale_max: float = 4.0
     aileron_limit_rad: float = math.radians(21.5)
     rudder_limit_rad: float = math.radians(30.0)
+
+    def scale(self, qbar_pa: float) -> float:
+        """k(qbar) of the module docstring (1)."""
+        k = self.qbar_ref_pa / max(qbar_pa, 1.0)
+        return min(max(k, 1.0 / self.gain_scale_max), self.gain_scale_max)
 
 
 class LateralSas:
@@ -31,17 +54,24 @@ class LateralSas:
         self.phi_ref = 0.0
         self.r_lp = math.nan
 
-    def engage(self, phi_rad: float, r_rps: float) -> None:
-        self.phi_ref, self.r_lp = 0.0 if abs(phi_rad) < math.radians(5) else phi_rad, r_rps
+    def engage(self, phi_rad: float, r_rps: float, p_rps: float = 0.0, alpha_rad: float = 0.0) -> None:
+        """Start at the measured bank (rad), rates (rad/s) and AoA (rad)."""
+        self.phi_ref = 0.0 if abs(phi_rad) < math.radians(5) else phi_rad
+        self.r_lp = r_rps * math.cos(alpha_rad) - p_rps * math.sin(alpha_rad)
 
-    def step(self, p_rps: float, r_rps: float, phi_rad: float, p_cmd_rps: float = 0.0
+    def step(self, p_rps: float, r_rps: float, phi_rad: float, p_cmd_rps: float = 0.0, *,
+             alpha_rad: float = 0.0, beta_rad: float = 0.0, qbar_pa: float | None = None
              ) -> tuple[float, float]:
-        """(aileron, rudder) commands in rad, limited to the surface travel."""
+        """(aileron, rudder) commands in rad, limited to the surface travel. ``p_cmd_rps``: the
+        stability-axis roll-rate command; ``qbar_pa`` None flies the reference gains."""
         g = self.g
+        k = 1.0 if qbar_pa is None else g.scale(qbar_pa)
+        ca, sa = math.cos(alpha_rad), math.sin(alpha_rad)
+        p_s, r_s = p_rps * ca + r_rps * sa, r_rps * ca - p_rps * sa
         self.phi_ref += p_cmd_rps * self.dt
-        da = g.k_p * (p_rps - p_cmd_rps) + g.k_phi * (phi_rad - self.phi_ref)
-        r_w = r_rps - self.r_lp
+        da = k * (g.k_p * (p_s - p_cmd_rps) + g.k_phi * (phi_rad - self.phi_ref))
+        r_w = r_s - self.r_lp
         self.r_lp += self.dt / g.washout_s * r_w
-        dr = g.k_r * r_w
+        dr = k * (g.k_r * r_w - g.k_beta * beta_rad)
         lim_a, lim_r = g.aileron_limit_rad, g.rudder_limit_rad
         return min(max(da, -lim_a), lim_a), min(max(dr, -lim_r), lim_r)

@@ -10,7 +10,11 @@ aerodynamic model instead (the TP-1538 database of ``f16_plant``, as the AoA est
 
     Nz_alpha_lim = -qbar S C_Z(alpha_lim, beta 0, elevator, LEF(alpha_lim), q) / (m g0)
 
-the load factor the aircraft makes at the AoA limit at the present dynamic pressure. The pilot's
+the load factor the aircraft makes at the AoA limit at the present dynamic pressure, lowered by
+alpha_gain (alpha + T_lead q - (alpha_lim - onset)) when that is positive: the model's error near
+stall and the entry overshoot, with pitch rate as the lead (the F-16 FLCS limiter also feeds
+alpha and q). Measured in the low-energy 4 g turn at 1.5 / 6.1 / 9.1 km: peak alpha 27.0-27.2 deg
+with 5.7 g/rad and no lead; 26.2 / 25.1 / 25.1 deg with 11.5 g/rad and T_lead 0.3 s. The pilot's
 command increment is clipped to Nz_alpha_lim - 1 and to the g limits, scaled for weight above
 the design weight (n_max W = constant): n_max = 9 g * min(1, W_design / W), n_min = -3 g * min(1,
 W_design / W). The limit moves only with qbar, elevator and q (slow, or inside the command path),
@@ -27,6 +31,7 @@ from dataclasses import dataclass
 
 from f16_plant.actuators import lef_command
 from f16_plant.aero import coefficients
+from f16_plant.atmosphere import GAMMA_AIR
 from f16_plant.params import AircraftParams
 from f16_plant.units import DEG, G0_MPS2
 
@@ -36,7 +41,8 @@ AOA_LIMIT, G_MAX, G_MIN = 1, 2, 4          # bits of ``ProtectionState.active``
 @dataclass(frozen=True)
 class ProtectionSettings:
     """Limits (SI, radians): AoA limit, total load-factor limits at the design weight and that
-    weight (limits scale with design / actual weight above it)."""
+    weight (limits scale with design / actual weight above it); the AoA term's gain (g/rad), onset
+    below the limit (rad) and pitch-rate lead (s)."""
 
     alpha_limit_rad: float = 25.0 * DEG
     nz_max_g: float = 9.0
@@ -44,6 +50,7 @@ class ProtectionSettings:
     design_weight_factor: float = 1.0
     alpha_gain_g_per_rad: float = 0.0
     alpha_onset_rad: float = 0.0
+    alpha_lead_s: float = 0.0
 
     def __post_init__(self):
         if not 5 * DEG <= self.alpha_limit_rad <= 40 * DEG:
@@ -53,6 +60,8 @@ class ProtectionSettings:
                              f"{self.nz_max_g}, {self.nz_min_g}")
         if not 0.0 <= self.alpha_gain_g_per_rad <= 50.0:
             raise ValueError(f"alpha_gain_g_per_rad must be 0..50, got {self.alpha_gain_g_per_rad}")
+        if not 0.0 <= self.alpha_lead_s <= 1.0:
+            raise ValueError(f"alpha_lead_s must be 0..1 s, got {self.alpha_lead_s}")
         if not 0.0 <= self.alpha_onset_rad <= 10 * DEG:
             raise ValueError(f"alpha_onset_rad must be 0..10 deg, got {self.alpha_onset_rad / DEG:.3g} deg")
         if not 0.5 <= self.design_weight_factor <= 2.0:
@@ -86,9 +95,10 @@ class EnvelopeProtection:
     def limit(self, n_c_g: float, *, vt_mps: float, ps_pa: float, mach: float, elevator_rad: float,
               q_rps: float, alpha_rad: float = math.nan) -> float:
         """The limited command increment (g); sets ``active`` (bits AOA_LIMIT, G_MAX, G_MIN)."""
-        qbar = 0.7 * ps_pa * mach * mach
+        qbar = 0.5 * GAMMA_AIR * ps_pa * mach * mach
         n_a = self.nz_at_alpha_limit(qbar, vt_mps, ps_pa, elevator_rad, q_rps)
-        excess = alpha_rad - (self.st.alpha_limit_rad - self.st.alpha_onset_rad)
+        st = self.st
+        excess = alpha_rad + st.alpha_lead_s * q_rps - (st.alpha_limit_rad - st.alpha_onset_rad)
         if excess > 0.0:                       # the model's error and the entry overshoot
             n_a -= self.st.alpha_gain_g_per_rad * excess
         self.nz_alpha_limit_g = n_a

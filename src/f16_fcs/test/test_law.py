@@ -111,7 +111,8 @@ def test_anti_windup_releases_the_elevator_quickly(gs):
 
 def sample(**over):
     d = {"vt_mps": 152.4, "alpha_rad": 0.0791, "q_rps": 0.0, "theta_rad": 0.0791, "nz_g": 0.995,
-         "ps_pa": PS, "mach": M, "p_rps": 0.0, "r_rps": 0.0, "phi_rad": 0.0}
+         "ps_pa": PS, "mach": M, "p_rps": 0.0, "r_rps": 0.0, "phi_rad": 0.0,
+         "beta_rad": 0.0}
     d.update(over)
     return d
 
@@ -143,44 +144,63 @@ def test_engage_refuses_without_valid_data(gs):
         f.engage(sample(alpha_rad=math.nan), elevator_rad=-0.04, throttle=0.2)
 
 
-def test_lateral_sas_is_stable_over_the_grid():
-    """Lateral model (beta, p, r, phi) + aileron / rudder actuators (20.2 rad/s) + a 1st-order
-    Pade of 80 ms + the SAS (yaw-rate washout included): every closed-loop eigenvalue in the left
-    half-plane at 12 envelope points, nominal and aft CG; Dutch roll damping at least 0.2."""
-    from f16_fcs.lateral import LateralGains
-
+def lateral_closed_loop(h: float, v: float, xcg: float, gains) -> np.ndarray | None:
+    """Closed-loop A of the lateral model (beta, p, r, phi) + aileron / rudder actuators (20.2
+    rad/s) + a 1st-order Pade of 80 ms + the SAS of ``f16_fcs.lateral`` (stability-axis rates at
+    the trim alpha, yaw-rate washout, sideslip term, gains scaled with the trim qbar); None
+    where the point does not trim."""
     from f16_plant import linearize, nominal, trim
-    g = LateralGains()
+    p = nominal().with_xcg(xcg)
+    try:
+        tr = trim(p, altitude_m=h, airspeed_mps=v)
+    except ValueError:
+        return None
+    lat = linearize(tr, p).lateral()
+    a, b = np.asarray(lat.A)[:4, :4], np.asarray(lat.B)[:4, :2]
+    assert list(lat.state_labels)[:4] == ["beta_rad", "p_rps", "r_rps", "phi_rad"]
+    ca, sa, k = math.cos(tr.alpha_rad), math.sin(tr.alpha_rad), gains.scale(tr.qbar_pa)
+    # states: beta, p, r, phi, da, dr, pade_a, pade_r, r_lp
+    w, tau = 20.2, 0.08
+    A = np.zeros((9, 9))
+    A[:4, :4], A[:4, 4:6] = a, b
+    A[4, 4], A[5, 5] = -w, -w
+    A[6, 6] = A[7, 7] = -2 / tau
+    r_s = np.zeros(9)
+    r_s[1], r_s[2] = -sa, ca
+    ca_row = np.zeros(9)                      # aileron command: k (k_p p_s + k_phi phi)
+    ca_row[1], ca_row[2], ca_row[3] = k * gains.k_p * ca, k * gains.k_p * sa, k * gains.k_phi
+    cr_row = k * gains.k_r * r_s              # rudder command: k (k_r (r_s - r_lp) - k_beta beta)
+    cr_row[8] -= k * gains.k_r
+    cr_row[0] -= k * gains.k_beta
+    for i, cmd in ((6, ca_row), (7, cr_row)):
+        A[i] += 2 / tau * cmd
+    A[4] += w * (2 * np.eye(9)[6] - ca_row)
+    A[5] += w * (2 * np.eye(9)[7] - cr_row)
+    A[8] = r_s / gains.washout_s
+    A[8, 8] = -1 / gains.washout_s
+    return A
+
+
+def test_lateral_sas_is_stable_over_the_envelope():
+    """The shipped lateral gains (fcs.yaml): every closed-loop eigenvalue of
+    ``lateral_closed_loop`` in the left half-plane, Dutch roll damping at least 0.2, at every
+    trimmable point of 1.5-12 km x 60-200 m/s x xcg 0.30 / 0.38 (qbar 0.6-21 kPa, trim alpha up
+    to the stall: the low-energy end of a 4 g turn flies at 58 m/s)."""
+    from f16_fcs.fcs import load_fcs_config
+    g = load_fcs_config().lateral
+    flown = 0
     for h in (1524.0, 6096.0, 12192.0):
-        for v in (150.0, 200.0):
+        for v in (60.0, 100.0, 150.0, 200.0):
             for xcg in (0.30, 0.38):
-                p = nominal().with_xcg(xcg)
-                try:
-                    tr = trim(p, altitude_m=h, airspeed_mps=v)
-                except ValueError:
+                A = lateral_closed_loop(h, v, xcg, g)
+                if A is None:
                     continue
-                lat = linearize(tr, p).lateral()
-                a, b = np.asarray(lat.A), np.asarray(lat.B)
-                # states: beta, p, r, phi, da, dr, pade_a, pade_r, r_lp
-                w, tau = 20.2, 0.08
-                A = np.zeros((9, 9))
-                A[:4, :4], A[:4, 4:6] = a, b
-                A[4, 4], A[5, 5] = -w, -w
-                A[6, 6] = A[7, 7] = -2 / tau
-                # commands: da_c = k_p p + k_phi phi, dr_c = k_r (r - r_lp); through Pade, then actuator
-                ca = np.zeros(9)
-                ca[1], ca[3] = g.k_p, g.k_phi
-                cr = np.zeros(9)
-                cr[2], cr[8] = g.k_r, -g.k_r
-                for i, cmd in ((6, ca), (7, cr)):
-                    A[i] += 2 / tau * cmd
-                A[4] += w * (2 * np.eye(9)[6] - ca)
-                A[5] += w * (2 * np.eye(9)[7] - cr)
-                A[8, 2], A[8, 8] = 1 / g.washout_s, -1 / g.washout_s
+                flown += 1
                 ev = np.linalg.eigvals(A)
                 assert np.max(ev.real) < 0, (h, v, xcg, ev)
                 osc = [e for e in ev if 1.0 < abs(e) < 6.0 and e.imag > 0.5]
                 assert all(-e.real / abs(e) > 0.2 for e in osc), (h, v, xcg, osc)
+    assert flown >= 16
 
 
 def test_target_filter_is_the_generator_target_row_at_the_nodes(gs):

@@ -76,7 +76,8 @@ def test_generator_target_stays_on_a_sustained_command_while_the_gains_move(gs):
 
 def sample(**over):
     d = {"vt_mps": 152.4, "alpha_rad": 0.0791, "q_rps": 0.0, "theta_rad": 0.0791, "nz_g": 0.995,
-         "ps_pa": PS, "mach": M, "p_rps": 0.0, "r_rps": 0.0, "phi_rad": 0.0}
+         "ps_pa": PS, "mach": M, "p_rps": 0.0, "r_rps": 0.0, "phi_rad": 0.0,
+         "beta_rad": 0.0}
     d.update(over)
     return d
 

@@ -45,8 +45,6 @@ def test_full_aft_stick_at_low_speed_holds_the_aoa_limit(gs, h, v):
     assert r["nz_g"].max() < 4.0
 
 
-@pytest.mark.xfail(strict=True, reason="issue 11 open: measured alpha 27.05-27.2 deg at entry (limit + 2 "
-                   "= 27) and 16.9 deg of bank left after the roll-out at 1 524 m and 9 144 m")
 @pytest.mark.parametrize(("h", "v"), [(1524.0, 130.0), (6096.0, 150.0), (9144.0, 170.0)])
 def test_low_energy_4g_banked_turn_keeps_alpha_and_recovers(gs, h, v):
     """Roll to about 75 deg of bank, pull a 4 g command for 8 s while the speed bleeds, roll

@@ -7,12 +7,16 @@ lateral:                       # f16_fcs.lateral
   k_phi: 0.15
   k_r: 0.5
   washout_s: 1.0
+  k_beta: 1.0                  # rudder per sideslip (rad/rad): holds |beta| < 5 deg in a low-energy roll-out
+  qbar_ref_pa: 8955.0          # gains scale with qbar_ref / qbar (15 000 ft / 500 ft/s: scale 1)
+  gain_scale_max: 4.0          # ... limited to [1/4, 4]
 protection:                    # f16_fcs.protection: AoA and g limits on the Nz command
   alpha_limit_rad: 0.4363      # 25 deg, the F-16 FLCS AoA limit (TP-1538; Stevens & Lewis)
   nz_max_g: 9.0                # total load factor limits at the design weight (F-16: +9 / -3 g)
   nz_min_g: -3.0
   design_weight_factor: 1.0    # above it the limits scale with design / actual weight (n W const)
-  alpha_gain_g_per_rad: 5.7    # 0.1 g/deg: the command falls further as alpha passes the onset
+  alpha_gain_g_per_rad: 11.5   # 0.2 g/deg: the command falls further as alpha + lead q passes the onset
+  alpha_lead_s: 0.3            # pitch-rate lead (s): low-energy 4 g turn peak alpha 27.2 -> 26.2 deg
   alpha_onset_rad: 0.0         # at the limit: the on-board model's error near stall. An onset 3 deg
                                # below it trimmed the entry overshoot by 0.3 deg but let a 10 deg vane
                                # bias cut the command before the monitor caught it (0.59 g transient)
@@ -33,3 +37,4 @@ valid_ranges:
   p_rps: [-6.0, 6.0]
   r_rps: [-3.0, 3.0]
   phi_rad: [-3.15, 3.15]
+  beta_rad: [-0.6, 0.6]

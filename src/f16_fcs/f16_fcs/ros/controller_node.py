@@ -3,8 +3,12 @@ plant's frame ticks, on sim time; publishes the actuator commands stamped with t
 answer (/fcs/actuator_cmd), the law's status (/fcs/status) and its health (/diagnostics).
 
 Inputs per tick t: the sensor topics (complete up to the tick), /pilot/input stamped t and, with
-``use_estimator``, the AoA selected by the estimator (/estimator/aoa) stamped t. If one of them
-has not come after ``input_timeout_s`` of wall time the frame goes without it. Failsafe: when a
+``use_estimator``, the AoA selected by the estimator (/estimator/aoa) stamped t. In lockstep (the
+plant's /plant/trim says so) a frame waits for all of them however long it takes: the plant waits
+for the command, so no sim time passes, and nothing measured on the wall clock changes the flight
+(a frame still waiting after ``input_timeout_s`` of wall time is logged, naming what it waits
+for, and a dead node is the launcher's to report). In realtime mode a frame whose inputs have not
+come after ``input_timeout_s`` of wall time goes without them. Failsafe: when a
 sensor topic the law needs (the vanes only without the estimator) or the estimator output has
 no sample within ``max_age_s`` of the tick, the controller holds the last command and reports
 ERROR; when the inputs are back it re-engages bumplessly from the current state and the last
@@ -60,7 +64,8 @@ class ControllerNode(CountingNode):
             self, "max_age_s", 0.06, "input older than this at a tick: failsafe (s)", lo=0.0, hi=10.0
         )
         self.timeout_s = declare(
-            self, "input_timeout_s", 0.5, "wall time a frame waits for a late input (s)", lo=0.01, hi=60.0
+            self, "input_timeout_s", 0.5, "realtime: wall time a frame waits for a late input; lockstep: "
+            "wall time before a waiting frame is logged (s)", lo=0.01, hi=60.0
         )
         try:
             self.schedule, self.cfg = load_schedule(sched), load_fcs_config(conf)
@@ -97,6 +102,7 @@ class ControllerNode(CountingNode):
         )
         self.fcs.lon.gain_scale = self.get_parameter("gain_scale").value
         self.use_est = self.get_parameter("use_estimator").value
+        self.lockstep = self.trim.get("lockstep", 1.0) > 0.5
         self.warm_ns, self.frame_ns = round(self.trim["warmup_s"] * 1e9), round(self.trim["frame_s"] * 1e9)
         self._process()  # ticks that came before the trim
 
@@ -141,15 +147,37 @@ class ControllerNode(CountingNode):
             self.ticks.append((msg, time.monotonic()))
         self._process()
 
+    def _missing(self, tick: JointState) -> list[str]:
+        """The inputs frame ``tick`` still waits for."""
+        now = ns_of(tick.header.stamp)
+        out = self.asm.missing(tick)
+        if self.require_pilot and self.pilot[0] < now:
+            out.append(PILOT)
+        if self.use_est and self.aoa[0] < now:
+            out.append(AOA)
+        return out
+
     def _watchdog(self) -> None:
-        if self.ticks and time.monotonic() - self.ticks[0][1] > self.timeout_s:
-            self.late_frames += 1
+        if not (self.fcs is not None and self.ticks):
+            return
+        waited = time.monotonic() - self.ticks[0][1]
+        if waited <= self.timeout_s:
+            return
+        frame_s = ns_of(self.ticks[0][0].header.stamp) * 1e-9
+        missing = self._missing(self.ticks[0][0])
+        if self.lockstep:        # wall time never changes a lockstep flight: wait, and say so
             self.get_logger().warning(
-                f"frame {ns_of(self.ticks[0][0].header.stamp) * 1e-9:.3f} s waited "
-                f"{self.timeout_s} s for its inputs: going without ({self.late_frames} so far)",
-                throttle_duration_sec=2.0,
+                f"lockstep frame {frame_s:.3f} s has waited {waited:.1f} s of wall time for {missing}",
+                throttle_duration_sec=5.0,
             )
-            self._process(force=True)
+            return
+        self.late_frames += 1
+        self.get_logger().warning(
+            f"frame {frame_s:.3f} s waited {self.timeout_s} s for {missing}: going without "
+            f"({self.late_frames} so far)",
+            throttle_duration_sec=2.0,
+        )
+        self._process(force=True)
 
     def _process(self, force: bool = False) -> None:
         while self.fcs is not None and self.ticks:

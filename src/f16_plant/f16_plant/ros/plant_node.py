@@ -207,6 +207,7 @@ class PlantNode(CountingNode):
             self.frame_s,
             WARMUP_S,
             self.duration_s,
+            float(self.mode == "lockstep"),
         )
         self.pub(TRIM, named(0, TRIM_NAMES, vals))
         self.pub(CLOCK, Clock(clock=stamp(self._ns(0.0))))

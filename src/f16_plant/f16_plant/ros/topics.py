@@ -155,6 +155,7 @@ TRIM_NAMES = (
     "frame_s",
     "warmup_s",
     "duration_s",
+    "lockstep",
 )
 TRUTH_NAMES = tuple(OUTPUT_NAMES) + tuple("state_" + n for n in STATE_NAMES)
 AOA_NAMES = ("alpha_hat_rad", "alpha_used_rad", "alpha_model_rad", "residual_rad", "vane_failed", "model_ok")
@@ -373,12 +374,14 @@ class SampleAssembler:
         self.received[topic_name] += 1
         return [c for c, x in zip(t.channels, v) if not math.isfinite(x)]
 
+    def missing(self, frame: JointState) -> list[str]:
+        """The topics that have not yet delivered up to the last stamp the frame tick lists."""
+        return [name for name, last_s in zip(frame.name, frame.position)
+                if name in self.stamp_ns and last_s >= 0 and self.stamp_ns[name] < round(last_s * 1e9)]
+
     def complete(self, frame: JointState) -> bool:
         """True when every topic has delivered up to the last stamp the frame tick lists."""
-        for name, last_s in zip(frame.name, frame.position):
-            if name in self.stamp_ns and last_s >= 0 and self.stamp_ns[name] < round(last_s * 1e9):
-                return False
-        return True
+        return not self.missing(frame)
 
     def stale(self, now_ns: int, max_age_s: float) -> list[str]:
         """Topics whose latest message was measured more than ``max_age_s`` before ``now_ns``."""
