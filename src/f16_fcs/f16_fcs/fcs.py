@@ -206,7 +206,8 @@ class FlightControlSystem:
         de = self.lon.step(y, n_c)
         qbar = 0.5 * GAMMA_AIR * d["ps_pa"] * d["mach"] ** 2
         da, dr = self.lat.step(d["p_rps"], d["r_rps"], d["phi_rad"], pilot.roll_rate_cmd_rps,
-                               alpha_rad=d["alpha_rad"], beta_rad=d["beta_rad"], qbar_pa=qbar)
+                               alpha_rad=d["alpha_rad"], beta_rad=d["beta_rad"],
+                               theta_rad=d["theta_rad"], qbar_pa=qbar)
         if self._at_on:
             self.throttle = self.at.step(d["vt_mps"])
         elif math.isfinite(pilot.throttle):

@@ -12,6 +12,10 @@ velocity-vector roll needs):
 
 phi_ref integrates the pilot's roll-rate command (held where the pilot leaves it, wings level
 when engaged within 5 deg of it), so a roll-in and an equal roll-out come back to wings level.
+Above ``bank_hold_pitch_rad`` of pitch attitude (60 deg) the bank angle is ill-conditioned (it
+flips by 180 deg through the vertical), so phi_ref follows phi and the bank term rests; below it
+again the law holds the bank it has. Without this a full-aft pull at M 0.58 went through the
+vertical and the leveller commanded full aileron to undo a 171 deg "bank" (beta 9.4 deg).
 The sideslip term adds directional stiffness where the F-16's own Cn_beta fades (high AoA, low
 qbar): without it the 0.6 rad/s roll-out of a low-energy 4 g turn (alpha 17-20 deg, 60 m/s)
 reached 8.2 deg of sideslip; with K_beta 1.0 it stays under 5 deg (issue 11 sweep).
@@ -37,6 +41,7 @@ class LateralGains:
     k_r: float = 0.5            # rad of rudder per rad/s of washed-out stability-axis yaw rate
     washout_s: float = 1.0
     k_beta: float = 1.0         # rad of rudder per rad of sideslip (directional stiffness)
+    bank_hold_pitch_rad: float = math.radians(60.0)  # above |theta| this the bank is not held
     qbar_ref_pa: float = 8955.0  # 15 000 ft / 500 ft/s, where k(qbar) = 1
     gain_scale_max: float = 4.0
     aileron_limit_rad: float = math.radians(21.5)
@@ -60,8 +65,8 @@ class LateralSas:
         self.r_lp = r_rps * math.cos(alpha_rad) - p_rps * math.sin(alpha_rad)
 
     def step(self, p_rps: float, r_rps: float, phi_rad: float, p_cmd_rps: float = 0.0, *,
-             alpha_rad: float = 0.0, beta_rad: float = 0.0, qbar_pa: float | None = None
-             ) -> tuple[float, float]:
+             alpha_rad: float = 0.0, beta_rad: float = 0.0, theta_rad: float = 0.0,
+             qbar_pa: float | None = None) -> tuple[float, float]:
         """(aileron, rudder) commands in rad, limited to the surface travel. ``p_cmd_rps``: the
         stability-axis roll-rate command; ``qbar_pa`` None flies the reference gains."""
         g = self.g
@@ -69,6 +74,8 @@ class LateralSas:
         ca, sa = math.cos(alpha_rad), math.sin(alpha_rad)
         p_s, r_s = p_rps * ca + r_rps * sa, r_rps * ca - p_rps * sa
         self.phi_ref += p_cmd_rps * self.dt
+        if abs(theta_rad) > g.bank_hold_pitch_rad:
+            self.phi_ref = phi_rad
         da = k * (g.k_p * (p_s - p_cmd_rps) + g.k_phi * (phi_rad - self.phi_ref))
         r_w = r_s - self.r_lp
         self.r_lp += self.dt / g.washout_s * r_w

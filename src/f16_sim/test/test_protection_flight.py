@@ -60,3 +60,23 @@ def test_low_energy_4g_banked_turn_keeps_alpha_and_recovers(gs, h, v):
     assert np.degrees(r["alpha_rad"]).max() <= ALPHA_LIMIT_DEG + 2.0
     assert np.degrees(np.abs(r["beta_rad"])).max() <= 5.0
     assert np.degrees(np.abs(r["phi_rad"][t > 18])).max() <= 5.0
+
+
+def test_a_pull_through_the_vertical_does_not_fight_the_bank(gs):
+    """Full aft stick at 3 183 m, M 0.579, aft-light CG (sweep point #19): the aircraft loops
+    through the vertical, where the Euler bank flips by 180 deg. The bank hold rests above 60 deg
+    of pitch, so no aileron is spent on that flip: |beta| stays within 5 deg (measured 9.4 deg with
+    the leveller active, 0.8 deg without) and the aileron never reaches its stop."""
+    from f16_plant.atmosphere import isa1976
+
+    v = 0.5788 * float(isa1976(3182.9)[3])
+    sc = parse({"schema_version": 1, "name": "loop", "duration_s": 10.0,
+                "initial": {"altitude_m": 3182.9, "airspeed_mps": v, "xcg": 0.2531, "weight_factor": 0.9893},
+                "inputs": [{"channel": "nz_cmd_g", "kind": "pulse", "start_s": 1.0, "duration_s": 8.0,
+                            "amplitude": 8.0}], "sensors": {"noise": False}})
+    r = run(sc, gs)
+    assert not r.aborted, r.aborted
+    assert np.degrees(np.abs(np.unwrap(r["phi_rad"]))).max() > 90.0          # it went through the vertical
+    assert np.degrees(np.abs(r["beta_rad"])).max() <= 5.0
+    lim = load_fcs_config().lateral.aileron_limit_rad
+    assert np.abs(r["aileron_cmd_rad"]).max() < lim - 1e-6

@@ -8,6 +8,7 @@ lateral:                       # f16_fcs.lateral
   k_r: 0.5
   washout_s: 1.0
   k_beta: 1.0                  # rudder per sideslip (rad/rad): holds |beta| < 5 deg in a low-energy roll-out
+  bank_hold_pitch_rad: 1.0472  # 60 deg: above this pitch attitude the bank is not held (gimbal)
   qbar_ref_pa: 8955.0          # gains scale with qbar_ref / qbar (15 000 ft / 500 ft/s: scale 1)
   gain_scale_max: 4.0          # ... limited to [1/4, 4]
 protection:                    # f16_fcs.protection: AoA and g limits on the Nz command
