@@ -48,6 +48,8 @@ def test_launcher_flies_the_default_scenario(tmp_path, ros_env, domain_id):
                 published[k] = published.get(k, 0) + v
     assert len(published) >= 16 and {t: counts.get(t) for t in published} == published
     msgs = read_bag(out / "bag")
+    bad = [(m.msg.name, m.msg.msg) for m in msgs["/rosout"] if m.msg.level >= 40]  # ERROR, FATAL
+    assert not bad, bad  # a nominal flight ends without an exception through a callback (issue 12)
     for topic, lat in sensor_latency(msgs).items():
         np.testing.assert_allclose(np.median(lat), 0.020, atol=1e-9, err_msg=topic)
         assert np.mean(np.abs(lat - 0.020) < 1e-9) > 0.99, topic

@@ -41,7 +41,9 @@ class NodeStartError(RuntimeError):
 
 
 class FlightDone(Exception):  # noqa: N818 (a control-flow signal, not an error)
-    """Raised out of a callback when the node has finished its job and should exit."""
+    """Raised by code outside a callback when the node has finished its job and should exit.
+    Inside a callback set ``CountingNode.finished`` instead: an exception through an rclpy
+    callback is logged FATAL to /rosout (and so into the bag) before it reaches ``main``."""
 
 
 FASTDDS_PROFILE = Path(__file__).resolve().parent / "fastdds_loopback.xml"
@@ -83,6 +85,7 @@ class CountingNode(Node):
     def __init__(self, name: str, **kw):
         super().__init__(name, **kw)
         self.published: Counter = Counter()
+        self.finished = False           # set in a callback: ``main`` leaves the spin loop cleanly
         self._pubs: dict = {}
         self._counts_file = declare(
             self, "counts_file", "", "JSON file for the per-topic publish counts at exit"
@@ -129,7 +132,7 @@ def make_executor(kind: str, context=None):
 
 
 def main(node_cls, args=None) -> int:
-    """Run ``node_cls()`` until SIGINT / SIGTERM or ``FlightDone`` on the executor named by
+    """Run ``node_cls()`` until SIGINT / SIGTERM, ``node.finished`` or ``FlightDone`` on the executor named by
     the class attribute ``EXECUTOR`` or $F16_ROS_EXECUTOR ('events', the default, or 'single'); a
     ``NodeStartError`` is printed and exits with status 2."""
     argv = sys.argv[1:] if args is None else list(args)
@@ -154,7 +157,7 @@ def main(node_cls, args=None) -> int:
             getattr(node_cls, "EXECUTOR", None) or os.environ.get("F16_ROS_EXECUTOR", "events")
         )
         ex.add_node(node)
-        while rclpy.ok():  # (EventsExecutor.spin() of rclpy 7.1.6 never serves callbacks here)
+        while rclpy.ok() and not getattr(node, "finished", False):  # (EventsExecutor.spin(): none served)
             ex.spin_once(timeout_sec=0.1)
     except NodeStartError as e:
         print(f"[{node_cls.__name__}] refusing to start: {e}", file=sys.stderr)

@@ -28,7 +28,6 @@ from f16_plant.ros.node_util import (
     LOG_QOS,
     STREAM_QOS,
     CountingNode,
-    FlightDone,
     NodeStartError,
     declare,
     main,
@@ -225,7 +224,7 @@ class PlantNode(CountingNode):
                 f"flight done at t = {sim.t_s:.2f} s {sim.aborted}; rejected commands: {self.rejected}"
             )
             if self.exit_when_done:
-                raise FlightDone()
+                self.finished = True     # main() exits after this callback, nothing raised through rclpy
             return
         self.tick_ns = self._ns(sim.t_s)
         self.pub(TRUTH, named(self.tick_ns, TRUTH_NAMES, [*sim.y, *sim.x], EARTH_FRAME))
