@@ -114,3 +114,32 @@ def test_readme_topic_table_is_the_topic_contract():
     from f16_plant.ros.topics import topic_table_markdown
 
     assert topic_table_markdown() in (SRC.parent / "README.md").read_text()
+
+
+ROSDEP_KEYS = {  # import name -> the rosdep key a package.xml declares for it
+    "numpy": "python3-numpy", "scipy": "python3-scipy", "yaml": "python3-yaml",
+    "matplotlib": "python3-matplotlib", "numba": "python3-numba", "tqdm": "python3-tqdm",
+    "control": "python3-control", "rosbags": "python3-rosbags-pip",
+}
+
+
+def test_every_package_declares_what_its_code_imports():
+    """Each package's package.xml has an exec_depend for every third-party or ROS module its
+    (non-test) code imports (issue 12: std_msgs, tqdm, sensor_msgs, numpy, rosbags were missing),
+    so ``rosdep install`` and ``colcon build`` on a normal ROS 2 machine get everything."""
+    root = SRC.parent
+    pkgs = [SRC / p for p in CORES] + [root / "ros_ws" / "src" / "f16_bringup"]
+    missing = {}
+    for pkg in pkgs:
+        xml = (pkg / "package.xml").read_text()
+        declared = set(re.findall(r"<(?:exec_)?depend>\s*([\w\-]+)\s*</", xml))
+        need = set()
+        for p in (pkg / pkg.name).rglob("*.py"):
+            for m in imports(p):
+                if m in ROSDEP_KEYS:
+                    need.add(ROSDEP_KEYS[m])
+                elif m in ROS_IMPORTS or (m.startswith("f16_") and m != pkg.name):
+                    need.add(m)
+        if need - declared:
+            missing[pkg.name] = sorted(need - declared)
+    assert missing == {}
