@@ -21,6 +21,7 @@
 
   <exec_depend>python3-control</exec_depend>
   <exec_depend>std_msgs</exec_depend>
+  <exec_depend>python3-threadpoolctl</exec_depend>
   <test_depend>python3-pytest</test_depend>
 
   <export>

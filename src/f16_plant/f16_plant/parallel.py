@@ -8,7 +8,9 @@ import multiprocessing
 import os
 from concurrent.futures import ProcessPoolExecutor
 
-_THREAD_VARS = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
+from f16_plant.threads import THREAD_ENV
+
+_THREAD_VARS = tuple(THREAD_ENV)
 
 
 @contextlib.contextmanager

@@ -112,6 +112,7 @@ class SilLaunch:
         for n, p in (params or {}).items():
             self.params[n] |= p
         from f16_plant.ros.node_util import network_safe_env
+        from f16_plant.threads import THREAD_ENV
 
         self.env = network_safe_env(
             dict(
@@ -120,6 +121,7 @@ class SilLaunch:
                 ROS_DOMAIN_ID=str(self.domain_id),
                 PYTHONUNBUFFERED="1",
                 AMENT_PREFIX_PATH=sys.prefix,
+                **THREAD_ENV,  # one math-library thread per node (f16_plant.threads)
             )
         )
         self.procs: dict[str, subprocess.Popen] = {}
@@ -314,6 +316,9 @@ def parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
+    from f16_plant.threads import limit_math_threads
+
+    limit_math_threads()
     args = parser().parse_args(argv)
     from f16_sim.scenario import ScenarioError, load_scenario
 

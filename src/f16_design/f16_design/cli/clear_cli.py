@@ -34,6 +34,9 @@ def parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
+    from f16_plant.threads import limit_math_threads
+
+    limit_math_threads()
     args = parser().parse_args(argv)
     check_count(parser(), "jobs", args.jobs, 1, 64)
     check_count(parser(), "points", args.points, 1, 100_000)

@@ -21,6 +21,9 @@ def _matrix(name: str, m: np.ndarray, rows, cols) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
+    from f16_plant.threads import limit_math_threads
+
+    limit_math_threads()
     p = argparse.ArgumentParser(prog="f16-linearize",
                                 description=__doc__.split(":", 1)[1].strip())
     add_condition_args(p)

@@ -59,6 +59,9 @@ def plot(th: TimeHistory, path: Path, title: str) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
+    from f16_plant.threads import limit_math_threads
+
+    limit_math_threads()
     p = argparse.ArgumentParser(prog="f16-open-loop", description=__doc__.split(":", 1)[1].strip())
     add_condition_args(p)
     p.add_argument("--duration-s", type=float, default=60.0, help="flight time, s (default 60)")

@@ -12,6 +12,9 @@ from f16_plant.trim import TrimError
 
 
 def main(argv: list[str] | None = None) -> int:
+    from f16_plant.threads import limit_math_threads
+
+    limit_math_threads()
     p = argparse.ArgumentParser(prog="f16-trim", description=__doc__.split(":", 1)[1].strip())
     add_condition_args(p)
     p.add_argument("--json", metavar="PATH", help="write the trim (SI, rad, plus _deg copies) as JSON")

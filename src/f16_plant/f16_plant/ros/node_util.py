@@ -15,6 +15,8 @@ from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
+from f16_plant.threads import limit_math_threads
+
 
 def _reliable(durability: DurabilityPolicy) -> QoSProfile:
     return QoSProfile(
@@ -144,6 +146,7 @@ def main(node_cls, args=None) -> int:
         )
         return 0
     network_safe_env()
+    limit_math_threads()
     if "ROS_DOMAIN_ID" not in os.environ:
         print(
             "warning: ROS_DOMAIN_ID is not set (domain 0); the project's launcher sets one", file=sys.stderr

@@ -53,6 +53,9 @@ def plot(r, path: Path, threshold_deg: float) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
+    from f16_plant.threads import limit_math_threads
+
+    limit_math_threads()
     args = parser().parse_args(argv)
     from f16_estimator.estimator import load_estimator_settings
     from tqdm import tqdm

@@ -28,6 +28,9 @@ def parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
+    from f16_plant.threads import limit_math_threads
+
+    limit_math_threads()
     args = parser().parse_args(argv)
     import numpy as np
     from f16_fcs.schedule import DEFAULT_SCHEDULE, ScheduleError, load_schedule
