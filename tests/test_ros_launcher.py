@@ -99,13 +99,19 @@ def test_controller_killed_and_restarted_mid_flight(tmp_path, domain_id):
 
 @pytest.mark.slow
 def test_lockstep_never_goes_without_an_input_on_wall_time(tmp_path, domain_id):
-    """Issue 12: with the controller's wall-clock input timeout at its 10 ms minimum (one frame's
-    chain plant -> estimator -> controller takes longer than that on a loaded machine), a
-    lockstep flight still waits for every input: the bag is the offline runner's bit for bit and
-    no frame went into failsafe."""
-    launch = SilLaunch("sil_default", tmp_path / "sil", domain_id=domain_id,
-                       params={"controller": {"input_timeout_s": 0.01}})
-    res = fly(launch, timeout_s=900, progress=False)
+    """Issue 12: two busy-loop processes beside the graph, and the controller's wall-clock input
+    timeout at its 10 ms minimum (one frame's chain plant -> estimator -> controller takes longer
+    than that on a loaded machine): a lockstep flight still waits for every input, so the bag is
+    the offline runner's bit for bit."""
+    busy = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(2)]
+    try:
+        launch = SilLaunch("sil_default", tmp_path / "sil", domain_id=domain_id,
+                           params={"controller": {"input_timeout_s": 0.01}})
+        res = fly(launch, timeout_s=900, progress=False)
+    finally:
+        for b in busy:
+            b.kill()
+            b.wait()
     assert res["error"] == "", res["error"]
     s, r = flight_signals(read_bag(launch.bag)), run(load_scenario("sil_default"))
     assert len(s["t_s"]) == len(r["t_s"]) == 1600
