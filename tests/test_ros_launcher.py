@@ -117,3 +117,17 @@ def test_lockstep_never_goes_without_an_input_on_wall_time(tmp_path, domain_id):
     assert len(s["t_s"]) == len(r["t_s"]) == 1600
     for k in ("nz_g", "elevator_cmd_rad", "alpha_used_rad"):
         np.testing.assert_allclose(s[k], r[k], rtol=1e-9, atol=0, err_msg=k)
+
+
+@pytest.mark.parametrize(("args", "says"), [(["--domain-id", "0"], "domain ID must be in 1..101, got 0"),
+                                            (["--domain-id", "102"], "got 102"),
+                                            (["--timeout-s", "nan"], "--timeout-s must be a positive"),
+                                            (["--timeout-s", "-1"], "got -1.0")])
+def test_f16_sil_refuses_a_bad_option_by_name(args, says, capsys):
+    """Issue 13: domain 0 no longer becomes a random domain, a NaN timeout no longer removes the
+    limit: one line naming the value, exit status 2, nothing started."""
+    from f16_bringup.launcher import main
+
+    assert main(args) == 2
+    err = capsys.readouterr().err
+    assert says in err and len(err.strip().splitlines()) == 1

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import random
 import signal
@@ -90,7 +91,7 @@ class SilLaunch:
         params: dict | None = None,
     ):
         self.scenario, self.out = scenario, Path(out_dir)
-        self.domain_id = domain_id or random.randint(1, 101)
+        self.domain_id = random.randint(1, 101) if domain_id is None else domain_id
         if not 1 <= self.domain_id <= 101:
             raise ValueError(f"domain ID must be in 1..101, got {self.domain_id}")
         self.specs = load_bringup(bringup or default_ws() / "bringup.yaml")
@@ -323,6 +324,8 @@ def main(argv: list[str] | None = None) -> int:
     from f16_sim.scenario import ScenarioError, load_scenario
 
     try:
+        if not (math.isfinite(args.timeout_s) and args.timeout_s > 0):
+            raise ValueError(f"--timeout-s must be a positive number of seconds, got {args.timeout_s}")
         sc = load_scenario(args.scenario)
         params = {"controller": {"schedule_file": str(args.schedule.resolve())}} if args.schedule else {}
         launch = SilLaunch(
