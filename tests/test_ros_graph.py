@@ -275,3 +275,19 @@ def test_every_executable_has_help(module, ros_env):
         [sys.executable, "-m", module, "--help"], env=ros_env, capture_output=True, text=True, timeout=120
     )
     assert p.returncode == 0 and "usage:" in p.stdout, p.stderr
+
+
+def test_start_only_parameters_refuse_a_change_mid_flight(domain_id):
+    """Issue 12: every node's parameters are start-only (read-only after the launch-time
+    overrides): a set-parameter request is refused, the value stays."""
+    from rclpy.parameter import Parameter
+
+    with InProcessGraph("sil_default", domain_id) as g:
+        for name, node in g.nodes.items():
+            names = [p for p in node._parameters if p != "use_sim_time"]
+            assert names, name
+            for p in names:
+                old = node.get_parameter(p).value
+                res = node.set_parameters([Parameter(p, value=old)])[0]
+                assert not res.successful, (name, p)
+                assert node.get_parameter(p).value == old

@@ -69,9 +69,12 @@ def declare(
     *,
     lo: float | None = None,
     hi: float | None = None,
-    read_only: bool = False,
+    read_only: bool = True,
 ):
-    """Declare a parameter with its descriptor (type from ``default``, optional range); return its value."""
+    """Declare a parameter with its descriptor (type from ``default``, optional range); return its
+    value. Read-only unless ``read_only=False``: every parameter of this graph is start-only
+    (launch-time overrides apply; a set-parameter request mid-flight is refused), run-time fault
+    injection goes through /plant/inject."""
     d = ParameterDescriptor(description=description, read_only=read_only)
     if lo is not None and isinstance(default, float):
         d.floating_point_range = [FloatingPointRange(from_value=float(lo), to_value=float(hi), step=0.0)]
