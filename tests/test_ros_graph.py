@@ -45,6 +45,7 @@ def sil_default(tmp_path_factory):
     }
 
 
+@pytest.mark.slow
 def test_inprocess_graph_equals_the_offline_runner(sil_default):
     """Every signal the runner records (truth, state, the sample the law read, commands, status,
     estimator) is bit-identical through the graph: the adapters add nothing. Only t_s differs,
@@ -57,6 +58,7 @@ def test_inprocess_graph_equals_the_offline_runner(sil_default):
             np.testing.assert_allclose(sig[k], v, rtol=1e-9, atol=0, equal_nan=True, err_msg=k)
 
 
+@pytest.mark.slow
 def test_bag_counts_equal_the_published_counts(sil_default):
     counts = bag_counts(sil_default["bag"])
     pub = sil_default["published"]
@@ -65,6 +67,7 @@ def test_bag_counts_equal_the_published_counts(sil_default):
     assert pub["/fcs/actuator_cmd"] == 1600 and pub["/sensors/imu"] == 2 * 1608  # 200 Hz incl. warm-up
 
 
+@pytest.mark.slow
 def test_sensor_latency_in_the_bag_is_the_configured_latency(sil_default):
     """log time (sim time at publication) - stamp (measurement time) = 20 ms for every message."""
     for topic, lat in sensor_latency(sil_default["msgs"]).items():
@@ -72,6 +75,7 @@ def test_sensor_latency_in_the_bag_is_the_configured_latency(sil_default):
         np.testing.assert_allclose(lat, 0.020, atol=1e-9, err_msg=topic)
 
 
+@pytest.mark.slow
 def test_vane_failure_in_the_graph(sil_default):
     """The vane sticks at 8.8 s mid-pull-up: declared within 0.5 s (0.41 s measured; the monitor
     needs the vane to stop following the estimate by 3 deg for 0.1 s), the law then flies the
@@ -106,6 +110,7 @@ def _scenario_file(tmp_path, base: str, **changes) -> str:
     return str(p)
 
 
+@pytest.mark.slow
 def test_nan_and_out_of_range_messages_are_rejected(tmp_path, domain_id):
     """NaN airspeed messages (a dropout on /sensors/air_data) and out-of-range ones (+1000 m/s)
     are rejected by the controller with a logged error, the last good value held; a NaN command
@@ -164,6 +169,7 @@ def test_nan_and_out_of_range_messages_are_rejected(tmp_path, domain_id):
     assert np.max(np.abs(s["nz_g"] - 1.0 - s["nz_cmd_g"])) < 0.6
 
 
+@pytest.mark.slow
 def test_missing_sensor_stream_puts_the_law_in_failsafe_hold(tmp_path, domain_id):
     """/sensors/imu lost from 1.0 to 1.5 s: once its newest sample is older than 60 ms the law
     holds its last command (failsafe, diagnostics ERROR), and re-engages when the IMU is back."""
@@ -207,6 +213,7 @@ def test_missing_sensor_stream_puts_the_law_in_failsafe_hold(tmp_path, domain_id
     assert np.max(np.abs(s["nz_g"][end] - 1.0 - s["nz_cmd_g"][end])) < 0.1
 
 
+@pytest.mark.slow
 def test_added_latency_shows_in_the_bag(tmp_path, domain_id):
     """30 ms of added latency on /sensors/air_data from 1.0 to 2.0 s: the 100 messages due in that
     second are logged 50 ms after their measurement time; the topic stays in order, so the two due

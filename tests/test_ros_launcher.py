@@ -21,6 +21,7 @@ from f16_sim.runner import run  # noqa: E402
 from f16_sim.scenario import load_scenario  # noqa: E402
 
 
+@pytest.mark.slow
 def test_launcher_flies_the_default_scenario(tmp_path, ros_env, domain_id):
     out = tmp_path / "sil"
     cmd = [
@@ -58,8 +59,10 @@ def test_launcher_flies_the_default_scenario(tmp_path, ros_env, domain_id):
         np.testing.assert_allclose(sig[k], r[k], rtol=1e-9, atol=0, err_msg=k)  # lockstep: deterministic
 
 
+@pytest.mark.slow
 def test_controller_killed_and_restarted_mid_flight(tmp_path, domain_id):
-    """SIGKILL the controller at 2.5 s (steady 1.5 g), restart it 1 s (wall) later. In lockstep the
+    """SIGKILL the controller at 2.5 s (steady 1.5 g), restart it 3.5 s (wall) later (the plant
+    logs its wait once per second after 2 s of it). In lockstep the
     plant waits, so no sim time passes; the new controller engages from the measured elevator and
     the pilot's throttle. The new law starts its command model from zero and fades the pilot's
     held +0.5 g in over 1 s (``f16_fcs.fcs.ENGAGE_FADE_S``). Measured: the elevator-command step
@@ -75,7 +78,7 @@ def test_controller_killed_and_restarted_mid_flight(tmp_path, domain_id):
         if state["killed"] is None and mon.t_s >= 2.5:
             lc.kill("controller", signal.SIGKILL)
             state["killed"] = mon.t_s
-            time.sleep(1.0)
+            time.sleep(3.5)
             lc.restart("controller")
 
     res = fly(launch, timeout_s=900, progress=False, hook=hook)
@@ -95,6 +98,11 @@ def test_controller_killed_and_restarted_mid_flight(tmp_path, domain_id):
     assert np.max(np.abs(s["nz_g"][w] - r["nz_g"][w])) < 1.0
     assert np.all((s["nz_g"][k:] > -0.5) & (s["nz_g"][k:] < 5.0))  # flying, no upset
     assert np.all(np.isfinite(s["nz_g"])) and len(t) == 1600
+    # the plant said what it was waiting for, once per second beyond 2 s of waiting (about 2-5
+    # lines for the 3.5 s pause and the restart; unthrottled it would be one per 10 ms timer tick)
+    waits = [m.msg.msg for m in read_bag(launch.bag)["/rosout"]
+             if m.msg.name == "plant" and "of wall time for the command" in m.msg.msg]
+    assert 2 <= len(waits) <= 10, waits
 
 
 @pytest.mark.slow

@@ -50,6 +50,7 @@ def test_each_fault_is_detected_within_half_a_second(gs, pullup, kind):
     assert m["nz_transient_g"] < 0.3, m
 
 
+@pytest.mark.slow
 def test_no_false_alarm_in_30_min_of_manoeuvring(gs):
     """45 flights of 40 s (doublets, 30 deg turns, 1 g pulses, three conditions, own seeds):
     the monitor never trips; the largest residual stays well below the 3 deg threshold."""

@@ -168,7 +168,7 @@ class ControllerNode(CountingNode):
         if self.lockstep:        # wall time never changes a lockstep flight: wait, and say so
             self.get_logger().warning(
                 f"lockstep frame {frame_s:.3f} s has waited {waited:.1f} s of wall time for {missing}",
-                throttle_duration_sec=5.0,
+                throttle_duration_sec=1.0,
             )
             return
         self.late_frames += 1

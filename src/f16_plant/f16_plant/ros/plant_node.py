@@ -67,6 +67,9 @@ _IC = {
 }
 
 
+LOCKSTEP_WAIT_LOG_S = 2.0   # a lockstep wait this long (wall s) is logged, once per second
+
+
 class PlantNode(CountingNode):
     def __init__(self, **kw):
         super().__init__("plant", **kw)
@@ -284,6 +287,10 @@ class PlantNode(CountingNode):
             return
         if self.mode == "lockstep":
             waited = time.monotonic() - self.tick_wall
+            if waited > LOCKSTEP_WAIT_LOG_S:  # wall time only decides whether to say so
+                self.get_logger().warning(
+                    f"lockstep: frame {(self.tick_ns - self.warm_ns) * 1e-9:.2f} s has waited {waited:.1f} s "
+                    f"of wall time for the command on {COMMAND}", throttle_duration_sec=1.0)
             if waited > self.resend_s:
                 self.pub(CLOCK, Clock(clock=stamp(self.tick_ns)))
             if waited - self.tick_resent > 0.5:  # for a node that (re)started after the tick
