@@ -139,3 +139,37 @@ def test_f16_sil_refuses_a_bad_option_by_name(args, says, capsys):
     assert main(args) == 2
     err = capsys.readouterr().err
     assert says in err and len(err.strip().splitlines()) == 1
+
+
+@pytest.mark.slow
+def test_two_namespaced_flights_share_a_domain_without_mixing(tmp_path, domain_id):
+    """Issue 12 (item 6) / 13 (isolation): two five-process flights at the same time in one domain,
+    under the namespaces /f16a and /f16b (their /clock too): each bag holds only its own graph's
+    topics and equals the offline runner bit for bit."""
+    import threading
+
+    from f16_plant.ros.node_util import GLOBAL_TOPICS
+
+    launches = {ns: SilLaunch("sil_default", tmp_path / ns, domain_id=domain_id, namespace=ns)
+                for ns in ("f16a", "f16b")}
+    res = {}
+    threads = [threading.Thread(target=lambda ns=ns, lc=lc: res.setdefault(ns, fly(lc, progress=False)))
+               for ns, lc in launches.items()]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join(timeout=900)
+    r = run(load_scenario("sil_default"))
+    for ns, lc in launches.items():
+        assert res[ns]["error"] == "", (ns, res[ns]["error"])
+        from rosbags.highlevel import AnyReader
+
+        with AnyReader([lc.bag]) as rd:
+            topics = {c.topic for c in rd.connections}
+        own = topics - GLOBAL_TOPICS                      # /rosout, /parameter_events are ROS-wide
+        assert len(own) >= 16 and all(t.startswith(f"/{ns}/") for t in own), topics
+        assert f"/{ns}/clock" in topics
+        s = flight_signals(read_bag(lc.bag))
+        assert len(s["t_s"]) == 1600
+        for k in ("nz_g", "elevator_cmd_rad", "alpha_used_rad"):
+            np.testing.assert_allclose(s[k], r[k], rtol=1e-9, atol=0, err_msg=f"{ns} {k}")

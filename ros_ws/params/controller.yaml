@@ -1,6 +1,6 @@
 # Controller node (f16_fcs controller_node). schedule_file defaults to the shipped gain schedule;
 # use_estimator / gain_scale come from the scenario.
-controller:
+/**/controller:                    # any namespace (f16-sil --namespace)
   ros__parameters:
     use_sim_time: true
     require_pilot: true

@@ -1,6 +1,6 @@
 # Plant node (f16_plant plant_node). The flight's initial condition, duration, step, sensor seed
 # and faults come from the scenario node at start-up (parameter service); these are the defaults.
-plant:
+/**/plant:                    # any namespace (f16-sil --namespace)
   ros__parameters:
     use_sim_time: false            # the plant owns /clock
     mode: lockstep                 # lockstep | realtime

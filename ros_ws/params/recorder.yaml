@@ -1,5 +1,5 @@
 # Recorder node (f16_bringup recorder_node); bag_dir is set per run by f16-sil.
-recorder:
+/**/recorder:                    # any namespace (f16-sil --namespace)
   ros__parameters:
     use_sim_time: false            # log times come from the /clock messages it records
     poll_s: 0.2

@@ -1,5 +1,5 @@
 # Scenario node (f16_sim scenario_node).
-scenario:
+/**/scenario:                    # any namespace (f16-sil --namespace)
   ros__parameters:
     use_sim_time: true
     scenario: sil_default          # a shipped name or a file

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+from f16_plant.ros.node_util import flight_topic
 from f16_plant.ros.topics import AOA, COMMAND, FCS_STATUS, FRAME, SENSOR, SENSOR_TOPICS, TRIM, TRUTH, decode
 from f16_plant.sensors import CHANNEL_NAMES, IS, IS_CH, SAMPLE_NAMES, assemble_sample
 from rosbags.highlevel import AnyReader
@@ -35,25 +36,41 @@ def _stamp(m) -> int:
     return c.sec * 1_000_000_000 + c.nanosec if c is not None else -1
 
 
+def bag_namespace(topics) -> str:
+    """The namespace the graph of a bag flew under ("" for the root), from its /plant/trim."""
+    for t in topics:
+        if t.endswith(TRIM):
+            return t[: -len(TRIM)]
+    return ""
+
+
+def _canonical(r) -> dict:
+    """connection id -> the canonical flight topic name ("/sensors/imu" whatever the namespace)."""
+    ns = bag_namespace({c.topic for c in r.connections})
+    return {c.id: flight_topic(c.topic, ns) or c.topic for c in r.connections}
+
+
 def read_bag(path: str | Path, topics: list[str] | None = None) -> dict[str, list[Msg]]:
-    """All messages of ``topics`` (None: all) by topic, in log order."""
+    """All messages of ``topics`` (None: all) by canonical topic name, in log order."""
     out: dict[str, list[Msg]] = {}
     with AnyReader([Path(path)]) as r:
-        conns = [c for c in r.connections if topics is None or c.topic in topics]
+        name = _canonical(r)
+        conns = [c for c in r.connections if topics is None or name[c.id] in topics]
         for c in r.connections:
-            out.setdefault(c.topic, [])
+            out.setdefault(name[c.id], [])
         for conn, t_ns, raw in r.messages(connections=conns):
             m = r.deserialize(raw, conn.msgtype)
-            out[conn.topic].append(Msg(t_ns, _stamp(m), m))
+            out[name[conn.id]].append(Msg(t_ns, _stamp(m), m))
     return out
 
 
 def bag_counts(path: str | Path) -> dict[str, int]:
-    """Messages per topic, from the bag's metadata."""
+    """Messages per canonical topic name, from the bag's metadata."""
     with AnyReader([Path(path)]) as r:
+        name = _canonical(r)
         n: dict[str, int] = {}
         for c in r.connections:
-            n[c.topic] = n.get(c.topic, 0) + c.msgcount
+            n[name[c.id]] = n.get(name[c.id], 0) + c.msgcount
         return n
 
 

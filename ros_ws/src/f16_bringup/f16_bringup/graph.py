@@ -35,9 +35,13 @@ class InProcessGraph:
         bag_dir: str | Path | None = None,
         params: dict[str, dict] | None = None,
         executor: str = "events",
+        namespace: str = "",
     ):
         if not 1 <= domain_id <= 101:
             raise ValueError(f"domain_id must be in 1..101, got {domain_id}")
+        from f16_bringup.launcher import check_namespace
+
+        ns = check_namespace(namespace)
         network_safe_env()
         self.ctx = rclpy.Context()
         rclpy.init(context=self.ctx, domain_id=domain_id)
@@ -77,7 +81,9 @@ class InProcessGraph:
         try:
             for name, (cls, p) in spec.items():
                 self.nodes[name] = cls(
-                    context=self.ctx, parameter_overrides=_overrides(p | params.get(name, {}))
+                    context=self.ctx,
+                    parameter_overrides=_overrides(p | params.get(name, {})),
+                    namespace=ns or None,
                 )
                 if getattr(cls, "EXECUTOR", None) == "single" and executor != "single":
                     self.rec_executor = make_executor("single", self.ctx)  # its own, in a thread

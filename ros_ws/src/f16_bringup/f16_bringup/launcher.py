@@ -14,6 +14,7 @@ import json
 import math
 import os
 import random
+import re
 import signal
 import subprocess
 import sys
@@ -76,6 +77,20 @@ def load_bringup(path: str | Path) -> dict[str, NodeSpec]:
     return out
 
 
+_NS = re.compile(r"^(/?[A-Za-z][A-Za-z0-9_]*)+$")
+
+
+def check_namespace(ns: str) -> str:
+    """A ROS namespace for the whole graph ("" the root, "f16a" or "/fleet/f16a"), fully qualified;
+    ValueError naming it otherwise."""
+    if ns in ("", "/"):
+        return ""
+    if not _NS.match(ns) or "//" in ns:
+        raise ValueError(f"namespace {ns!r} is not a ROS name (letters, digits, '_', '/'-separated, "
+                         "each part starting with a letter)")
+    return "/" + ns.strip("/")
+
+
 class SilLaunch:
     """The multi-process graph of one flight. ``params`` = {node: {parameter: value}} overrides."""
 
@@ -89,8 +104,10 @@ class SilLaunch:
         record: bool = True,
         bringup: str | Path | None = None,
         params: dict | None = None,
+        namespace: str = "",
     ):
         self.scenario, self.out = scenario, Path(out_dir)
+        self.namespace = check_namespace(namespace)
         self.domain_id = random.randint(1, 101) if domain_id is None else domain_id
         if not 1 <= self.domain_id <= 101:
             raise ValueError(f"domain ID must be in 1..101, got {self.domain_id}")
@@ -131,6 +148,8 @@ class SilLaunch:
     def command(self, name: str) -> list[str]:
         s = self.specs[name]
         cmd = [sys.executable, "-m", s.module, "--ros-args", "--params-file", str(s.params)]
+        if self.namespace:
+            cmd += ["-r", f"__ns:={self.namespace}"]
         for k, v in self.params[name].items():
             cmd += ["-p", f"{k}:={json.dumps(v) if isinstance(v, (bool, str)) else repr(v)}"]
         return cmd
@@ -200,9 +219,9 @@ class SilLaunch:
 class FlightMonitor:
     """A small node in the launcher's process: flight time from the frame ticks (for progress)."""
 
-    def __init__(self, domain_id: int):
+    def __init__(self, domain_id: int, namespace: str = ""):
         import rclpy
-        from f16_plant.ros.node_util import STREAM_QOS, network_safe_env
+        from f16_plant.ros.node_util import STREAM_QOS, network_safe_env, relative
         from f16_plant.ros.topics import FRAME, TRIM, ns_of, values_of
         from sensor_msgs.msg import JointState
 
@@ -210,16 +229,19 @@ class FlightMonitor:
         network_safe_env()
         self.ctx = rclpy.Context()
         rclpy.init(context=self.ctx, domain_id=domain_id)
-        self.node = rclpy.create_node("sil_monitor", context=self.ctx)
+        self.node = rclpy.create_node("sil_monitor", context=self.ctx, namespace=namespace or None)
         self.t_s, self.duration_s, self.warm = -1.0, None, 0.0
 
         def on_trim(m):
             d = values_of(m)
             self.duration_s, self.warm = d["duration_s"], d["warmup_s"]
 
-        self.node.create_subscription(JointState, TRIM, on_trim, STREAM_QOS)
+        self.node.create_subscription(JointState, relative(TRIM), on_trim, STREAM_QOS)
         self.node.create_subscription(
-            JointState, FRAME, lambda m: setattr(self, "t_s", ns_of(m.header.stamp) * 1e-9 - self.warm), 10
+            JointState,
+            relative(FRAME),
+            lambda m: setattr(self, "t_s", ns_of(m.header.stamp) * 1e-9 - self.warm),
+            10,
         )
         from rclpy.executors import SingleThreadedExecutor
 
@@ -243,7 +265,7 @@ def fly(launch: SilLaunch, *, timeout_s: float = 900.0, progress: bool = True, h
     {'wall_s': flight wall time, 'exit': codes, 'error': text or ''}."""
     from tqdm import tqdm
 
-    mon = FlightMonitor(launch.domain_id)
+    mon = FlightMonitor(launch.domain_id, launch.namespace)
     launch.start()
     bar = tqdm(
         total=None,
@@ -305,6 +327,12 @@ def parser() -> argparse.ArgumentParser:
     )
     ap.add_argument("--domain-id", type=int, default=None, help="ROS_DOMAIN_ID 1..101 (default: random)")
     ap.add_argument(
+        "--namespace",
+        default="",
+        help="ROS namespace of the whole graph, /clock included (default: the root); two flights "
+        "under two namespaces share a domain without mixing",
+    )
+    ap.add_argument(
         "--bringup", type=Path, default=None, help="bring-up description (default: ros_ws/bringup.yaml)"
     )
     ap.add_argument("--schedule", type=Path, default=None, help="gain schedule YAML for the controller")
@@ -336,6 +364,7 @@ def main(argv: list[str] | None = None) -> int:
             record=not args.no_record,
             bringup=args.bringup,
             params=params,
+            namespace=args.namespace,
         )
     except (ScenarioError, ValueError) as e:
         print(f"f16-sil: {e}", file=sys.stderr)

@@ -6,7 +6,8 @@ bytes (no deserialisation) and writing them to a rosbag2 directory (MCAP storage
 metadata.yaml). The log time of a message is the sim time at which it was published: the
 /clock value last published before it, matched on the DDS source timestamps (all nodes share
 the host's clock), so a recorder that lags does not shift the log times. The bag is closed on
-SIGINT / SIGTERM; the per-topic counts go to ``counts_file``.
+SIGINT / SIGTERM; the per-topic counts go to ``counts_file``. Under a namespace it records that
+graph's topics (and /rosout) only, under their fully qualified names.
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ import json
 from collections import Counter
 from pathlib import Path
 
-from f16_plant.ros.node_util import NodeStartError, declare, main
+from f16_plant.ros.node_util import NodeStartError, declare, flight_topic, main
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import deserialize_message
@@ -43,10 +44,12 @@ class RecorderNode(Node):
         self.writer = Writer(bag, version=9, storage_plugin=StoragePlugin.MCAP)
         self.writer.open()
         self.conns, self.subs, self.counts, self.pending = {}, {}, Counter(), []
+        self.ns_prefix = self.get_namespace().rstrip("/") + "/"  # record this graph's topics only
         self.clock_src: list[int] = []  # DDS source timestamps (ns) of the /clock messages
         self.clock_sim: list[int] = []  # and their sim times (ns)
+        self.clock_topic = self.ns_prefix + "clock"  # the graph's /clock (namespace-relative)
         self._subscribe(
-            "/clock",
+            self.clock_topic,
             "rosgraph_msgs/msg/Clock",
             QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE),
         )
@@ -56,6 +59,8 @@ class RecorderNode(Node):
     def _discover(self) -> None:
         for topic, types in self.get_topic_names_and_types():
             if topic in self.subs or not types:
+                continue
+            if flight_topic(topic, self.ns_prefix) is None:   # another graph's (namespace) topic
                 continue
             if types[0] not in self.ts.types:
                 self.get_logger().warning(f"{topic}: type {types[0]} unknown to the typestore, not recorded")
@@ -93,7 +98,7 @@ class RecorderNode(Node):
     def _take(self, topic: str, data: bytes, info: dict) -> None:
         src = int(info["source_timestamp"])
         self.counts[topic] += 1
-        if topic != "/clock":
+        if topic != self.clock_topic:
             self.pending.append((src, topic, data))
             return
         c = deserialize_message(data, Clock).clock

@@ -83,9 +83,39 @@ def declare(
     return node.declare_parameter(name, default, d).value
 
 
+GLOBAL_TOPICS = frozenset({"/rosout", "/parameter_events"})
+
+
+def relative(topic: str) -> str:
+    """The flight topic ``topic`` ("/sensors/imu", the canonical name the code and the README use)
+    as a name relative to the node's namespace ("sensors/imu"), so a graph launched under a
+    namespace (``f16-sil --namespace``) keeps all its topics, /clock included, to itself; the
+    ROS-wide /rosout and /parameter_events stay absolute. In the root namespace nothing changes."""
+    return topic if topic in GLOBAL_TOPICS or not topic.startswith("/") else topic[1:]
+
+
+def flight_topic(name: str, namespace: str) -> str | None:
+    """The canonical flight name of the fully qualified ``name`` in a graph under ``namespace``
+    ("/a/sensors/imu" under "/a": "/sensors/imu"); global topics unchanged; None when the topic
+    belongs to another namespace."""
+    if name in GLOBAL_TOPICS:
+        return name
+    ns = namespace.rstrip("/")
+    if not ns:
+        return name
+    return name[len(ns):] if name.startswith(ns + "/") else None
+
+
 class CountingNode(Node):
-    """A Node that counts what it publishes per topic (``published``) and writes the counts to
-    the JSON file of its ``counts_file`` parameter when it closes."""
+    """A Node of the flight graph: its topics are namespace-relative (``relative``; the sim-time
+    /clock subscription too), and it counts what it publishes per canonical topic name
+    (``published``), written to the JSON file of its ``counts_file`` parameter when it closes."""
+
+    def create_publisher(self, msg_type, topic, *args, **kw):
+        return super().create_publisher(msg_type, relative(topic), *args, **kw)
+
+    def create_subscription(self, msg_type, topic, *args, **kw):
+        return super().create_subscription(msg_type, relative(topic), *args, **kw)
 
     def __init__(self, name: str, **kw):
         super().__init__(name, **kw)
