@@ -153,8 +153,10 @@ def test_two_namespaced_flights_share_a_domain_without_mixing(tmp_path, domain_i
     launches = {ns: SilLaunch("sil_default", tmp_path / ns, domain_id=domain_id, namespace=ns)
                 for ns in ("f16a", "f16b")}
     res = {}
-    threads = [threading.Thread(target=lambda ns=ns, lc=lc: res.setdefault(ns, fly(lc, progress=False)))
-               for ns, lc in launches.items()]
+    def fly_one(ns, lc):
+        res[ns] = fly(lc, progress=False, timeout_s=300)   # about 40 s for both here
+
+    threads = [threading.Thread(target=fly_one, args=item) for item in launches.items()]
     for t in threads:
         t.start()
     for t in threads:
