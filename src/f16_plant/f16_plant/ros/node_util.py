@@ -106,6 +106,15 @@ def flight_topic(name: str, namespace: str) -> str | None:
     return name[len(ns):] if name.startswith(ns + "/") else None
 
 
+def subscribed(node: Node, topic: str, who: str) -> bool:
+    """Whether ``topic`` (canonical name) has its subscribers in ``node``'s namespace: ``who`` a
+    count, or node names joined by '+'."""
+    if who.isdigit():
+        return node.count_subscribers(relative(topic)) >= int(who)
+    subs = node.get_subscriptions_info_by_topic(relative(topic))
+    return set(who.split("+")) <= {i.node_name for i in subs if i.node_namespace == node.get_namespace()}
+
+
 class CountingNode(Node):
     """A Node of the flight graph: its topics are namespace-relative (``relative``; the sim-time
     /clock subscription too), and it counts what it publishes per canonical topic name

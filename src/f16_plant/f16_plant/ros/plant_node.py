@@ -32,6 +32,7 @@ from f16_plant.ros.node_util import (
     declare,
     main,
     relative,
+    subscribed,
     timing_stats,
 )
 from f16_plant.ros.topics import (
@@ -269,18 +270,11 @@ class PlantNode(CountingNode):
         if self.mode == "lockstep" and ns == self.tick_ns:
             self._advance_frame()
 
-    def _subscribed(self, topic: str, who: str) -> bool:
-        """``who``: a count, or node names joined by '+' that must have subscribed ``topic``."""
-        if who.isdigit():
-            return self.count_subscribers(relative(topic)) >= int(who)
-        subs = self.get_subscriptions_info_by_topic(relative(topic))
-        return set(who.split("+")) <= {i.node_name for i in subs if i.node_namespace == self.get_namespace()}
-
     def _on_timer(self) -> None:
         if self.done:
             return
         if self.sim is None:
-            ok = all(self._subscribed(t, who) for t, who in self.ready)
+            ok = all(subscribed(self, t, who) for t, who in self.ready)
             ok = ok and self.count_publishers(relative(COMMAND))
             if ok and self.ready_wall is None:
                 self.ready_wall = time.monotonic()
