@@ -175,3 +175,34 @@ def test_two_namespaced_flights_share_a_domain_without_mixing(tmp_path, domain_i
         assert len(s["t_s"]) == 1600
         for k in ("nz_g", "elevator_cmd_rad", "alpha_used_rad"):
             np.testing.assert_allclose(s[k], r[k], rtol=1e-9, atol=0, err_msg=f"{ns} {k}")
+
+
+@pytest.mark.slow
+def test_a_second_flight_in_a_busy_domain_and_namespace_is_refused(tmp_path, domain_id):
+    """Issue 13 (isolation): while one flight runs, a second one in the same domain and
+    namespace is refused before it starts any node (FlightConflictError; f16-sil exits 2); the
+    first flight is not disturbed."""
+    import threading
+
+    from f16_bringup.launcher import FlightConflictError
+
+    first = SilLaunch("sil_default", tmp_path / "a", domain_id=domain_id)
+    res = {}
+    t = threading.Thread(target=lambda: res.setdefault("a", fly(first, progress=False, timeout_s=300)))
+    t.start()
+    try:
+        deadline = time.monotonic() + 120
+        while not (first.out / "logs" / "plant.log").exists() or "trimmed" not in (
+                first.out / "logs" / "plant.log").read_text():
+            assert time.monotonic() < deadline
+            time.sleep(0.2)
+        second = SilLaunch("sil_default", tmp_path / "b", domain_id=domain_id)
+        busy = f"domain {domain_id}, namespace '/' already has a flight"
+        with pytest.raises(FlightConflictError, match=busy):
+            fly(second, progress=False, timeout_s=120)
+        assert not second.procs                         # nothing was started
+    finally:
+        t.join(timeout=600)
+    assert res["a"]["error"] == "", res["a"]["error"]
+    s, r = flight_signals(read_bag(first.bag)), run(load_scenario("sil_default"))
+    np.testing.assert_allclose(s["nz_g"], r["nz_g"], rtol=1e-9, atol=0)

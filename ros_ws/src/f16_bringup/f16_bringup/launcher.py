@@ -216,6 +216,13 @@ class SilLaunch:
         return tot
 
 
+DISCOVERY_S = 1.0   # wall time the launcher listens for another flight before it starts its own
+
+
+class FlightConflictError(ValueError):
+    """Another flight already runs in the chosen domain and namespace."""
+
+
 class FlightMonitor:
     """A small node in the launcher's process: flight time from the frame ticks (for progress)."""
 
@@ -251,6 +258,21 @@ class FlightMonitor:
     def spin(self, timeout_s: float) -> None:
         self.ex.spin_once(timeout_sec=timeout_s)
 
+    def flight_in_progress(self, discovery_s: float = DISCOVERY_S) -> str:
+        """After ``discovery_s`` of discovery: '' or who already flies in this domain and
+        namespace (a node publishing its /plant/frame or /clock)."""
+        from f16_plant.ros.node_util import relative
+        from f16_plant.ros.topics import CLOCK, FRAME
+
+        end = time.monotonic() + discovery_s
+        while time.monotonic() < end:
+            self.spin(0.05)
+        for topic in (FRAME, CLOCK):
+            pubs = self.node.get_publishers_info_by_topic(relative(topic))
+            if pubs:
+                return f"{pubs[0].node_namespace.rstrip('/')}/{pubs[0].node_name} publishes {topic}"
+        return ""
+
     def close(self) -> None:
         import rclpy
 
@@ -266,6 +288,13 @@ def fly(launch: SilLaunch, *, timeout_s: float = 900.0, progress: bool = True, h
     from tqdm import tqdm
 
     mon = FlightMonitor(launch.domain_id, launch.namespace)
+    busy = mon.flight_in_progress()
+    if busy:
+        mon.close()
+        raise FlightConflictError(
+            f"domain {launch.domain_id}, namespace '{launch.namespace or '/'}' already has a flight "
+            f"({busy}); choose another --domain-id or --namespace"
+        )
     launch.start()
     bar = tqdm(
         total=None,
@@ -373,7 +402,11 @@ def main(argv: list[str] | None = None) -> int:
         f"f16-sil: {sc.name} ({sc.description}); {len(launch.specs)} processes, domain {launch.domain_id}, "
         f"{args.mode}; output {launch.out}/"
     )
-    res = fly(launch, timeout_s=args.timeout_s, progress=not args.quiet)
+    try:
+        res = fly(launch, timeout_s=args.timeout_s, progress=not args.quiet)
+    except FlightConflictError as e:
+        print(f"f16-sil: {e}", file=sys.stderr)
+        return 2
     if res["error"]:
         print(f"f16-sil: {res['error']}", file=sys.stderr)
         return 1
