@@ -23,6 +23,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import yaml
+from f16_plant.cli.entry import cli_entry
 
 
 def default_ws() -> Path:
@@ -373,10 +374,8 @@ def parser() -> argparse.ArgumentParser:
     return ap
 
 
+@cli_entry("f16-sil")
 def main(argv: list[str] | None = None) -> int:
-    from f16_plant.threads import limit_math_threads
-
-    limit_math_threads()
     args = parser().parse_args(argv)
     from f16_sim.scenario import ScenarioError, load_scenario
 

@@ -14,6 +14,7 @@ from pathlib import Path
 
 from f16_fcs.schedule import DEFAULT_SCHEDULE, ScheduleError
 from f16_plant.cli.common import add_batch_args, check_count
+from f16_plant.cli.entry import cli_entry
 
 from f16_design.config import DEFAULT_DESIGN, ConfigError
 
@@ -33,10 +34,8 @@ def parser() -> argparse.ArgumentParser:
     return p
 
 
+@cli_entry("f16-clear")
 def main(argv: list[str] | None = None) -> int:
-    from f16_plant.threads import limit_math_threads
-
-    limit_math_threads()
     args = parser().parse_args(argv)
     check_count(parser(), "jobs", args.jobs, 1, 64)
     check_count(parser(), "points", args.points, 1, 100_000)

@@ -9,6 +9,7 @@ import sys
 from pathlib import Path
 
 from f16_fcs.schedule import DEFAULT_SCHEDULE
+from f16_plant.cli.entry import cli_entry
 
 from f16_design.config import DEFAULT_DESIGN, ConfigError
 from f16_design.grid import DEFAULT_GRID
@@ -33,10 +34,8 @@ def parser() -> argparse.ArgumentParser:
     return p
 
 
+@cli_entry("f16-design")
 def main(argv: list[str] | None = None) -> int:
-    from f16_plant.threads import limit_math_threads
-
-    limit_math_threads()
     args = parser().parse_args(argv)
     if args.jobs < 1:
         parser().error("--jobs must be at least 1")

@@ -8,6 +8,7 @@ import sys
 import numpy as np
 
 from f16_plant.cli.common import add_condition_args, params_from_args, trim_from_args, trim_table
+from f16_plant.cli.entry import cli_entry
 from f16_plant.linearize import linearize
 from f16_plant.modes import lateral_modes, longitudinal_modes
 from f16_plant.status import EnvelopeError
@@ -20,10 +21,8 @@ def _matrix(name: str, m: np.ndarray, rows, cols) -> str:
                                          max_line_width=120)
 
 
+@cli_entry("f16-linearize")
 def main(argv: list[str] | None = None) -> int:
-    from f16_plant.threads import limit_math_threads
-
-    limit_math_threads()
     p = argparse.ArgumentParser(prog="f16-linearize",
                                 description=__doc__.split(":", 1)[1].strip())
     add_condition_args(p)

@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 
 from f16_plant.cli.common import add_condition_args, params_from_args, trim_from_args, trim_table
+from f16_plant.cli.entry import cli_entry
 from f16_plant.plant import F16Plant, TimeHistory
 from f16_plant.state import U_DE
 from f16_plant.status import EnvelopeError, describe
@@ -58,10 +59,8 @@ def plot(th: TimeHistory, path: Path, title: str) -> None:
     plt.close(fig)
 
 
+@cli_entry("f16-open-loop")
 def main(argv: list[str] | None = None) -> int:
-    from f16_plant.threads import limit_math_threads
-
-    limit_math_threads()
     p = argparse.ArgumentParser(prog="f16-open-loop", description=__doc__.split(":", 1)[1].strip())
     add_condition_args(p)
     p.add_argument("--duration-s", type=float, default=60.0, help="flight time, s (default 60)")

@@ -7,14 +7,13 @@ import json
 import sys
 
 from f16_plant.cli.common import add_condition_args, params_from_args, trim_from_args, trim_table
+from f16_plant.cli.entry import cli_entry
 from f16_plant.status import EnvelopeError, describe
 from f16_plant.trim import TrimError
 
 
+@cli_entry("f16-trim")
 def main(argv: list[str] | None = None) -> int:
-    from f16_plant.threads import limit_math_threads
-
-    limit_math_threads()
     p = argparse.ArgumentParser(prog="f16-trim", description=__doc__.split(":", 1)[1].strip())
     add_condition_args(p)
     p.add_argument("--json", metavar="PATH", help="write the trim (SI, rad, plus _deg copies) as JSON")

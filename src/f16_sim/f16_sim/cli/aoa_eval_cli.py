@@ -9,6 +9,8 @@ import json
 import math
 from pathlib import Path
 
+from f16_plant.cli.entry import cli_entry
+
 
 def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="f16-aoa-eval", description=__doc__)
@@ -52,10 +54,8 @@ def plot(r, path: Path, threshold_deg: float) -> None:
     plt.close(fig)
 
 
+@cli_entry("f16-aoa-eval")
 def main(argv: list[str] | None = None) -> int:
-    from f16_plant.threads import limit_math_threads
-
-    limit_math_threads()
     args = parser().parse_args(argv)
     from f16_estimator.estimator import load_estimator_settings
     from tqdm import tqdm

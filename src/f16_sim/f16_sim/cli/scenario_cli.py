@@ -9,6 +9,8 @@ import math
 import sys
 from pathlib import Path
 
+from f16_plant.cli.entry import cli_entry
+
 
 def parser() -> argparse.ArgumentParser:
     from f16_sim.scenario import shipped
@@ -27,10 +29,8 @@ def parser() -> argparse.ArgumentParser:
     return p
 
 
+@cli_entry("f16-scenario")
 def main(argv: list[str] | None = None) -> int:
-    from f16_plant.threads import limit_math_threads
-
-    limit_math_threads()
     args = parser().parse_args(argv)
     import numpy as np
     from f16_fcs.schedule import DEFAULT_SCHEDULE, ScheduleError, load_schedule

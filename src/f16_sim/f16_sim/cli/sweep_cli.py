@@ -11,6 +11,7 @@ import sys
 from pathlib import Path
 
 from f16_plant.cli.common import add_batch_args, check_count
+from f16_plant.cli.entry import cli_entry
 
 
 def parser() -> argparse.ArgumentParser:
@@ -25,10 +26,8 @@ def parser() -> argparse.ArgumentParser:
     return p
 
 
+@cli_entry("f16-sweep")
 def main(argv: list[str] | None = None) -> int:
-    from f16_plant.threads import limit_math_threads
-
-    limit_math_threads()
     args = parser().parse_args(argv)
     check_count(parser(), "jobs", args.jobs, 1, 64)
     check_count(parser(), "points", args.points, 1, 10_000)

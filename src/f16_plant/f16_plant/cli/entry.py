@@ -1,0 +1,29 @@
+"""What every command-line tool of the stack does around its ``main``: one math-library thread
+(``f16_plant.threads``), and Ctrl-C (SIGINT) ends it with one line and exit status 130, never a
+traceback (issue 13)."""
+
+from __future__ import annotations
+
+import functools
+import sys
+from collections.abc import Callable
+
+
+def cli_entry(prog: str) -> Callable:
+    """Decorator for ``main(argv=None) -> int`` of the tool ``prog``."""
+
+    def wrap(main: Callable) -> Callable:
+        @functools.wraps(main)
+        def run(argv: list[str] | None = None) -> int:
+            from f16_plant.threads import limit_math_threads
+
+            limit_math_threads()
+            try:
+                return main(argv)
+            except KeyboardInterrupt:
+                print(f"{prog}: interrupted", file=sys.stderr)
+                return 130
+
+        return run
+
+    return wrap

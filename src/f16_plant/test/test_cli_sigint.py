@@ -1,0 +1,32 @@
+"""Ctrl-C in a long command-line job (issue 13): one line naming the tool, exit status 130, no
+traceback, for a tool that runs worker-free (f16-sweep --jobs 1) and one that runs the design."""
+
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+JOBS = {
+    "f16-sweep": ["f16_sim.cli.sweep_cli", "--jobs", "1", "--quiet", "--out", "{tmp}/sweep"],
+    "f16-design": ["f16_design.cli.design_cli", "--jobs", "1", "--quiet", "--no-report", "--schedule",
+                   "{tmp}/gs.yaml"],
+}
+
+
+@pytest.mark.parametrize("tool", sorted(JOBS))
+def test_sigint_ends_a_long_job_with_one_line_and_130(tool, tmp_path):
+    module, *args = JOBS[tool]
+    argv = [a.format(tmp=tmp_path) for a in args]
+    code = f"import sys; from {module} import main; sys.exit(main({argv!r}))"
+    env = dict(os.environ, OPENBLAS_NUM_THREADS="1", PYTHONUNBUFFERED="1")
+    p = subprocess.Popen([sys.executable, "-c", code], env=env, stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, text=True)
+    time.sleep(6.0)                       # well inside the job (tens of seconds on one core)
+    assert p.poll() is None, p.communicate()
+    p.send_signal(signal.SIGINT)
+    out, err = p.communicate(timeout=120)
+    assert p.returncode == 130, (out, err)
+    assert "Traceback" not in err and err.strip().splitlines()[-1] == f"{tool}: interrupted", err
