@@ -20,11 +20,12 @@ JOBS = {
 def test_sigint_ends_a_long_job_with_one_line_and_130(tool, tmp_path):
     module, *args = JOBS[tool]
     argv = [a.format(tmp=tmp_path) for a in args]
-    code = f"import sys; from {module} import main; sys.exit(main({argv!r}))"
+    code = f"import sys; from {module} import main; print('READY', flush=True); sys.exit(main({argv!r}))"
     env = dict(os.environ, OPENBLAS_NUM_THREADS="1", PYTHONUNBUFFERED="1")
     p = subprocess.Popen([sys.executable, "-c", code], env=env, stdout=subprocess.PIPE,
                          stderr=subprocess.PIPE, text=True)
-    time.sleep(6.0)                       # well inside the job (tens of seconds on one core)
+    assert p.stdout.readline().strip() == "READY"    # imported: main runs from here on
+    time.sleep(3.0)                                   # inside the job (tens of seconds on one core)
     assert p.poll() is None, p.communicate()
     p.send_signal(signal.SIGINT)
     out, err = p.communicate(timeout=120)
