@@ -9,6 +9,16 @@ import sys
 from collections.abc import Callable
 
 
+def _interrupted(e: BaseException) -> bool:
+    """A KeyboardInterrupt, also when it arrived inside a numba-compiled call (numba re-raises it
+    as "SystemError: CPUDispatcher(...) returned a result with an exception set")."""
+    while e is not None:
+        if isinstance(e, KeyboardInterrupt):
+            return True
+        e = e.__cause__ or e.__context__
+    return False
+
+
 def cli_entry(prog: str) -> Callable:
     """Decorator for ``main(argv=None) -> int`` of the tool ``prog``."""
 
@@ -20,7 +30,9 @@ def cli_entry(prog: str) -> Callable:
             limit_math_threads()
             try:
                 return main(argv)
-            except KeyboardInterrupt:
+            except (KeyboardInterrupt, SystemError) as e:
+                if not _interrupted(e):
+                    raise
                 print(f"{prog}: interrupted", file=sys.stderr)
                 return 130
 
