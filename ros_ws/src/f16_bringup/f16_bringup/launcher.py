@@ -217,7 +217,8 @@ class SilLaunch:
         return tot
 
 
-DISCOVERY_S = 1.0   # wall time the launcher listens for another flight before it starts its own
+DISCOVERY_S = 3.0   # wall time the launcher listens for another flight before it starts its own
+#                     (stops at the first one found; 1 s missed a running flight on a loaded machine)
 
 
 class FlightConflictError(ValueError):
@@ -268,10 +269,10 @@ class FlightMonitor:
         end = time.monotonic() + discovery_s
         while time.monotonic() < end:
             self.spin(0.05)
-        for topic in (FRAME, CLOCK):
-            pubs = self.node.get_publishers_info_by_topic(relative(topic))
-            if pubs:
-                return f"{pubs[0].node_namespace.rstrip('/')}/{pubs[0].node_name} publishes {topic}"
+            for topic in (FRAME, CLOCK):
+                pubs = self.node.get_publishers_info_by_topic(relative(topic))
+                if pubs:
+                    return f"{pubs[0].node_namespace.rstrip('/')}/{pubs[0].node_name} publishes {topic}"
         return ""
 
     def close(self) -> None:
