@@ -298,3 +298,22 @@ def test_start_only_parameters_refuse_a_change_mid_flight(domain_id):
                 res = node.set_parameters([Parameter(p, value=old)])[0]
                 assert not res.successful, (name, p)
                 assert node.get_parameter(p).value == old
+
+
+@pytest.mark.slow
+def test_the_bag_carries_qos_and_type_hashes(sil_default):
+    """Issue 12 (item 7): every topic's metadata has its publishers' QoS as discovered (reliability,
+    durability, deadlines; history and depth are not in DDS discovery, as with ``ros2 bag record``),
+    so a replay restores the latched /plant/trim, and a RIHS01 type hash."""
+    from rosbags.highlevel import AnyReader
+    from rosbags.interfaces import QosDurability, QosReliability
+
+    with AnyReader([sil_default["bag"]]) as r:
+        conns = {c.topic: c for c in r.connections}
+    for topic, c in conns.items():
+        assert c.ext.offered_qos_profiles, topic
+        assert c.digest.startswith("RIHS01_"), (topic, c.digest)
+    trim = conns["/plant/trim"].ext.offered_qos_profiles[0]
+    assert trim.durability == QosDurability.TRANSIENT_LOCAL and trim.reliability == QosReliability.RELIABLE
+    imu = conns["/sensors/imu"].ext.offered_qos_profiles[0]   # history / depth: not in DDS discovery
+    assert imu.reliability == QosReliability.RELIABLE

@@ -5,7 +5,9 @@ publishers (reliable / transient local only if all of them are), taking the seri
 bytes (no deserialisation) and writing them to a rosbag2 directory (MCAP storage +
 metadata.yaml). The log time of a message is the sim time at which it was published: the
 /clock value last published before it, matched on the DDS source timestamps (all nodes share
-the host's clock), so a recorder that lags does not shift the log times. The bag is closed on
+the host's clock), so a recorder that lags does not shift the log times. Each topic's metadata
+carries its publishers' QoS (``offered_qos_profiles``, so a replay restores latched topics) and
+its type hash (RIHS01, from the rosbags typestore). The bag is closed on
 SIGINT / SIGTERM; the per-topic counts go to ``counts_file``. Under a namespace it records that
 graph's topics (and /rosout) only, under their fully qualified names.
 """
@@ -22,9 +24,23 @@ from f16_plant.ros.node_util import NodeStartError, declare, flight_topic, main
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import deserialize_message
+from rosbags.interfaces import Qos, QosDurability, QosHistory, QosLiveliness, QosReliability, QosTime
 from rosbags.rosbag2 import StoragePlugin, Writer
 from rosbags.typesys import Stores, get_typestore
 from rosgraph_msgs.msg import Clock
+
+
+def bag_qos(q: QoSProfile) -> Qos:
+    """An rclpy QoS profile as rosbag2's ``offered_qos_profiles`` entry (the enums share their
+    numbering; an unset duration is rosbag2's 'infinite', 0 s)."""
+    def t(d) -> QosTime:
+        ns = int(getattr(d, "nanoseconds", 0))
+        return QosTime(ns // 1_000_000_000, ns % 1_000_000_000)
+
+    return Qos(QosHistory(int(q.history)), int(q.depth), QosReliability(int(q.reliability)),
+               QosDurability(int(q.durability)), t(q.deadline), t(q.lifespan),
+               QosLiveliness(int(q.liveliness)), t(q.liveliness_lease_duration),
+               bool(q.avoid_ros_namespace_conventions))
 
 
 class RecorderNode(Node):
@@ -74,7 +90,8 @@ class RecorderNode(Node):
             self._subscribe(
                 topic,
                 types[0],
-                QoSProfile(
+                offered=[bag_qos(p.qos_profile) for p in pubs],
+                qos=QoSProfile(
                     history=HistoryPolicy.KEEP_LAST,
                     depth=1000,
                     reliability=ReliabilityPolicy.RELIABLE if rel else ReliabilityPolicy.BEST_EFFORT,
@@ -82,8 +99,9 @@ class RecorderNode(Node):
                 ),
             )
 
-    def _subscribe(self, topic: str, type_name: str, qos: QoSProfile) -> None:
-        self.conns[topic] = self.writer.add_connection(topic, type_name, typestore=self.ts)
+    def _subscribe(self, topic: str, type_name: str, qos: QoSProfile, offered: list | None = None) -> None:
+        self.conns[topic] = self.writer.add_connection(topic, type_name, typestore=self.ts,
+                                                       offered_qos_profiles=offered or [bag_qos(qos)])
         self.subs[topic] = self.create_subscription(
             self._msg_class(type_name), topic, functools.partial(self._take, topic), qos, raw=True
         )
