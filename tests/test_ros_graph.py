@@ -156,7 +156,7 @@ def test_nan_and_out_of_range_messages_are_rejected(tmp_path, domain_id):
     with InProcessGraph(sc, domain_id, bag_dir=bag) as g:
         g.run(timeout_s=300, hook=hook)
         assert g.plant.done and not g.plant.sim.aborted
-        assert g.plant.rejected == 2
+        assert g.plant.cmds.rejected == 2
         rejected = g.nodes["controller"].fcs.status.rejected_total["vt_mps"]
     assert 8 <= rejected <= 14  # 5 NaN + 5 biased 100-Hz samples, each held until the next
     msgs = read_bag(bag)

@@ -36,7 +36,9 @@ def test_launcher_flies_the_default_scenario(tmp_path, ros_env, domain_id):
     ]
     p = subprocess.run(cmd, env=ros_env, capture_output=True, text=True, timeout=900)
     assert p.returncode == 0, p.stdout[-3000:] + p.stderr[-3000:]
-    assert "counts match: yes" in p.stdout
+    assert "counts match: yes" in p.stdout and "did not fly the law" not in p.stdout
+    plant = json.loads((out / "counts" / "plant_timing.json").read_text())
+    assert (plant["applied_commands"], plant["dropped_commands"], plant["rejected_commands"]) == (1600, 0, 0)
     for f in ("flight.png", "metrics.json", "summary.md"):
         assert (out / f).is_file(), f
     meta = (out / "bag" / "metadata.yaml").read_text()  # written when the recorder closed the bag

@@ -418,9 +418,14 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     from f16_bringup.report import write_report
 
-    summary = write_report(launch.bag, sc, launch.out, published=launch.published(), wall_s=res["wall_s"])
+    stats_file = launch.out / "counts" / "plant_timing.json"
+    plant_stats = json.loads(stats_file.read_text()) if stats_file.exists() else None
+    summary = write_report(launch.bag, sc, launch.out, published=launch.published(), wall_s=res["wall_s"],
+                           plant_stats=plant_stats)
     print(summary["text"])
-    return 0 if summary["counts_match"] else 1
+    for p in summary["problems"]:
+        print(f"f16-sil: {p}", file=sys.stderr)
+    return 0 if summary["counts_match"] and not summary["problems"] else 1
 
 
 if __name__ == "__main__":

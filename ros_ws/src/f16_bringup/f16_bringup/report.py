@@ -20,9 +20,29 @@ from f16_sim.scenario import Scenario
 from f16_bringup.bag import bag_counts, flight_signals, read_bag, sensor_latency
 from f16_plant import nominal
 
+FAILSAFE_MAX_FRACTION = 0.10   # a flight that held failsafe longer than this did not fly the law
+
+
+def flight_problems(failsafe_frames: int, frames: int, plant: dict | None) -> list[str]:
+    """Why a flight that completed still did not fly the law (empty: it did): no command ever
+    applied, commands dropped or rejected by the plant, failsafe held for more than
+    ``FAILSAFE_MAX_FRACTION`` of the frames."""
+    out = []
+    if plant is not None:
+        if plant.get("applied_commands", 0) == 0:
+            out.append("the plant applied no command at all")
+        for k in ("dropped_commands", "rejected_commands"):
+            if plant.get(k, 0):
+                out.append(f"the plant {k.split('_')[0]} {plant[k]} commands")
+    if frames and failsafe_frames > FAILSAFE_MAX_FRACTION * frames:
+        out.append(f"the controller held failsafe in {failsafe_frames} of {frames} frames "
+                   f"(more than {FAILSAFE_MAX_FRACTION:.0%})")
+    return out
+
 
 def write_report(
-    bag: Path, sc: Scenario, out: Path, *, published: dict[str, int] | None = None, wall_s: float = math.nan
+    bag: Path, sc: Scenario, out: Path, *, published: dict[str, int] | None = None, wall_s: float = math.nan,
+    plant_stats: dict | None = None,
 ) -> dict:
     msgs = read_bag(bag)
     r = RunResult(sc, flight_signals(msgs), wall_time_s=wall_s)
@@ -84,7 +104,14 @@ def write_report(
     lines += [
         f"| {k} | {m[k]:.4g} |" if isinstance(m[k], float) else f"| {k} | {m[k]} |" for k in keys if k in m
     ]
+    if plant_stats is not None:
+        lines += ["", "| plant: commands | count |", "|---|---|"]
+        lines += [f"| {k.replace('_commands', '')} | {plant_stats.get(k, 0)} |"
+                  for k in ("applied_commands", "rejected_commands", "dropped_commands", "replayed_commands")]
+    problems = flight_problems(m["failsafe_frames"], len(r["t_s"]), plant_stats)
+    m["problems"] = problems
+    lines += [f"\n**This flight did not fly the law: {p}.**" for p in problems]
     lines += ["", f"counts match: {'yes' if match else 'NO'}; figure {png.name}; bag {bag}"]
     text = "\n".join(lines) + "\n"
     (out / "summary.md").write_text(text)
-    return {"metrics": m, "counts_match": match, "text": text}
+    return {"metrics": m, "counts_match": match, "text": text, "problems": problems}

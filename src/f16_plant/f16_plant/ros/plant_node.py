@@ -22,6 +22,7 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 from std_msgs.msg import String
 
+from f16_plant.command_ledger import CommandLedger
 from f16_plant.ros.injection import TRANSPORT_FAULTS, parse_faults, parse_injection, transport_fault_active
 from f16_plant.ros.node_util import (
     CLOCK_QOS,
@@ -117,9 +118,9 @@ class PlantNode(CountingNode):
         self.publisher(JointState, TRUTH, LOG_QOS)
         self.create_subscription(JointState, COMMAND, self._on_command, STREAM_QOS)
         self.create_subscription(String, INJECT, self._on_inject, STREAM_QOS)
-        self.sim, self.done, self.rejected = None, False, 0
+        self.sim, self.done = None, False
         self.warm_ns = round(WARMUP_S * 1e9)
-        self.pending: dict[int, np.ndarray] = {}
+        self.cmds = CommandLedger(window_ns=10 * round(self.frame_s * 1e9))  # applied / rejected / late
         self.outbox: list = []
         self.released = {t.name: 0 for t in SENSOR_TOPICS}  # latest release time (ns) per topic
         self.last = {t.name: [-1, 0] for t in SENSOR_TOPICS}  # last stamp ns, count published
@@ -226,7 +227,7 @@ class PlantNode(CountingNode):
         if sim.i >= self.n_steps or sim.aborted:
             self.done = True
             self.get_logger().info(
-                f"flight done at t = {sim.t_s:.2f} s {sim.aborted}; rejected commands: {self.rejected}"
+                f"flight done at t = {sim.t_s:.2f} s {sim.aborted}; commands {self.cmds.stats()}"
             )
             if self.exit_when_done:
                 self.finished = True     # main() exits after this callback, nothing raised through rclpy
@@ -241,8 +242,8 @@ class PlantNode(CountingNode):
         self.wall_ticks.append(self.tick_wall)
 
     def _advance_frame(self) -> None:
-        for ns in sorted(k for k in self.pending if k <= self.tick_ns):  # by the frame they answer
-            self.sim.command(round((ns - self.warm_ns) / self.dt_ns) * self.dt_s, self.pending.pop(ns))
+        for ns, cmd in self.cmds.due(self.tick_ns):  # by the frame they answer
+            self.sim.command(round((ns - self.warm_ns) / self.dt_ns) * self.dt_s, cmd)
         for _ in range(self.sim.ratio):
             if not self.sim.advance():
                 break
@@ -258,15 +259,17 @@ class PlantNode(CountingNode):
             cmd, why = None, f"malformed ({e})"
         if why or self.sim is None or self.done:
             if why:
-                self.rejected += 1
+                self.cmds.rejected += 1
                 self.get_logger().error(
                     f"rejected command stamped {ns * 1e-9:.3f} s: {why}; the last one holds"
                 )
             return
         if ns == self.tick_ns:
             self.cmd_latency_s.append(time.monotonic() - self.tick_wall)
-        if ns > self.tick_ns - round(self.frame_s * 1e9) * 10:  # not history replayed to us
-            self.pending[ns] = cmd
+        if not self.cmds.offer(ns, cmd, self.tick_ns) and self.cmds.dropped:
+            self.get_logger().warning(f"dropped {self.cmds.dropped} late commands so far (stamped "
+                                      f"{ns * 1e-9:.3f} s at tick {self.tick_ns * 1e-9:.3f} s)",
+                                      throttle_duration_sec=1.0)
         if self.mode == "lockstep" and ns == self.tick_ns:
             self._advance_frame()
 
@@ -303,7 +306,7 @@ class PlantNode(CountingNode):
     def close(self) -> None:
         super().close()
         if self.stats_file:
-            stats = timing_stats(self.wall_ticks, self.cmd_latency_s) | {"rejected_commands": self.rejected}
+            stats = timing_stats(self.wall_ticks, self.cmd_latency_s) | self.cmds.stats()
             Path(self.stats_file).write_text(json.dumps(stats, indent=1))
 
 

@@ -1,0 +1,19 @@
+"""The plant's command ledger (issue 13, no flight that lies): every command is applied, dropped
+as late, or recognised as replayed history, and counted."""
+
+from f16_plant.command_ledger import CommandLedger
+
+F = 10_000_000          # one 10 ms frame in ns
+
+
+def test_each_command_is_counted_once_by_its_fate():
+    led = CommandLedger(window_ns=10 * F)
+    assert led.offer(5 * F, "a", tick_ns=5 * F)
+    assert [ns for ns, _ in led.due(5 * F)] == [5 * F]
+    assert not led.offer(3 * F, "old", tick_ns=6 * F)           # before the last applied: history
+    assert not led.offer(20 * F, "late", tick_ns=31 * F)        # 11 frames late: dropped
+    assert led.offer(25 * F, "b", tick_ns=31 * F)               # 6 frames late: still applied
+    assert led.due(31 * F) == [(25 * F, "b")]
+    assert led.stats() == {"applied_commands": 2, "rejected_commands": 0, "dropped_commands": 1,
+                           "replayed_commands": 1}
+
