@@ -16,6 +16,7 @@ JOBS = {
 }
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("tool", sorted(JOBS))
 def test_sigint_ends_a_long_job_with_one_line_and_130(tool, tmp_path):
     module, *args = JOBS[tool]
