@@ -10,8 +10,6 @@ from concurrent.futures import ProcessPoolExecutor
 
 from f16_plant.threads import THREAD_ENV
 
-_THREAD_VARS = tuple(THREAD_ENV)
-
 
 @contextlib.contextmanager
 def process_pool(jobs: int):
@@ -19,8 +17,8 @@ def process_pool(jobs: int):
     processes each running a multi-threaded OpenBLAS on N cores run 3x slower (measured: 68 s vs
     20 s for the default envelope on 2 cores). The variables only act in a fresh interpreter,
     hence 'spawn', and they stay set while the pool may start workers."""
-    saved = {k: os.environ.get(k) for k in _THREAD_VARS}
-    os.environ.update({k: "1" for k in _THREAD_VARS})
+    saved = {k: os.environ.get(k) for k in THREAD_ENV}
+    os.environ.update(THREAD_ENV)
     try:
         with ProcessPoolExecutor(max_workers=jobs, mp_context=multiprocessing.get_context("spawn")) as ex:
             yield ex

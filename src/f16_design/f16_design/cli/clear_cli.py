@@ -8,7 +8,6 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import os
-import signal
 import sys
 from pathlib import Path
 
@@ -40,7 +39,6 @@ def main(argv: list[str] | None = None) -> int:
     check_count(parser(), "jobs", args.jobs, 1, 64)
     check_count(parser(), "points", args.points, 1, 100_000)
     check_count(parser(), "seed", args.seed, 0, 2 ** 63 - 1)
-    signal.signal(signal.SIGINT, signal.default_int_handler)
     from f16_fcs.schedule import load_schedule
 
     from f16_design.clearance import run_clearance
@@ -62,11 +60,7 @@ def main(argv: list[str] | None = None) -> int:
     except (ConfigError, ScheduleError, OSError) as e:
         print(f"f16-clear: {e}", file=sys.stderr)
         return 2
-    try:
-        run = run_clearance(args.schedule.resolve(), cfg, st, jobs=args.jobs, progress=not args.quiet)
-    except KeyboardInterrupt:
-        print("f16-clear: interrupted", file=sys.stderr)
-        return 130
+    run = run_clearance(args.schedule.resolve(), cfg, st, jobs=args.jobs, progress=not args.quiet)
     md = write_clearance_report(run, args.out)
     ins = run.inside
     n_pass = sum(p.passed for p in ins)

@@ -1,10 +1,12 @@
 """What every command-line tool of the stack does around its ``main``: one math-library thread
-(``f16_plant.threads``), and Ctrl-C (SIGINT) ends it with one line and exit status 130, never a
+(``f16_plant.threads``), and Ctrl-C (SIGINT, re-armed even where the parent shell ignores it,
+e.g. in a background job) ends it with one line and exit status 130, never a
 traceback (issue 13)."""
 
 from __future__ import annotations
 
 import functools
+import signal
 import sys
 from collections.abc import Callable
 
@@ -28,6 +30,7 @@ def cli_entry(prog: str) -> Callable:
             from f16_plant.threads import limit_math_threads
 
             limit_math_threads()
+            signal.signal(signal.SIGINT, signal.default_int_handler)  # even if the parent ignored it
             try:
                 return main(argv)
             except (KeyboardInterrupt, SystemError) as e:

@@ -6,7 +6,6 @@ sweep.csv and sweep.md. Exit 0 when every flight meets every criterion, 1 when o
 from __future__ import annotations
 
 import argparse
-import signal
 import sys
 from pathlib import Path
 
@@ -31,7 +30,6 @@ def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
     check_count(parser(), "jobs", args.jobs, 1, 64)
     check_count(parser(), "points", args.points, 1, 10_000)
-    signal.signal(signal.SIGINT, signal.default_int_handler)
     from f16_fcs.schedule import ScheduleError, load_schedule
 
     from f16_sim.sweep import points_from_clearance, run_sweep, write_sweep_report
@@ -46,12 +44,8 @@ def main(argv: list[str] | None = None) -> int:
     except (OSError, ValueError, KeyError, ScheduleError) as e:
         print(f"f16-sweep: {e}", file=sys.stderr)
         return 2
-    try:
-        rows = run_sweep(points, str(args.schedule.resolve()) if args.schedule else None, jobs=args.jobs,
-                         progress=not args.quiet)
-    except KeyboardInterrupt:
-        print("f16-sweep: interrupted", file=sys.stderr)
-        return 130
+    rows = run_sweep(points, str(args.schedule.resolve()) if args.schedule else None, jobs=args.jobs,
+                     progress=not args.quiet)
     md = write_sweep_report(rows, args.out)
     ok = sum(not r["failed"] for r in rows)
     print(f"{ok}/{len(rows)} flights meet every criterion ({len(points)} points); report: {md}")
