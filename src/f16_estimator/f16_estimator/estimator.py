@@ -21,7 +21,6 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-import yaml
 from f16_plant.params import AircraftParams, nominal
 from f16_plant.sensors import IS
 from f16_plant.units import G0_MPS2
@@ -50,19 +49,18 @@ class EstimatorSettings:
 
 
 def load_estimator_settings(path: str | Path = DEFAULT_ESTIMATOR, **overrides) -> EstimatorSettings:
-    d = yaml.safe_load(Path(path).read_text())
-    if not isinstance(d, dict) or d.get("schema_version") != 1:
-        raise ValueError(f"{path}: schema_version must be 1")
-    mon = d.get("monitor", {}) or {}
-    conv = {k: math.radians(v) if k.endswith("_deg") or k.endswith("_deg_s") else v for k, v in mon.items()}
-    conv = {k.replace("_deg_s", "_rad_s").replace("_deg", "_rad"): v for k, v in conv.items()}
-    kw = {k: d[k] for k in ("order", "tau_s", "zeta", "cz_scale", "bias_time_s", "fade_s", "lookback_s",
-                            "rate_filter_s") if k in d}
-    kw.update(overrides)
-    try:
-        return EstimatorSettings(**kw, monitor=MonitorSettings(**conv))
-    except TypeError as e:
-        raise ValueError(f"{path}: {e}") from None
+    """The settings file (``EstimatorFile``) with ``overrides`` (``EstimatorOverrides``) applied;
+    InputError naming the file, the field and the value otherwise."""
+    from f16_plant.loading import check, load
+
+    from f16_estimator.settings_schema import EstimatorFile, EstimatorOverrides
+
+    f = load(path, EstimatorFile, "estimator settings file")
+    over = check(EstimatorOverrides, overrides, "estimator overrides").given()
+    mon = {k.replace("_deg_s", "_rad_s").replace("_deg", "_rad"): math.radians(v) if "_deg" in k else v
+           for k, v in f.monitor.model_dump().items()}
+    kw = f.model_dump(exclude={"schema_version", "monitor"}) | over
+    return EstimatorSettings(**kw, monitor=MonitorSettings(**mon))
 
 
 @dataclass

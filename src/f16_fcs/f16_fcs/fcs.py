@@ -20,7 +20,6 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-import yaml
 from f16_plant.atmosphere import GAMMA_AIR
 from f16_plant.params import nominal
 from f16_plant.sensors import IS
@@ -55,50 +54,17 @@ class FcsConfig:
 
 
 def load_fcs_config(path: str | Path = DEFAULT_FCS) -> FcsConfig:
-    """Parse and validate the FCS settings; errors name the field."""
-    d = yaml.safe_load(Path(path).read_text())
-    if not isinstance(d, dict) or d.get("schema_version") != 1:
-        raise ValueError(f"{path}: schema_version must be 1")
+    """The FCS settings from ``path`` (``f16_fcs.config_schema.FcsFile``); InputError naming the
+    file, the field and the value otherwise."""
+    from f16_plant.loading import load
 
-    def num(v, name):
-        try:
-            x = float(v)
-        except (TypeError, ValueError):
-            raise ValueError(f"{path}: {name!r} must be a number, got {v!r}") from None
-        if not (math.isfinite(x) and x > 0):
-            raise ValueError(f"{path}: {name!r} must be positive and finite, got {v!r}")
-        return x
+    from f16_fcs.config_schema import FcsFile
 
-    for key in ("rate_hz", "reschedule_s", "lateral", "autothrottle", "valid_ranges", "protection"):
-        if key not in d:
-            raise ValueError(f"{path}: missing key {key!r}")
-    ranges = {}
-    for name in INPUTS:
-        r = d["valid_ranges"].get(name)
-        ok = isinstance(r, list) and len(r) == 2 and all(math.isfinite(float(x)) for x in r)
-        if not (ok and r[0] < r[1]):
-            raise ValueError(f"{path}: 'valid_ranges.{name}' must be [low, high] with low < high, got {r!r}")
-        ranges[name] = (float(r[0]), float(r[1]))
-    lat = LateralGains(**{k: num(v, f"lateral.{k}") for k, v in d["lateral"].items()})
-    at = AutothrottleGains(**{k: num(v, f"autothrottle.{k}") for k, v in d["autothrottle"].items()})
-    pr = d["protection"]
-    want = {"alpha_limit_rad", "nz_max_g", "nz_min_g", "design_weight_factor", "alpha_gain_g_per_rad",
-            "alpha_onset_rad", "alpha_lead_s"}
-    if not isinstance(pr, dict) or set(pr) != want:
-        raise ValueError(f"{path}: 'protection' must have exactly the keys {sorted(want)}, got "
-                         f"{sorted(pr) if isinstance(pr, dict) else pr!r}")
-    vals = {}
-    for k in want:
-        v = pr[k]
-        if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v):
-            raise ValueError(f"{path}: 'protection.{k}' must be a finite number, got {v!r}")
-        vals[k] = float(v)
-    try:
-        prot = ProtectionSettings(**vals)
-    except ValueError as e:
-        raise ValueError(f"{path}: protection: {e}") from None
-    return FcsConfig(num(d["rate_hz"], "rate_hz"), num(d["reschedule_s"], "reschedule_s"), lat, at, ranges,
-                     prot)
+    f = load(path, FcsFile, "FCS settings file")
+    ranges = {n: (r.low, r.high) for n, r in ((n, getattr(f.valid_ranges, n)) for n in INPUTS)}
+    return FcsConfig(f.rate_hz, f.reschedule_s, LateralGains(**f.lateral.model_dump()),
+                     AutothrottleGains(**f.autothrottle.model_dump()), ranges,
+                     ProtectionSettings(**f.protection.model_dump()))
 
 
 @dataclass

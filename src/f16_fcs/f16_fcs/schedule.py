@@ -22,6 +22,7 @@ from pathlib import Path
 
 import numpy as np
 import yaml
+from f16_plant.loading import InputError, read_yaml
 
 SCHEMA = "f16_gain_schedule"
 SCHEMA_VERSION = 3            # 2: theta washout constant; 3: no theta washout
@@ -52,17 +53,30 @@ CONSTANTS: dict[str, str] = {"speed_term_g_per_mps": "g/(m/s)", "delay_s": "s",
                              "actuator_bandwidth_rad_s": "rad/s", "elevator_min_rad": "rad",
                              "elevator_max_rad": "rad", "elevator_rate_rad_s": "rad/s",
                              "stick_force_per_g_n": "N/g"}
+# Physical plausibility of the values (their unit's range): the F-16 elevator travels +-25 deg at
+# up to 60 deg/s (NASA TP-1538), the TP-1538 database spans alpha -10..45 deg, the stack's
+# atmosphere and the design envelope bound the scheduling variables.
+CONSTANT_RANGES: dict[str, tuple[float, float]] = {
+    "speed_term_g_per_mps": (-0.1, 0.0), "delay_s": (0.0, 0.5), "actuator_bandwidth_rad_s": (1.0, 1000.0),
+    "elevator_min_rad": (-math.radians(45.0), 0.0), "elevator_max_rad": (0.0, math.radians(45.0)),
+    "elevator_rate_rad_s": (0.1, math.radians(300.0)), "stick_force_per_g_n": (1.0, 200.0)}
+BREAKPOINT_RANGES: dict[str, tuple[float, float]] = {
+    "static_pressure_pa": (1000.0, 110000.0), "mach": (0.05, 1.2), "xcg": (0.0, 1.0),
+    "weight_factor": (0.3, 3.0)}
+FIELD_RANGES: dict[str, tuple[float, float]] = {
+    "alpha_trim_rad": (-math.radians(10.0), math.radians(45.0)), "throttle_trim": (0.0, 1.0),
+    "qbar_pa": (1.0, 100000.0), "model_omega_rad_s": (0.1, 50.0), "model_zeta": (0.05, 2.0)}
 MEASUREMENTS = ("vt_mps", "alpha_rad", "q_rps", "theta_rad", "nz_g")
 GENERATOR_OUTPUTS = ("elevator_ff_rad", "vt_ref_mps", "alpha_ref_rad", "q_ref_rps", "theta_ref_rad",
                      "nz_target_g")
 
 
-_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)   # libyaml: 30x faster on the 0.5 MB file
 _DUMPER = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
 
 
-class ScheduleError(ValueError):
-    """The schedule file is malformed; the message names the field."""
+class ScheduleError(InputError):
+    """The schedule file is malformed or implausible; the message names the field (the stack's
+    one input-error type, ``f16_plant.loading.InputError``)."""
 
 
 @dataclass
@@ -107,6 +121,42 @@ class GainSchedule:
             v = self.constants.get(name)
             if v is None or not math.isfinite(v):
                 raise ScheduleError(f"constant {name!r} missing or not finite")
+        self._check_plausible()
+
+    def _check_plausible(self) -> None:
+        """Values against their unit's physical range (a unit is not only a label: trim values
+        in degrees under a 'rad' label, swapped limits, a negative delay or a generator that
+        cannot run are refused, naming the field, the value and the range)."""
+        c = self.constants
+        for name, (lo, hi) in CONSTANT_RANGES.items():
+            if not lo <= c[name] <= hi:
+                raise ScheduleError(f"constant {name!r} = {c[name]:g} {CONSTANTS[name]} outside the "
+                                    f"plausible range [{lo:g}, {hi:g}]")
+        if not c["elevator_min_rad"] < 0.0 < c["elevator_max_rad"]:
+            raise ScheduleError(f"elevator limits must satisfy elevator_min_rad < 0 < elevator_max_rad, got "
+                                f"[{c['elevator_min_rad']:g}, {c['elevator_max_rad']:g}] rad")
+        for name, (lo, hi) in BREAKPOINT_RANGES.items():
+            b = self.breakpoints[name]
+            if b.min() < lo or b.max() > hi:
+                raise ScheduleError(f"breakpoints of {name!r} [{b.min():g} .. {b.max():g}] outside the "
+                                    f"plausible range [{lo:g}, {hi:g}] {dict(VARIABLES)[name]}")
+        lims = dict(FIELD_RANGES, elevator_trim_rad=(c["elevator_min_rad"], c["elevator_max_rad"]))
+        for name, (lo, hi) in lims.items():
+            a = self.fields[name]
+            bad = np.argwhere((a < lo) | (a > hi))
+            if len(bad):
+                i = tuple(int(x) for x in bad[0])
+                raise ScheduleError(f"field {name!r} = {float(a[i]):g} {POINT_FIELDS[name][0]} at grid index "
+                                    f"{list(i)} outside [{lo:g}, {hi:g}] ({len(bad)} values)")
+        for name in ("generator_den", "shaping_den"):
+            den = self.fields[name].reshape(-1, self.fields[name].shape[-1])
+            for k, d in enumerate(den):
+                poles = np.roots(d) if d[0] != 0.0 else np.array([math.inf])
+                if not np.all(np.real(poles) < 0.0):
+                    idx = list(np.unravel_index(k, self.grid_shape))
+                    raise ScheduleError(f"field {name!r} at grid index {[int(x) for x in idx]} is not a "
+                                        f"stable filter (leading coefficient {d[0]:g}, poles "
+                                        f"{np.round(poles, 4)})")
 
     # -- interpolation -------------------------------------------------------------------
     def _build(self) -> None:
@@ -242,8 +292,6 @@ def load_schedule(path: str | Path = DEFAULT_SCHEDULE) -> GainSchedule:
     if not p.is_file():
         raise ScheduleError(f"{p}: no such schedule file (run f16-design to generate it)")
     try:
-        return from_dict(yaml.load(p.read_text(), Loader=_LOADER))
-    except ScheduleError as e:
-        raise ScheduleError(f"{p}: {e}") from None
-    except yaml.YAMLError as e:
-        raise ScheduleError(f"{p}: not valid YAML ({e})") from None
+        return from_dict(read_yaml(p, "schedule file"))
+    except InputError as e:
+        raise ScheduleError(str(e) if str(e).startswith(str(p)) else f"{p}: {e}") from None

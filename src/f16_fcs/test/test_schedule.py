@@ -2,6 +2,7 @@
 
 import copy
 import math
+import re
 
 import numpy as np
 import pytest
@@ -25,6 +26,13 @@ def synthetic() -> GainSchedule:
         shp = tuple(8 if s == -1 else s for s in shape)
         fields[name] = base.reshape(GS + (1,) * len(shp)) * (i + 1) + np.arange(
             int(np.prod(shp)) if shp else 1).reshape(shp or ())
+    # physically plausible values where the loader checks them (still affine in the variables)
+    for name, (scale, offset) in {"alpha_trim_rad": (0.02, 0.0), "elevator_trim_rad": (-0.02, 0.0),
+                                  "throttle_trim": (0.1, 0.0), "qbar_pa": (1000.0, 0.0),
+                                  "model_omega_rad_s": (1.0, 0.0), "model_zeta": (0.1, 0.3)}.items():
+        fields[name] = scale * base + offset
+    for name, order in (("generator_den", 7), ("shaping_den", 3)):   # (s + 1)^order, scaled
+        fields[name] = (1.0 + 0.01 * base)[..., None] * np.poly(-np.ones(order))
     consts = {"speed_term_g_per_mps": -6.6e-4, "delay_s": 0.08, "actuator_bandwidth_rad_s": 20.2,
               "elevator_min_rad": -0.436, "elevator_max_rad": 0.436, "elevator_rate_rad_s": 1.047,
               "stick_force_per_g_n": 22.24}
@@ -94,10 +102,45 @@ def _edit(doc, path, value=None, delete=False):
     (("schema",), "something_else", False, "'schema' must be"),
     (("scheduling", 1, "unit"), "kt", False, "unit mismatch in 'scheduling.mach'"),
     (("scheduling", 1, "breakpoints"), [0.3, 0.5, 0.4], False, "breakpoints of 'mach' must increase"),
+    # issue 13: physically implausible values under a correct unit label
+    (("scheduling", 0, "breakpoints"), [300.0, 600.0], False,
+     "breakpoints of 'static_pressure_pa' [300 .. 600] outside the plausible range [1000, 110000] Pa"),
+    (("constants", "delay_s", "value"), -0.08, False,
+     "constant 'delay_s' = -0.08 s outside the plausible range [0, 0.5]"),
+    (("constants", "elevator_min_rad", "value"), 0.436, False, "constant 'elevator_min_rad' = 0.436 rad"),
 ])
 def test_each_malformed_file_names_its_field(doc, path, value, delete, message):
-    with pytest.raises(ScheduleError, match=message.replace("(", r"\(").replace(")", r"\)")):
+    with pytest.raises(ScheduleError, match=re.escape(message)):
         from_dict(_edit(doc, path, value, delete))
+
+
+def test_implausible_values_are_refused_naming_field_value_and_range(doc):
+    """Trim values in degrees under a 'rad' label, a trim elevator beyond the actuator limits and
+    a generator whose denominator is all zero fly wrong (issue 13: a 0.5 g command gave 5.15 g;
+    no response at all); the loader refuses each."""
+    d = copy.deepcopy(doc)
+    a = d["fields"]["alpha_trim_rad"]
+    a["values"] = [math.degrees(v) for v in a["values"]]
+    want = r"field 'alpha_trim_rad' = [\d.]+ rad at grid index \[0, 0, 0, 0\] outside \[-0.174533, 0.785398\]"
+    with pytest.raises(ScheduleError, match=want):
+        from_dict(d)
+    d = copy.deepcopy(doc)
+    d["fields"]["elevator_trim_rad"]["values"][5] = -0.5
+    with pytest.raises(ScheduleError, match=r"'elevator_trim_rad' = -0.5 rad .* outside \[-0.436, 0.436\]"):
+        from_dict(d)
+    d = copy.deepcopy(doc)
+    n = d["fields"]["generator_den"]["shape"][-1]
+    d["fields"]["generator_den"]["values"][:n] = [0.0] * n
+    with pytest.raises(ScheduleError, match=r"'generator_den' at grid index \[0, 0, 0, 0\] is not a stable"):
+        from_dict(d)
+    d = copy.deepcopy(doc)
+    d["fields"]["shaping_den"]["values"][:4] = [1.0, -1.0, 1.0, 1.0]
+    with pytest.raises(ScheduleError, match=r"'shaping_den' .* is not a stable filter"):
+        from_dict(d)
+    d = copy.deepcopy(doc)
+    d["constants"]["elevator_min_rad"]["value"], d["constants"]["elevator_max_rad"]["value"] = 0.436, -0.436
+    with pytest.raises(ScheduleError, match="elevator_min_rad"):
+        from_dict(d)
 
 
 def test_nan_is_rejected_with_the_field_name(doc):

@@ -238,16 +238,3 @@ def channels_with(**changes: dict) -> tuple[ChannelSpec, ...]:
         raise ValueError(f"unknown sensor channels {sorted(unknown)}")
     return tuple(out)
 
-
-def fault_from_dict(d: dict) -> Fault:
-    """A ``Fault`` from its scenario-file form {channel, kind, start_s, duration_s (omit: to the
-    end), value (0)}; raises ValueError naming the bad field."""
-    if not isinstance(d, dict):
-        raise ValueError(f"a fault must be a mapping, got {d!r}")
-    unknown = set(d) - {"channel", "kind", "start_s", "duration_s", "value"}
-    if unknown or "start_s" not in d:
-        raise ValueError(f"fault {d!r}: needs channel, kind, start_s (unknown keys {sorted(unknown)})")
-    vals = {k: float(d[k]) for k in ("start_s", "duration_s", "value") if k in d}
-    if any(math.isnan(v) for v in vals.values()) or math.isinf(vals["start_s"]):
-        raise ValueError(f"fault {d!r}: times and value must be numbers")
-    return Fault(str(d.get("channel")), str(d.get("kind")), **vals)

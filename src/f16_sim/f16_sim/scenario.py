@@ -16,7 +16,9 @@ ROS scenario node.
     estimator: true | {cz_scale, tau_s, order, ...}  fly the AoA estimator's output instead of the vane
     plant_dt_s (0.005)
     test: {gain_scale (1), extra_delay_s (0)}   hooks for the margin checks on the nonlinear loop
-Loading validates every field and raises ``ScenarioError`` naming it.
+Loading validates every field with the strict models below (``f16_plant.loading``: unknown keys,
+coerced types, out-of-range values and impossible relations are refused) and raises
+``ScenarioError`` naming the file, the field, the value and what is allowed.
 """
 
 from __future__ import annotations
@@ -24,18 +26,22 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Literal
 
 import numpy as np
-import yaml
-from f16_plant.sensors import FAULT_KINDS, SAMPLE_NAMES, Fault
+from f16_estimator.settings_schema import EstimatorOverrides
+from f16_plant.input_models import MAX_EXTRA_DELAY_S, MAX_FLIGHT_S, FaultSpec, ic_range
+from f16_plant.loading import InputError, Strict, check, read_yaml
+from f16_plant.sensors import Fault
+from pydantic import Field, field_validator, model_validator
 
 SCENARIO_DIR = Path(__file__).resolve().parent / "scenarios"
 CHANNELS = ("nz_cmd_g", "stick_force_n", "roll_rate_cmd_rps", "throttle")
 KINDS = ("step", "pulse", "ramp", "doublet")
 
 
-class ScenarioError(ValueError):
-    """A scenario field is missing or invalid; the message names it."""
+class ScenarioError(InputError):
+    """A scenario field is missing or invalid; the message names it (``f16_plant.loading``)."""
 
 
 @dataclass(frozen=True)
@@ -92,91 +98,111 @@ class Scenario:
         return any(s.channel == name for s in self.segments)
 
 
-def _num(d: dict, key: str, where: str, *, default=None, positive=False, allow_inf=False) -> float:
-    if key not in d:
-        if default is None:
-            raise ScenarioError(f"missing key {where + key!r}")
-        return default
+AMPLITUDE_LIMITS = {            # per channel, physical range of one segment's amplitude
+    "nz_cmd_g": (-4.0, 8.0),    # g increment: the FCS's -3 / +9 g total limits, from 1 g
+    "stick_force_n": (-200.0, 200.0),  # N: beyond any side-stick force sensor's range
+    "roll_rate_cmd_rps": (-5.5, 5.5),  # rad/s: the F-16's ~308 deg/s roll-rate command limit
+    "throttle": (-1.0, 1.0),    # added to the trim throttle (0..1)
+}
+
+
+def _bounded(name: str, lo: float, hi: float, **kw):
+    return Field(ge=lo, le=hi, description=name, **kw)
+
+
+class InitialModel(Strict):
+    altitude_m: float = _bounded("altitude_m", *ic_range("altitude_m"))
+    airspeed_mps: float = _bounded("airspeed_mps", *ic_range("airspeed_mps"))
+    xcg: float = _bounded("xcg", *ic_range("xcg"), default=0.30)
+    weight_factor: float = _bounded("weight_factor", *ic_range("weight_factor"), default=1.0)
+    gamma_deg: float = _bounded("gamma_deg", *(math.degrees(x) for x in ic_range("gamma_rad")), default=0.0)
+
+
+class SegmentModel(Strict):
+    channel: Literal[CHANNELS]  # type: ignore[valid-type]
+    kind: Literal[KINDS]        # type: ignore[valid-type]
+    start_s: float = Field(ge=0.0)
+    amplitude: float
+    duration_s: float | None = Field(default=None, gt=0.0)
+
+    @model_validator(mode="after")
+    def _consistent(self):
+        lo, hi = AMPLITUDE_LIMITS[self.channel]
+        if not lo <= self.amplitude <= hi:
+            raise ValueError(f"amplitude {self.amplitude} of channel {self.channel} outside [{lo}, {hi}]")
+        if self.kind == "step" and self.duration_s is not None:
+            raise ValueError("a 'step' has no duration_s (use kind 'pulse' for a held input)")
+        if self.kind != "step" and self.duration_s is None:
+            raise ValueError(f"a {self.kind!r} needs duration_s (> 0 s)")
+        return self
+
+
+class AutothrottleModel(Strict):
+    on_s: float | None = Field(default=None, ge=0.0)
+    speed_ref_mps: float | None = _bounded("speed_ref_mps", *ic_range("airspeed_mps"), default=None)
+
+
+class SensorsModel(Strict):
+    seed: int = Field(default=0, ge=0, le=2**31 - 1)
+    noise: bool = True
+
+
+class TestHooksModel(Strict):
+    gain_scale: float = Field(default=1.0, ge=0.1, le=10.0)       # the controller node's range
+    extra_delay_s: float = Field(default=0.0, ge=0.0, le=MAX_EXTRA_DELAY_S)
+
+
+class ScenarioModel(Strict):
+    """The scenario file (module docstring); relations: every input and fault starts before the
+    end of the flight, plant_dt_s divides the 10 ms frame."""
+
+    schema_version: Literal[1]
+    name: str = Field(min_length=1)
+    description: str = ""
+    tags: list[str] = Field(default_factory=list)
+    duration_s: float = Field(gt=0.0, le=MAX_FLIGHT_S)
+    initial: InitialModel
+    inputs: list[SegmentModel] = Field(default_factory=list)
+    faults: list[FaultSpec] = Field(default_factory=list)
+    autothrottle: AutothrottleModel = AutothrottleModel()
+    sensors: SensorsModel = SensorsModel()
+    estimator: EstimatorOverrides | None = None
+
+    @field_validator("estimator", mode="before")
+    @classmethod
+    def _estimator_switch(cls, v):
+        """``true``: the estimator with its file's settings; ``false`` / omitted: the vane."""
+        return {} if v is True else (None if v is False else v)
+    plant_dt_s: float = Field(default=0.005, ge=1e-4, le=0.01)
+    test: TestHooksModel = TestHooksModel()
+
+    @model_validator(mode="after")
+    def _relations(self):
+        for what, items in (("inputs", self.inputs), ("faults", self.faults)):
+            for i, x in enumerate(items):
+                if x.start_s >= self.duration_s:
+                    raise ValueError(f"{what}[{i}] starts at {x.start_s} s, after the end of the flight "
+                                     f"(duration_s {self.duration_s})")
+        if abs(round(0.01 / self.plant_dt_s) * self.plant_dt_s - 0.01) > 1e-12:
+            raise ValueError(f"plant_dt_s {self.plant_dt_s} must divide the 10 ms controller frame")
+        return self
+
+
+def parse(d, source: str = "") -> Scenario:
+    """A ``Scenario`` from the parsed file ``d`` (``ScenarioModel``); ScenarioError naming the
+    source, the field and the value otherwise."""
     try:
-        x = float(d[key])
-    except (TypeError, ValueError):
-        raise ScenarioError(f"{where + key!r} must be a number, got {d[key]!r}") from None
-    if math.isnan(x) or (math.isinf(x) and not allow_inf):
-        raise ScenarioError(f"{where + key!r} must be finite, got {d[key]!r}")
-    if positive and not x > 0:
-        raise ScenarioError(f"{where + key!r} must be positive, got {d[key]!r}")
-    return x
-
-
-def parse(d: dict, source: str = "") -> Scenario:
-    if not isinstance(d, dict) or d.get("schema_version") != 1:
-        raise ScenarioError("schema_version must be 1")
-    if not isinstance(d.get("name"), str):
-        raise ScenarioError("missing key 'name'")
-    ini = d.get("initial")
-    if not isinstance(ini, dict):
-        raise ScenarioError("missing key 'initial'")
-    segs = []
-    for i, s in enumerate(d.get("inputs", []) or []):
-        w = f"inputs[{i}]."
-        if not isinstance(s, dict):
-            raise ScenarioError(f"'inputs[{i}]' must be a mapping")
-        if s.get("channel") not in CHANNELS:
-            raise ScenarioError(f"'{w}channel' must be one of {CHANNELS}, got {s.get('channel')!r}")
-        if s.get("kind") not in KINDS:
-            raise ScenarioError(f"'{w}kind' must be one of {KINDS}, got {s.get('kind')!r}")
-        needs_d = s["kind"] != "step"
-        segs.append(Segment(s["channel"], s["kind"], _num(s, "start_s", w), _num(s, "amplitude", w),
-                            _num(s, "duration_s", w, positive=True) if needs_d else 0.0))
-    faults = []
-    for i, f in enumerate(d.get("faults", []) or []):
-        w = f"faults[{i}]."
-        got = f.get("channel") if isinstance(f, dict) else f
-        if not isinstance(f, dict) or got not in SAMPLE_NAMES:
-            raise ScenarioError(f"'{w}channel' must be a sensor channel, got {got!r}")
-        if f.get("kind") not in FAULT_KINDS:
-            raise ScenarioError(f"'{w}kind' must be one of {FAULT_KINDS}, got {f.get('kind')!r}")
-        try:
-            faults.append(Fault(f["channel"], f["kind"], _num(f, "start_s", w),
-                                _num(f, "duration_s", w, default=math.inf, positive=True, allow_inf=True),
-                                _num(f, "value", w, default=0.0)))
-        except ValueError as e:
-            raise ScenarioError(f"'{w[:-1]}': {e}") from None
-    at = d.get("autothrottle") or {}
-    sens = d.get("sensors") or {}
-    test = d.get("test") or {}
-    xcg = _num(ini, "xcg", "initial.", default=0.30)
-    wf = _num(ini, "weight_factor", "initial.", default=1.0, positive=True)
-    if not 0.0 <= xcg <= 1.0:
-        raise ScenarioError(f"'initial.xcg' must be in [0, 1] (fraction of c-bar), got {xcg}")
-    dt = _num(d, "plant_dt_s", "", default=0.005, positive=True)
-    if dt > 0.01 or abs(round(0.01 / dt) * dt - 0.01) > 1e-12:
-        raise ScenarioError(f"'plant_dt_s' must divide the 10 ms controller frame, got {dt}")
-    return Scenario(d["name"], str(d.get("description", "")), _num(d, "duration_s", "", positive=True),
-                    _num(ini, "altitude_m", "initial."), _num(ini, "airspeed_mps", "initial.", positive=True),
-                    xcg, wf, math.radians(_num(ini, "gamma_deg", "initial.", default=0.0)), tuple(segs),
-                    _num(at, "on_s", "autothrottle.", default=math.inf, allow_inf=True),
-                    _num(at, "speed_ref_mps", "autothrottle.", positive=True)
-                    if "speed_ref_mps" in at else None,
-                    tuple(faults), int(_num(sens, "seed", "sensors.", default=0.0)),
-                    bool(sens.get("noise", True)),
-                    dt, _num(test, "gain_scale", "test.", default=1.0, positive=True),
-                    _num(test, "extra_delay_s", "test.", default=0.0), source,
-                    tuple(str(t) for t in d.get("tags", []) or []), _estimator(d.get("estimator")))
-
-
-def _estimator(e) -> dict | None:
-    if e is None or e is False:
-        return None
-    if e is True:
-        return {}
-    if not isinstance(e, dict):
-        raise ScenarioError(f"'estimator' must be true, false or a mapping of settings, got {e!r}")
-    allowed = {"order", "tau_s", "zeta", "cz_scale", "bias_time_s", "fade_s", "lookback_s"}
-    bad = set(e) - allowed
-    if bad:
-        raise ScenarioError(f"'estimator' has unknown settings {sorted(bad)} (allowed: {sorted(allowed)})")
-    return {k: (int(v) if k == "order" else _num(e, k, "estimator.", positive=True)) for k, v in e.items()}
+        m = check(ScenarioModel, d, source)
+    except InputError as e:
+        raise ScenarioError(str(e)) from None
+    ini, at = m.initial, m.autothrottle
+    segs = tuple(Segment(s.channel, s.kind, s.start_s, s.amplitude, s.duration_s or 0.0) for s in m.inputs)
+    est = None if m.estimator is None else m.estimator.given()
+    return Scenario(m.name, m.description, m.duration_s, ini.altitude_m, ini.airspeed_mps, ini.xcg,
+                    ini.weight_factor, math.radians(ini.gamma_deg), segs,
+                    math.inf if at.on_s is None else at.on_s, at.speed_ref_mps,
+                    tuple(f.to_fault() for f in m.faults), m.sensors.seed, m.sensors.noise, m.plant_dt_s,
+                    m.test.gain_scale, m.test.extra_delay_s, source, tuple(m.tags), est)
 
 
 def load_scenario(path: str | Path) -> Scenario:
@@ -187,9 +213,9 @@ def load_scenario(path: str | Path) -> Scenario:
     if not p.is_file():
         raise ScenarioError(f"{path}: no such scenario file (shipped: {', '.join(shipped())})")
     try:
-        return parse(yaml.safe_load(p.read_text()), str(p))
-    except ScenarioError as e:
-        raise ScenarioError(f"{p}: {e}") from None
+        return parse(read_yaml(p, "scenario file"), str(p))
+    except InputError as e:
+        raise ScenarioError(str(e)) from None
 
 
 def shipped() -> list[str]:

@@ -1,5 +1,6 @@
 """Scenario files: every shipped one parses; each malformed field is named; the CLI."""
 
+import re
 import subprocess
 import sys
 
@@ -30,19 +31,70 @@ def test_segments():
     np.testing.assert_allclose(v, [0.125, 2.3, -1.575, 0.75])
 
 
+def _pulse(**kw):
+    return {"channel": "nz_cmd_g", "kind": "pulse", "start_s": 1.0, "duration_s": 1.0, "amplitude": 0.5} | kw
+
+
 @pytest.mark.parametrize(("edit", "message"), [
-    ({"schema_version": 2}, "schema_version must be 1"),
+    ({"schema_version": 2}, "'schema_version' = 2: Input should be 1"),
     ({"initial": {"altitude_m": 3000.0}}, "missing key 'initial.airspeed_mps'"),
-    ({"inputs": [{"channel": "stick", "kind": "step", "start_s": 1, "amplitude": 1}]}, "'inputs[0].channel'"),
+    # issue 13, measured silent acceptance: each of these flew (exit 0) a different flight
+    ({"initial": BASE["initial"] | {"xcg_typo": 0.36}},
+     "unknown key 'initial.xcg_typo' (allowed: airspeed_mps, altitude_m, gamma_deg, weight_factor, xcg)"),
+    ({"faults": [{"channel": "alpha_rad", "kind": "bias", "start_s": 1.0, "valeu": 0.1}]},
+     "unknown key 'faults[0].valeu'"),
+    ({"tset": {"gain_scale": 2.0}}, "unknown key 'tset'"),
+    ({"sensors": {"noise": "false"}}, "'sensors.noise' = 'false': Input should be a valid boolean"),
+    ({"duration_s": True}, "'duration_s' = True: Input should be a valid number"),
+    ({"estimator": {"order": 2.7}}, "'estimator.order' = 2.7: Input should be 1 or 2"),
+    ({"estimator": {"order": "two"}}, "'estimator.order' = 'two'"),
+    ({"test": {"extra_delay_s": -1.0}},
+     "'test.extra_delay_s' = -1.0: Input should be greater than or equal to 0"),
+    ({"test": {"extra_delay_s": 1.0e4}},
+     "'test.extra_delay_s' = 10000.0: Input should be less than or equal to 1"),
+    ({"inputs": [_pulse(kind="doublet", duration_s=-0.5)]},
+     "'inputs[0].duration_s' = -0.5: Input should be greater than 0"),
+    ({"inputs": [_pulse(amplitude=1.0e6)]},
+     "'inputs[0]': amplitude 1000000.0 of channel nz_cmd_g outside [-4.0, 8.0]"),
+    ({"inputs": 5}, "'inputs' = 5: Input should be a valid list"),
+    ({"inputs": [{"channel": "stick", "kind": "step", "start_s": 1, "amplitude": 1}]},
+     "'inputs[0].channel' = 'stick'"),
     ({"inputs": [{"channel": "nz_cmd_g", "kind": "pulse", "start_s": 1, "amplitude": 1}]},
-     "missing key 'inputs[0].duration_s'"),
-    ({"faults": [{"channel": "alpha_rad", "kind": "melted", "start_s": 1}]}, "'faults[0].kind'"),
+     "'inputs[0]': a 'pulse' needs duration_s"),
+    ({"inputs": [{"channel": "nz_cmd_g", "kind": "step", "start_s": 1, "amplitude": 1, "duration_s": 2}]},
+     "a 'step' has no duration_s"),
+    ({"inputs": [_pulse(start_s=9.0)]},
+     "inputs[0] starts at 9.0 s, after the end of the flight (duration_s 5.0)"),
+    ({"faults": [{"channel": "alpha_rad", "kind": "melted", "start_s": 1}]},
+     "'faults[0].kind' = 'melted'"),
+    ({"faults": [{"channel": "alpha_rad", "kind": "bias", "start_s": 1}]},
+     "a 'bias' fault needs a value"),
+    ({"faults": [{"channel": "alpha_rad", "kind": "stuck", "start_s": 1, "value": 0.1}]},
+     "a 'stuck' fault takes no value"),
     ({"plant_dt_s": 0.003}, "must divide the 10 ms controller frame"),
-    ({"duration_s": float("nan")}, "'duration_s' must be finite"),
+    ({"duration_s": float("nan")}, "'duration_s' = nan: Input should be a finite number"),
+    ({"duration_s": 1.0e9}, "'duration_s' = 1000000000.0: Input should be less than or equal to 3600"),
+    ({"initial": BASE["initial"] | {"altitude_m": 40000.0}},
+     "'initial.altitude_m' = 40000.0: Input should be less than or equal to 15240"),
+    ({"sensors": {"seed": 1.5}}, "'sensors.seed' = 1.5: Input should be a valid integer"),
 ])
 def test_bad_scenarios_name_the_field(edit, message):
-    with pytest.raises(ScenarioError, match=message.replace("[", r"\[").replace("]", r"\]")):
+    with pytest.raises(ScenarioError, match=re.escape(message)):
         parse(BASE | edit)
+
+
+def test_estimator_switch_and_overrides():
+    assert parse(BASE).estimator is None
+    assert parse(BASE | {"estimator": False}).estimator is None
+    assert parse(BASE | {"estimator": True}).estimator == {}
+    assert parse(BASE | {"estimator": {"tau_s": 2.0, "order": 1}}).estimator == {"tau_s": 2.0, "order": 1}
+
+
+def test_malformed_yaml_names_file_and_line(tmp_path):
+    f = tmp_path / "bad.yaml"
+    f.write_text("schema_version: 1\nname: x\ninitial: {altitude_m: 3000.0\n")
+    with pytest.raises(ScenarioError, match=r"bad.yaml: not valid YAML \(line \d+, column \d+\)"):
+        load_scenario(f)
 
 
 def test_cli_help_and_unknown_scenario(tmp_path):

@@ -4,9 +4,9 @@ parser of a /plant/inject message (YAML ``{faults: [...], loss: {...}, delay: {.
 
 from __future__ import annotations
 
-import yaml
-
-from f16_plant.sensors import Fault, fault_from_dict
+from f16_plant.input_models import DelaySpec, FaultSpec, InjectionSpec, LossSpec
+from f16_plant.loading import InputError, check, parse_yaml
+from f16_plant.sensors import Fault
 
 TRANSPORT_FAULTS = {
     "loss_topics": ("", "comma-separated topics whose messages are dropped"),
@@ -20,35 +20,47 @@ TRANSPORT_FAULTS = {
 }
 
 
-def parse_faults(text: str) -> tuple[Fault, ...]:
-    """Sensor faults from a YAML list in the scenario format; ValueError naming the bad one."""
-    d = yaml.safe_load(text) if text.strip() else []
+def parse_faults(text: str, source: str = "parameter faults") -> tuple[Fault, ...]:
+    """Sensor faults from a YAML list in the scenario format (``FaultSpec``); InputError naming
+    the bad one."""
+    d = parse_yaml(text, source) if text.strip() else []
     if not isinstance(d, list):
-        raise ValueError(f"faults must be a YAML list, got {text!r}")
-    return tuple(fault_from_dict(f) for f in d)
+        raise InputError(f"{source}: must be a YAML list of faults, got {text!r}")
+    return tuple(check(FaultSpec, f, f"{source}[{i}]").to_fault() for i, f in enumerate(d))
+
+
+def _known_topics(spec, source: str) -> None:
+    from f16_plant.ros.topics import SENSOR
+
+    bad = [t for t in spec.topics if t not in SENSOR]
+    if bad:
+        raise InputError(f"{source}: unknown sensor topic(s) {bad} (known: {', '.join(SENSOR)})")
+
+
+def transport_settings(transport: dict, source: str = "parameters") -> dict:
+    """The plant node's flat transport-fault settings (``TRANSPORT_FAULTS`` keys), checked
+    against ``LossSpec`` / ``DelaySpec``; InputError naming the bad one."""
+    for kind, model in (("loss", LossSpec), ("delay", DelaySpec)):
+        d = {k[len(kind) + 1:]: v for k, v in transport.items() if k.startswith(kind + "_")}
+        d["topics"] = [t for t in str(d.get("topics", "")).split(",") if t]
+        _known_topics(check(model, d, f"{source} {kind}_*"), f"{source} {kind}_topics")
+    return transport
 
 
 def parse_injection(text: str, faults: tuple[Fault, ...], transport: dict) -> tuple[tuple[Fault, ...], dict]:
-    """Apply the injection ``text`` to the current sensor faults and transport-fault settings;
-    returns the new ones (keys absent from ``text`` keep their value). ValueError if malformed."""
-    try:
-        d = yaml.safe_load(text) or {}
-    except yaml.YAMLError as e:
-        raise ValueError(f"not YAML: {e}") from None
-    if not isinstance(d, dict) or set(d) - {"faults", "loss", "delay"}:
-        raise ValueError("needs a mapping with the keys faults / loss / delay")
-    if "faults" in d:
-        faults = parse_faults(yaml.safe_dump(d["faults"]))
+    """Apply the injection ``text`` (``InjectionSpec`` YAML) to the current sensor faults and
+    transport-fault settings; returns the new ones (a block absent from ``text`` keeps its
+    settings, a block given replaces them). InputError if malformed."""
+    spec = check(InjectionSpec, parse_yaml(text, "/plant/inject") or {}, "/plant/inject")
+    if spec.faults is not None:
+        faults = tuple(f.to_fault() for f in spec.faults)
     out = dict(transport)
-    for kind in ("loss", "delay"):
-        for k, v in (d.get(kind) or {}).items():
-            key = f"{kind}_{k}"
-            if key not in out:
-                raise ValueError(f"unknown {kind} setting {k!r}")
-            try:
-                out[key] = ",".join(v) if isinstance(v, list) else type(out[key])(v)
-            except (TypeError, ValueError):
-                raise ValueError(f"{kind}.{k} = {v!r} is not a {type(out[key]).__name__}") from None
+    for kind, block in (("loss", spec.loss), ("delay", spec.delay)):
+        if block is None:
+            continue
+        _known_topics(block, f"/plant/inject: '{kind}.topics'")
+        for k, v in block.model_dump().items():
+            out[f"{kind}_{k}"] = ",".join(v) if k == "topics" else float(v)
     return faults, out
 
 

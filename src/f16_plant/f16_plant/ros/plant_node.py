@@ -23,7 +23,14 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import String
 
 from f16_plant.command_ledger import CommandLedger
-from f16_plant.ros.injection import TRANSPORT_FAULTS, parse_faults, parse_injection, transport_fault_active
+from f16_plant.input_models import IC_RANGES, MAX_FLIGHT_S
+from f16_plant.ros.injection import (
+    TRANSPORT_FAULTS,
+    parse_faults,
+    parse_injection,
+    transport_fault_active,
+    transport_settings,
+)
 from f16_plant.ros.node_util import (
     CLOCK_QOS,
     LOG_QOS,
@@ -61,15 +68,6 @@ from f16_plant.ros.topics import (
 from f16_plant.sensors import DEFAULT_CHANNELS
 from f16_plant.simulation import WARMUP_S, PlantSimulation, command_problems
 
-_IC = {
-    "altitude_m": (4572.0, 0.0, 15240.0, "trim altitude (m)"),
-    "airspeed_mps": (152.4, 60.0, 300.0, "trim true airspeed (m/s)"),
-    "gamma_rad": (0.0, -0.5, 0.5, "trim flight-path angle (rad)"),
-    "xcg": (0.30, 0.1, 0.5, "CG position (fraction of c-bar)"),
-    "weight_factor": (1.0, 0.5, 1.5, "weight / nominal weight"),
-}
-
-
 LOCKSTEP_WAIT_LOG_S = 2.0   # a lockstep wait this long (wall s) is logged, once per second
 
 
@@ -82,8 +80,8 @@ class PlantNode(CountingNode):
         if self.mode not in ("lockstep", "realtime"):
             raise NodeStartError(f"parameter mode must be 'lockstep' or 'realtime', got {self.mode!r}")
         # the flight's settings are read when it starts: the scenario node may set them before
-        declare(self, "duration_s", 20.0, "flight duration (s)", lo=0.01, hi=3600.0)
-        for k, (v, lo, hi, desc) in _IC.items():
+        declare(self, "duration_s", 20.0, "flight duration (s)", lo=0.01, hi=MAX_FLIGHT_S)
+        for k, (v, lo, hi, desc) in IC_RANGES.items():
             declare(self, k, v, desc, lo=lo, hi=hi)
         declare(self, "plant_dt_s", 0.005, "integration step (s)", lo=0.001, hi=0.01)
         self.frame_s = declare(
@@ -91,13 +89,13 @@ class PlantNode(CountingNode):
         )
         declare(self, "sensor_seed", 0, "sensor noise seed", lo=0, hi=2**31 - 1)
         declare(self, "sensor_noise", True, "sensor noise on")
-        self.rf = {k: declare(self, k, v, desc) for k, (v, desc) in TRANSPORT_FAULTS.items()}
         try:
-            self.faults = parse_faults(
-                declare(self, "faults", "[]", "sensor faults: YAML list, scenario format")
-            )
+            rf = {k: declare(self, k, v, d) for k, (v, d) in TRANSPORT_FAULTS.items()}
+            self.rf = transport_settings(rf)
+            faults = declare(self, "faults", "[]", "sensor faults: YAML list, scenario format")
+            self.faults = parse_faults(faults)
         except ValueError as e:
-            raise NodeStartError(f"parameter faults: {e}") from None
+            raise NodeStartError(str(e)) from None
         self.ready = [
             s.rsplit(":", 1)
             for s in declare(
@@ -181,9 +179,9 @@ class PlantNode(CountingNode):
     def _start(self) -> None:
         g = {
             k: self.get_parameter(k).value
-            for k in (*_IC, "duration_s", "plant_dt_s", "sensor_seed", "sensor_noise")
+            for k in (*IC_RANGES, "duration_s", "plant_dt_s", "sensor_seed", "sensor_noise")
         }
-        self.ic = {k: g[k] for k in _IC}
+        self.ic = {k: g[k] for k in IC_RANGES}
         self.duration_s, self.dt_s = g["duration_s"], g["plant_dt_s"]
         self.dt_ns, self.n_steps = round(self.dt_s * 1e9), int(round(self.duration_s / self.dt_s))
         self.rng = np.random.default_rng(g["sensor_seed"] + 7)
