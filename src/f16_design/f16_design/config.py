@@ -7,7 +7,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-import yaml
+from f16_plant.loading import InputError
 from f16_plant.units import LBF
 
 from f16_design.analysis import AnalysisSettings, SensorSpec
@@ -81,123 +81,40 @@ class DesignConfig:
     clearance: ClearanceSettings | None = None
 
 
-class ConfigError(ValueError):
+class ConfigError(InputError):
     """A design config field is missing or invalid; the message names it."""
-
-
-def _get(d: dict, path: str):
-    cur = d
-    for key in path.split("."):
-        if not isinstance(cur, dict) or key not in cur:
-            raise ConfigError(f"missing key {path!r}")
-        cur = cur[key]
-    return cur
-
-
-def _num(d: dict, path: str, *, positive: bool = True, allow_negative: bool = False) -> float:
-    v = _get(d, path)
-    try:
-        x = float(v)
-    except (TypeError, ValueError):
-        raise ConfigError(f"{path!r} must be a number, got {v!r}") from None
-    if not math.isfinite(x) or (positive and not allow_negative and x <= 0):
-        raise ConfigError(f"{path!r} must be a finite positive number, got {v!r}")
-    return x
-
-
-def _list(d: dict, path: str, n: int | None = None) -> tuple[float, ...]:
-    v = _get(d, path)
-    a = np.asarray(v, dtype=float) if isinstance(v, list) else np.asarray([v], dtype=float)
-    if a.ndim != 1 or a.size == 0 or (n is not None and a.size != n) or not np.all(np.isfinite(a)):
-        want = f"{n} numbers" if n else "a non-empty list of numbers"
-        raise ConfigError(f"{path!r} must be {want}, got {v!r}")
-    if np.any(a <= 0):
-        raise ConfigError(f"{path!r} entries must be positive, got {v!r}")
-    return tuple(float(x) for x in a)
-
-
-def _range(d: dict, path: str) -> tuple[float, float]:
-    lo, hi = _list(d, path, 2)
-    if not lo < hi:
-        raise ConfigError(f"{path!r} must be [low, high] with low < high, got {[lo, hi]}")
-    return lo, hi
-
-
-def _cap_ratio(d: dict) -> float:
-    r = _num(d, "tuning.buffer_cap_ratio")
-    if r < 1.0:
-        raise ConfigError(f"'tuning.buffer_cap_ratio' must be >= 1, got {r}")
-    return r
-
-
-def _stability_limit(d: dict) -> float:
-    stab = _num(d, "requirements.stability_real_max_1_s", allow_negative=True)
-    if stab > 0:
-        raise ConfigError(f"'requirements.stability_real_max_1_s' must be <= 0 1/s, got {stab}")
-    return stab
-
-
-def _clearance(d: dict) -> ClearanceSettings:
-    n = _num(d, "clearance.points")
-    seed = _get(d, "clearance.seed")
-    if n != int(n) or not isinstance(seed, int) or isinstance(seed, bool) or seed < 0:
-        raise ConfigError("'clearance.points' and 'clearance.seed' must be non-negative integers")
-    mach = _range(d, "clearance.mach")
-    if mach[1] > 0.6:
-        raise ConfigError(f"'clearance.mach' must stay within the aero database (<= 0.6), got {list(mach)}")
-    return ClearanceSettings(_range(d, "clearance.altitude_m"), mach, _range(d, "clearance.xcg"),
-                             _range(d, "clearance.weight_factor"), _num(d, "clearance.trim_alpha_max_deg"),
-                             int(n), seed)
 
 
 def load_design_config(path: str | Path = DEFAULT_DESIGN, *, actuator_bandwidth_rad_s: float
                        ) -> DesignConfig:
-    """Parse ``path``; the actuator bandwidth comes from the aircraft data (f16_plant), not here."""
-    d = yaml.safe_load(Path(path).read_text())
-    if not isinstance(d, dict) or d.get("schema_version") != 1:
-        raise ConfigError(f"{path}: schema_version must be 1")
+    """Parse ``path`` (``f16_design.config_schema.DesignFile``; ConfigError naming the file, the
+    field and the value); the actuator bandwidth comes from the aircraft data (f16_plant)."""
+    from f16_plant.loading import load
+
+    from f16_design.config_schema import DesignFile
+
     try:
-        sensors = {}
-        for name in MEASUREMENTS:
-            s = _get(d, f"analysis.sensors.{name}")
-            kind = s.get("kind") if isinstance(s, dict) else None
-            if kind not in ("none", "first_order", "second_order"):
-                raise ConfigError(f"'analysis.sensors.{name}.kind' must be none, first_order or "
-                                  f"second_order, got {kind!r}")
-            bw = _num(d, f"analysis.sensors.{name}.bandwidth_rad_s") if kind != "none" else math.inf
-            zeta = _num(d, f"analysis.sensors.{name}.zeta") if kind == "second_order" else 0.7
-            sensors[name] = SensorSpec(kind, bw, zeta)
-        npts = int(_num(d, "analysis.omega_points"))
-        w = np.logspace(math.log10(_num(d, "analysis.omega_min_rad_s")),
-                        math.log10(_num(d, "analysis.omega_max_rad_s")), npts)
-        pade = int(_num(d, "analysis.pade_order"))
-        if pade < 3:
-            raise ConfigError("'analysis.pade_order' must be at least 3")
-        delay = _num(d, "synthesis.delay_s")
-        analysis = AnalysisSettings(actuator_bandwidth_rad_s, delay, pade, sensors, w,
-                                    _num(d, "analysis.step_duration_s"), _num(d, "analysis.step_dt_s"),
-                                    _num(d, "analysis.stick_force_per_g_lbf") * LBF)
-        req = Requirements(_num(d, "requirements.gain_margin_db"),
-                           _num(d, "requirements.phase_margin_deg"),
-                           _num(d, "requirements.disk_gain_margin_db"),
-                           _list(d, "requirements.zeta_sp", 2), _list(d, "requirements.cap", 2),
-                           _num(d, "requirements.phugoid_zeta_min"), _stability_limit(d))
-        tun = Tuning(_list(d, "tuning.cap_target"), _num(d, "tuning.zeta_z"),
-                     _list(d, "tuning.a_over_theta2"), _list(d, "tuning.weight_scale"),
-                     _list(d, "tuning.speed_max_mps"), _num(d, "tuning.cap_preferred"),
-                     _num(d, "tuning.buffer_gain_margin_db", positive=False),
-                     _num(d, "tuning.buffer_phase_margin_deg", positive=False),
-                     _num(d, "tuning.buffer_zeta", positive=False), _cap_ratio(d))
-        c_v = _num(d, "synthesis.speed_term_g_per_mps", allow_negative=True)
-        if c_v >= 0:
-            raise ConfigError("'synthesis.speed_term_g_per_mps' must be negative (stable stick "
-                              "force per knot: pull to fly slower)")
-        clear = _clearance(d) if "clearance" in d else None
-        return DesignConfig(delay, _num(d, "synthesis.filter_pole_ratio"), c_v,
-                            _num(d, "synthesis.error_max_g"),
-                            math.radians(_num(d, "synthesis.elevator_max_deg")),
-                            _num(d, "synthesis.lp_crossover_rad_s"),
-                            _num(d, "synthesis.generator_slow_zeta_min"), analysis, req, tun, str(path),
-                            clear)
-    except ConfigError as e:
-        raise ConfigError(f"{path}: {e}") from None
+        f = load(path, DesignFile, "design settings file")
+    except InputError as e:
+        raise ConfigError(str(e)) from None
+    sy, an, rq, tu = f.synthesis, f.analysis, f.requirements, f.tuning
+    sensors = {}
+    for name in MEASUREMENTS:
+        s = getattr(an.sensors, name)
+        sensors[name] = SensorSpec(s.kind, math.inf if s.kind == "none" else s.bandwidth_rad_s,
+                                   s.zeta if s.kind == "second_order" else 0.7)
+    w = np.logspace(math.log10(an.omega_min_rad_s), math.log10(an.omega_max_rad_s), an.omega_points)
+    analysis = AnalysisSettings(actuator_bandwidth_rad_s, sy.delay_s, an.pade_order, sensors, w,
+                                an.step_duration_s, an.step_dt_s, an.stick_force_per_g_lbf * LBF)
+    req = Requirements(rq.gain_margin_db, rq.phase_margin_deg, rq.disk_gain_margin_db, tuple(rq.zeta_sp),
+                       tuple(rq.cap), rq.phugoid_zeta_min, rq.stability_real_max_1_s)
+    tun = Tuning(tuple(tu.cap_target), tu.zeta_z, tuple(tu.a_over_theta2), tuple(tu.weight_scale),
+                 tuple(tu.speed_max_mps), tu.cap_preferred, tu.buffer_gain_margin_db,
+                 tu.buffer_phase_margin_deg, tu.buffer_zeta, tu.buffer_cap_ratio)
+    c = f.clearance
+    clear = None if c is None else ClearanceSettings(tuple(c.altitude_m), tuple(c.mach), tuple(c.xcg),
+                                                     tuple(c.weight_factor), c.trim_alpha_max_deg,
+                                                     c.points, c.seed)
+    return DesignConfig(sy.delay_s, sy.filter_pole_ratio, sy.speed_term_g_per_mps, sy.error_max_g,
+                        math.radians(sy.elevator_max_deg), sy.lp_crossover_rad_s, sy.generator_slow_zeta_min,
+                        analysis, req, tun, str(path), clear)

@@ -11,8 +11,6 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
-import numpy as np
-import yaml
 from f16_plant.atmosphere import isa1976
 from tqdm import tqdm
 
@@ -66,28 +64,15 @@ class SkippedPoint:
 
 
 def load_grid(path: str | Path = DEFAULT_GRID) -> DesignGrid:
-    """Load and validate a grid YAML; errors name the bad field."""
-    d = yaml.safe_load(Path(path).read_text())
-    if not isinstance(d, dict) or d.get("schema_version") != 1:
-        raise ValueError(f"{path}: schema_version must be 1")
-    values = {}
-    for name in _LIST_FIELDS:
-        if name not in d:
-            raise ValueError(f"{path}: missing key {name!r}")
-        a = np.asarray(d[name], dtype=float)
-        if a.ndim != 1 or a.size == 0 or not np.all(np.isfinite(a)):
-            raise ValueError(f"{path}: {name!r} must be a non-empty list of finite numbers")
-        if np.any(np.diff(a) <= 0):
-            raise ValueError(f"{path}: {name!r} must increase strictly")
-        values[name] = tuple(float(v) for v in a)
-    if values["mach"][0] <= 0.0 or values["mach"][-1] > 0.6:
-        raise ValueError(f"{path}: 'mach' must lie in (0, 0.6], the aero database's range")
-    if values["xcg"][0] < 0.0 or values["xcg"][-1] > 1.0:
-        raise ValueError(f"{path}: 'xcg' must lie in [0, 1] (fraction of c-bar)")
-    alpha_max = float(d.get("trim_alpha_max_deg", math.nan))
-    if not 0.0 < alpha_max <= 45.0:
-        raise ValueError(f"{path}: 'trim_alpha_max_deg' must be in (0, 45] deg")
-    return DesignGrid(**values, trim_alpha_max_deg=alpha_max)
+    """Load and validate a grid YAML (``f16_design.config_schema.GridFile``); InputError naming
+    the file, the field and the value otherwise."""
+    from f16_plant.loading import load
+
+    from f16_design.config_schema import GridFile
+
+    g = load(path, GridFile, "design grid file")
+    values = {n: tuple(getattr(g, n)) for n in _LIST_FIELDS}
+    return DesignGrid(**values, trim_alpha_max_deg=g.trim_alpha_max_deg)
 
 
 def trim_grid(grid: DesignGrid, *, progress: bool = True) -> tuple[list[TrimmedPoint], list[SkippedPoint]]:

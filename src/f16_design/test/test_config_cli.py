@@ -1,5 +1,6 @@
 """Design config validation (each error names its field) and the f16-design command line."""
 
+import re
 import subprocess
 import sys
 
@@ -27,15 +28,30 @@ def test_default_config_loads_in_si():
 @pytest.mark.parametrize(("edit", "message"), [
     (lambda d: d["synthesis"].pop("delay_s"), "missing key 'synthesis.delay_s'"),
     (lambda d: d["analysis"]["sensors"]["alpha_rad"].update(kind="third_order"),
-     "'analysis.sensors.alpha_rad.kind' must be"),
-    (lambda d: d["analysis"].update(pade_order=2), "'analysis.pade_order' must be at least 3"),
-    (lambda d: d["synthesis"].update(speed_term_g_per_mps=1e-3), "must be negative"),
-    (lambda d: d["synthesis"].update(error_max_g=float("nan")), "'synthesis.error_max_g' must be a finite"),
-    (lambda d: d["requirements"].update(cap=[0.28]), "'requirements.cap' must be 2 numbers"),
-    (lambda d: d["tuning"].update(weight_scale=[]), "'tuning.weight_scale' must be a non-empty list"),
+     "'analysis.sensors.alpha_rad.kind' = 'third_order': Input should be 'none', 'first_order' or"),
+    (lambda d: d["analysis"].update(pade_order=2),
+     "'analysis.pade_order' = 2: Input should be greater than or equal to 3"),
+    (lambda d: d["synthesis"].update(speed_term_g_per_mps=1e-3),
+     "'synthesis.speed_term_g_per_mps' = 0.001: Input should be less than 0"),
+    (lambda d: d["synthesis"].update(error_max_g=float("nan")),
+     "'synthesis.error_max_g' = nan: Input should be a finite number"),
+    (lambda d: d["requirements"].update(cap=[0.28]),
+     "'requirements.cap' = [0.28]: List should have at least 2"),
+    (lambda d: d["tuning"].update(weight_scale=[]),
+     "'tuning.weight_scale' = []: List should have at least 1"),
+    # issue 13: unknown keys, coerced types and unordered ranges are refused
+    (lambda d: d["synthesis"].update(dealy_s=0.1), "unknown key 'synthesis.dealy_s' (allowed: delay_s,"),
+    (lambda d: d["analysis"].update(omega_points="1200"),
+     "'analysis.omega_points' = '1200': Input should be a"),
+    (lambda d: d["analysis"].update(pade_order=5.5),
+     "'analysis.pade_order' = 5.5: Input should be a valid int"),
+    (lambda d: d["clearance"].update(xcg=[0.38, 0.25]),
+     "'clearance.xcg' = [0.38, 0.25]: must be [low, high]"),
+    (lambda d: d["clearance"].update(mach=[0.2, 0.8]), "mach must stay within the aero database"),
+    (lambda d: d["analysis"].update(omega_min_rad_s=400.0), "omega_min_rad_s (400.0) must be below"),
 ])
 def test_bad_config_names_the_field(tmp_path, edit, message):
-    with pytest.raises(ConfigError, match=message.replace("(", r"\(")):
+    with pytest.raises(ConfigError, match=re.escape(message)):
         load_design_config(write(tmp_path, edit), actuator_bandwidth_rad_s=20.2)
 
 

@@ -39,9 +39,13 @@ def test_reduced_grid_trims_or_reports_every_point(tmp_path):
 
 
 @pytest.mark.parametrize("change,match", [
-    (dict(mach=[0.3, 0.7]), "'mach' must lie"), (dict(xcg=[0.3, 0.2]), "'xcg' must increase"),
-    (dict(altitude_m=[]), "'altitude_m' must be a non-empty"), (dict(schema_version=2), "schema_version"),
-    (dict(trim_alpha_max_deg=60.0), "trim_alpha_max_deg")])
+    (dict(mach=[0.3, 0.7]), r"'mach\[1\]' = 0.7: Input should be less than or equal to 0.6"),
+    (dict(xcg=[0.3, 0.2]), r"'xcg' = \[0.3, 0.2\]: must increase strictly"),
+    (dict(altitude_m=[]), "'altitude_m' = \\[\\]: List should have at least 1 item"),
+    (dict(schema_version=2), "'schema_version' = 2: Input should be 1"),
+    (dict(trim_alpha_max_deg=60.0), "'trim_alpha_max_deg' = 60.0: Input should be less than or equal to 45"),
+    (dict(trim_alpha_max_deg="15"), "'trim_alpha_max_deg' = '15': Input should be a valid number"),
+    (dict(machh=[0.3]), "unknown key 'machh'")])
 def test_bad_config_names_the_field(tmp_path, change, match):
     with pytest.raises(ValueError, match=match):
         load_grid(write(tmp_path, **change))

@@ -19,10 +19,12 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Literal
 
 import numpy as np
 import yaml
-from f16_plant.loading import InputError, read_yaml
+from f16_plant.loading import InputError, Strict, check, read_yaml
+from pydantic import Field as PydField
 
 SCHEMA = "f16_gain_schedule"
 SCHEMA_VERSION = 3            # 2: theta washout constant; 3: no theta washout
@@ -232,56 +234,78 @@ class GainSchedule:
                               + text)
 
 
-def _require(d: dict, key: str, where: str):
-    if not isinstance(d, dict) or key not in d:
-        raise ScheduleError(f"missing key {where + key!r}")
-    return d[key]
+class _Quantity(Strict):
+    value: float
+    unit: str
 
 
-def _array(v, where: str) -> np.ndarray:
-    try:
-        a = np.asarray(v, dtype=float)
-    except (TypeError, ValueError):
-        raise ScheduleError(f"{where!r} must hold numbers") from None
-    return a
+class _Variable(Strict):
+    name: str
+    unit: str
+    breakpoints: list[float] = PydField(min_length=1)
+
+
+class _Field(Strict):
+    unit: str
+    shape: list[int]
+    values: list[float]
+
+
+class ScheduleFile(Strict):
+    """The file's structure (types, no unknown keys); ``from_dict`` checks names, units, shapes
+    and values against the contract."""
+
+    schema_name: Literal["f16_gain_schedule"] = PydField(alias="schema")
+    schema_version: int
+    metadata: dict = PydField(default_factory=dict)
+    constants: dict[str, _Quantity]
+    scheduling: list[_Variable]
+    fields: dict[str, _Field]
+    points: list[dict] = PydField(default_factory=list)
+
+
+def _names(got, want, where: str) -> None:
+    missing, unknown = [n for n in want if n not in got], [n for n in got if n not in want]
+    if missing:
+        raise ScheduleError(f"missing key {where + missing[0]!r}")
+    if unknown:
+        raise ScheduleError(f"unknown key {where + unknown[0]!r} (the contract has: {', '.join(want)})")
 
 
 def from_dict(d: dict) -> GainSchedule:
     """Parse and validate a schedule dictionary (as read from YAML)."""
-    if not isinstance(d, dict):
-        raise ScheduleError("the file does not hold a mapping")
-    if d.get("schema") != SCHEMA:
-        raise ScheduleError(f"'schema' must be {SCHEMA!r}, got {d.get('schema')!r}")
-    if d.get("schema_version") != SCHEMA_VERSION:
+    if isinstance(d, dict) and d.get("schema_version") != SCHEMA_VERSION:
         raise ScheduleError(f"'schema_version' must be {SCHEMA_VERSION}, got {d.get('schema_version')!r}")
-    consts = _require(d, "constants", "")
+    try:
+        f = check(ScheduleFile, d)
+    except InputError as e:
+        raise ScheduleError(str(e)) from None
+    _names(f.constants, CONSTANTS, "constants.")
     constants = {}
     for name, unit in CONSTANTS.items():
-        c = _require(consts, name, "constants.")
-        if _require(c, "unit", f"constants.{name}.") != unit:
-            raise ScheduleError(f"unit mismatch in 'constants.{name}': {c['unit']!r}, expected {unit!r}")
-        constants[name] = float(_array(_require(c, "value", f"constants.{name}."), f"constants.{name}"))
-    sched = _require(d, "scheduling", "")
-    if not isinstance(sched, list) or [s.get("name") if isinstance(s, dict) else None for s in sched] != [
-            n for n, _ in VARIABLES]:
+        c = f.constants[name]
+        if c.unit != unit:
+            raise ScheduleError(f"unit mismatch in 'constants.{name}': {c.unit!r}, expected {unit!r}")
+        constants[name] = c.value
+    if [s.name for s in f.scheduling] != [n for n, _ in VARIABLES]:
         raise ScheduleError(f"'scheduling' must list the variables {[n for n, _ in VARIABLES]} in order")
     breakpoints = {}
-    for s, (name, unit) in zip(sched, VARIABLES):
-        if s.get("unit") != unit:
-            raise ScheduleError(f"unit mismatch in 'scheduling.{name}': {s.get('unit')!r}, expected {unit!r}")
-        breakpoints[name] = _array(_require(s, "breakpoints", f"scheduling.{name}."), f"scheduling.{name}")
-    fields_d = _require(d, "fields", "")
+    for s, (name, unit) in zip(f.scheduling, VARIABLES):
+        if s.unit != unit:
+            raise ScheduleError(f"unit mismatch in 'scheduling.{name}': {s.unit!r}, expected {unit!r}")
+        breakpoints[name] = np.array(s.breakpoints)
+    _names(f.fields, POINT_FIELDS, "fields.")
     fields = {}
     for name, (unit, _) in POINT_FIELDS.items():
-        f = _require(fields_d, name, "fields.")
-        if _require(f, "unit", f"fields.{name}.") != unit:
-            raise ScheduleError(f"unit mismatch in 'fields.{name}': {f['unit']!r}, expected {unit!r}")
-        shape = tuple(int(x) for x in _require(f, "shape", f"fields.{name}."))
-        vals = _array(_require(f, "values", f"fields.{name}."), f"fields.{name}.values").ravel()
-        if vals.size != int(np.prod(shape)):
-            raise ScheduleError(f"field {name!r}: {vals.size} values do not fill shape {list(shape)}")
-        fields[name] = vals.reshape(shape)
-    gs = GainSchedule(breakpoints, fields, constants, list(d.get("points", [])), d.get("metadata", {}))
+        fd = f.fields[name]
+        if fd.unit != unit:
+            raise ScheduleError(f"unit mismatch in 'fields.{name}': {fd.unit!r}, expected {unit!r}")
+        if not fd.shape or min(fd.shape) < 1:
+            raise ScheduleError(f"field {name!r}: shape must be a list of positive integers, got {fd.shape}")
+        if len(fd.values) != int(np.prod(fd.shape)):
+            raise ScheduleError(f"field {name!r}: {len(fd.values)} values do not fill shape {fd.shape}")
+        fields[name] = np.array(fd.values).reshape(fd.shape)
+    gs = GainSchedule(breakpoints, fields, constants, list(f.points), f.metadata)
     gs.validate()
     return gs
 

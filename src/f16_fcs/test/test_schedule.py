@@ -99,7 +99,13 @@ def _edit(doc, path, value=None, delete=False):
     (("constants", "delay_s", "unit"), "ms", False, "unit mismatch in 'constants.delay_s'"),
     (("constants", "delay_s"), None, True, "missing key 'constants.delay_s'"),
     (("schema_version",), 1, False, "'schema_version' must be 3"),
-    (("schema",), "something_else", False, "'schema' must be"),
+    (("schema",), "something_else", False,
+     "'schema' = 'something_else': Input should be 'f16_gain_schedule'"),
+    (("fields", "k_plant", "shape"), 5, False, "'fields.k_plant.shape' = 5: Input should be a valid list"),
+    (("fields", "k_plant", "values"), "1, 2", False, "'fields.k_plant.values' = '1, 2'"),
+    (("fields", "k_plant_typo"), {"unit": "1", "shape": [1], "values": [0.0]}, False,
+     "unknown key 'fields.k_plant_typo'"),
+    (("constants", "delay_s", "value"), True, False, "'constants.delay_s.value' = True"),
     (("scheduling", 1, "unit"), "kt", False, "unit mismatch in 'scheduling.mach'"),
     (("scheduling", 1, "breakpoints"), [0.3, 0.5, 0.4], False, "breakpoints of 'mach' must increase"),
     # issue 13: physically implausible values under a correct unit label
@@ -146,7 +152,8 @@ def test_implausible_values_are_refused_naming_field_value_and_range(doc):
 def test_nan_is_rejected_with_the_field_name(doc):
     d = copy.deepcopy(doc)
     d["fields"]["k_delay_dev"]["values"][3] = float("nan")
-    with pytest.raises(ScheduleError, match="field 'k_delay_dev' contains NaN"):
+    want = "'fields.k_delay_dev.values[3]' = nan: Input should be a finite"
+    with pytest.raises(ScheduleError, match=re.escape(want)):
         from_dict(d)
 
 

@@ -92,12 +92,12 @@ def error_text(e: ValidationError, model: type[BaseModel], source: str) -> str:
     else:
         text = err["msg"].removeprefix("Value error, ")
         given = err.get("input")
-        if isinstance(given, (dict, list)) or "input" not in err:   # a relation between fields
+        if isinstance(given, dict) or "input" not in err:   # a relation between a block's fields
             msg = text if not loc else f"{where!r}: {text}"
         else:
             value = repr(given)
             value = value if len(value) <= 60 else value[:57] + "..."
-            msg = f"{where!r} = {value}: {text}"
+            msg = f"{where!r} = {value}: {text}" if loc else f"{value}: {text}"
     more = f" (and {len(errs) - 1} more problem{'s' if len(errs) > 2 else ''})" if len(errs) > 1 else ""
     return f"{source + ': ' if source else ''}{msg}{more}"
 

@@ -32,14 +32,16 @@ from f16_plant import status
 from f16_plant.actuators import lef_command
 from f16_plant.atmosphere import H_MAX_M, H_MIN_M
 from f16_plant.engine import tgear
+from f16_plant.loading import InputError
 from f16_plant.params import AircraftParams, nominal
 from f16_plant.plant import IY, evaluate
 from f16_plant.state import IF, N_FLIGHT, flight_derivative, state_from_flight
 from f16_plant.units import DEG, G0_MPS2
 
 
-class TrimError(ValueError):
-    """No equilibrium within the limits; ``limits`` names the bounds that bind."""
+class TrimError(InputError):
+    """No equilibrium within the limits; ``limits`` names the bounds that bind (a flight
+    condition the user asked for that the aircraft cannot hold: an input error)."""
 
     def __init__(self, message: str, limits: list[str], residual_norm: float):
         self.limits = limits

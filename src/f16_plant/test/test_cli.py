@@ -44,4 +44,16 @@ def test_open_loop_writes_plot(tmp_path, capsys):
 
 def test_open_loop_bad_dt(capsys):
     assert open_loop.main(["--dt-s", "0.1", "--duration-s", "1"]) == 2
-    assert "dt_s" in capsys.readouterr().err
+    assert "--dt-s=0.1 must be in [0.001, 0.02] s" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(("argv", "message"), [
+    (["--dt-s", "0"], "--dt-s=0.0 must be in [0.001, 0.02] s"),
+    (["--dt-s", "1e-9"], "--dt-s=1e-09 must be in"),          # issue 13: kept allocating
+    (["--duration-s", "1e6"], "--duration-s=1000000.0 must be in (0, 3600] s"),  # used all 23 GB
+    (["--doublet-width-s", "-1"], "--doublet-width-s > 0"),
+])
+def test_open_loop_bounds_its_inputs_before_allocating(capsys, argv, message):
+    assert open_loop.main(argv) == 2
+    err = capsys.readouterr().err
+    assert message in err and "Traceback" not in err

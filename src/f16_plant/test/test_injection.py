@@ -40,7 +40,7 @@ def test_a_good_injection_applies():
      "unknown key 'faults[0].valeu'"),
     ("{loss: {topics: /sensors/imu}}", "'loss.topics' = '/sensors/imu': Input should be a valid list"),
     ("{loss: [1, 2", "/plant/inject: not valid YAML"),
-    ("[1, 2]", "/plant/inject: Input should be a valid dictionary"),
+    ("[1, 2]", "/plant/inject: [1, 2]: Input should be a valid dictionary"),
 ])
 def test_bad_injections_are_refused_by_name(text, message):
     with pytest.raises(InputError, match=re.escape(message)):

@@ -21,9 +21,11 @@ import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Literal
 
-import yaml
 from f16_plant.cli.entry import cli_entry
+from f16_plant.loading import InputError, Strict, load
+from pydantic import Field
 
 
 def default_ws() -> Path:
@@ -52,29 +54,34 @@ class NodeSpec:
     params: Path
 
 
+class _NodeEntry(Strict):
+    package: str = Field(min_length=1)
+    executable: str = Field(min_length=1)
+    module: str = Field(pattern=r"^[A-Za-z_][\w.]*$")
+    params: str = Field(min_length=1)
+
+
+class BringupFile(Strict):
+    """``bringup.yaml``: schema_version 1 and the nodes (name -> package, executable, module,
+    params file relative to the description), started in this order."""
+
+    schema_version: Literal[1]
+    nodes: dict[str, _NodeEntry]
+
+
 def load_bringup(path: str | Path) -> dict[str, NodeSpec]:
-    """The bring-up description; errors name the file and the field."""
+    """The bring-up description (``BringupFile``); InputError naming the file and the field."""
     path = Path(path)
-    try:
-        d = yaml.safe_load(path.read_text())
-    except (OSError, yaml.YAMLError) as e:
-        raise ValueError(f"{path}: {e}") from None
-    if not isinstance(d, dict) or d.get("schema_version") != 1 or not isinstance(d.get("nodes"), dict):
-        raise ValueError(f"{path}: needs schema_version: 1 and a mapping 'nodes'")
+    f = load(path, BringupFile, "bring-up description")
     out = {}
-    for name, n in d["nodes"].items():
-        missing = [
-            k for k in ("package", "executable", "module", "params") if not isinstance(n, dict) or k not in n
-        ]
-        if missing:
-            raise ValueError(f"{path}: nodes.{name} lacks {missing}")
-        p = (path.parent / n["params"]).resolve()
+    for name, n in f.nodes.items():
+        p = (path.parent / n.params).resolve()
         if not p.is_file():
-            raise ValueError(f"{path}: nodes.{name}.params: no file {p}")
-        out[name] = NodeSpec(name, n["package"], n["executable"], n["module"], p)
+            raise InputError(f"{path}: 'nodes.{name}.params': no file {p}")
+        out[name] = NodeSpec(name, n.package, n.executable, n.module, p)
     for need in ("plant", "estimator", "controller", "scenario"):
         if need not in out:
-            raise ValueError(f"{path}: the graph needs a node {need!r}")
+            raise InputError(f"{path}: the graph needs a node {need!r} (has {', '.join(out)})")
     return out
 
 
@@ -375,6 +382,18 @@ def parser() -> argparse.ArgumentParser:
     return ap
 
 
+def _preflight(sc, schedule: Path | None) -> None:
+    """Refuse, before any node starts, what a node would refuse later: a gain schedule that does
+    not load and an initial condition the aircraft cannot trim (InputError, exit 2)."""
+    from f16_fcs.schedule import DEFAULT_SCHEDULE, load_schedule
+    from f16_plant.params import nominal
+    from f16_plant.trim import trim
+
+    load_schedule(schedule or DEFAULT_SCHEDULE)
+    trim(nominal().with_weight_factor(sc.weight_factor).with_xcg(sc.xcg), altitude_m=sc.altitude_m,
+         airspeed_mps=sc.airspeed_mps, gamma_rad=sc.gamma_rad)
+
+
 @cli_entry("f16-sil")
 def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
@@ -384,6 +403,7 @@ def main(argv: list[str] | None = None) -> int:
         if not (math.isfinite(args.timeout_s) and args.timeout_s > 0):
             raise ValueError(f"--timeout-s must be a positive number of seconds, got {args.timeout_s}")
         sc = load_scenario(args.scenario)
+        _preflight(sc, args.schedule)
         params = {"controller": {"schedule_file": str(args.schedule.resolve())}} if args.schedule else {}
         launch = SilLaunch(
             args.scenario,

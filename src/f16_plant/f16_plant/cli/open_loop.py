@@ -13,6 +13,7 @@ import numpy as np
 
 from f16_plant.cli.common import add_condition_args, params_from_args, trim_from_args, trim_table
 from f16_plant.cli.entry import cli_entry
+from f16_plant.input_models import MAX_FLIGHT_S
 from f16_plant.plant import F16Plant, TimeHistory
 from f16_plant.state import U_DE
 from f16_plant.status import EnvelopeError, describe
@@ -63,7 +64,8 @@ def plot(th: TimeHistory, path: Path, title: str) -> None:
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="f16-open-loop", description=__doc__.split(":", 1)[1].strip())
     add_condition_args(p)
-    p.add_argument("--duration-s", type=float, default=60.0, help="flight time, s (default 60)")
+    p.add_argument("--duration-s", type=float, default=60.0,
+                   help=f"flight time, s (up to {MAX_FLIGHT_S:g}; default 60)")
     p.add_argument("--dt-s", type=float, default=0.01, help="RK4 step, s (1e-3..2e-2, default 0.01)")
     p.add_argument("--doublet-deg", type=float, default=1.0,
                    help="elevator doublet amplitude, deg (default 1; 0 = none)")
@@ -74,8 +76,16 @@ def main(argv: list[str] | None = None) -> int:
     try:
         params = params_from_args(args)
         tr = trim_from_args(args, params)
-        if not args.duration_s > 0:
-            raise ValueError(f"--duration-s={args.duration_s} must be > 0")
+        if not 0 < args.duration_s <= MAX_FLIGHT_S:
+            raise ValueError(f"--duration-s={args.duration_s} must be in (0, {MAX_FLIGHT_S:g}] s")
+        if not 1e-3 <= args.dt_s <= 2e-2:
+            raise ValueError(f"--dt-s={args.dt_s} must be in [0.001, 0.02] s (RK4 stability and memory)")
+        for name in ("doublet_deg", "doublet_start_s", "doublet_width_s"):
+            if not math.isfinite(getattr(args, name)):
+                raise ValueError(f"--{name.replace('_', '-')}={getattr(args, name)} must be finite")
+        if not abs(args.doublet_deg) <= 25.0 or args.doublet_width_s <= 0:
+            raise ValueError(f"the doublet needs |--doublet-deg| <= 25 (the elevator's travel) and "
+                             f"--doublet-width-s > 0, got {args.doublet_deg}, {args.doublet_width_s}")
         n = int(round(args.duration_s / args.dt_s))
         us = doublet_commands(tr.u, n, args.dt_s, start_s=args.doublet_start_s,
                               width_s=args.doublet_width_s,
