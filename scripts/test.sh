@@ -4,8 +4,9 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/bootstrap.sh"
 cd "$root"
-# ROS network rule for any test that starts a ROS process (none yet): loopback only.
+# ROS network rule for every test that starts a ROS process: loopback only, own domain.
 export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
+export F16_REQUIRE_ROS=1   # a skipped test fails (conftest.py): CI never passes by skipping
 export ROS_DOMAIN_ID="${ROS_DOMAIN_ID:-$(( ($$ % 100) + 1 ))}"
 .venv/bin/ruff check .
 .venv/bin/python -m pytest -q src tests "$@"

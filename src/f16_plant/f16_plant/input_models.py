@@ -55,6 +55,13 @@ class FaultSpec(Strict):
             raise ValueError(f"noise standard deviation must be > 0, got {self.value}")
         return self
 
+    @classmethod
+    def of(cls, f: Fault) -> FaultSpec:
+        """The spec of a ``Fault`` (its scenario form; ``to_fault`` inverts it)."""
+        return cls(channel=f.channel, kind=f.kind, start_s=f.start_s,
+                   duration_s=None if math.isinf(f.duration_s) else f.duration_s,
+                   value=None if f.kind in ("stuck", "dropout") else f.value)
+
     def to_fault(self) -> Fault:
         return Fault(self.channel, self.kind, self.start_s,
                      math.inf if self.duration_s is None else self.duration_s,

@@ -4,6 +4,7 @@ counters, and the ``main`` that spins a node until SIGINT / SIGTERM."""
 from __future__ import annotations
 
 import json
+import logging
 import os
 import sys
 from collections import Counter
@@ -11,6 +12,7 @@ from pathlib import Path
 
 import rclpy
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
+from rclpy._rclpy_pybind11 import RCLError
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
@@ -140,7 +142,12 @@ class CountingNode(Node):
         return self._pubs[topic]
 
     def pub(self, topic: str, msg) -> None:
-        self._pubs[topic].publish(msg)
+        try:
+            self._pubs[topic].publish(msg)
+        except RCLError:
+            if self.context.ok():
+                raise
+            return          # a signal shut the context down mid-callback: the node is ending, not failing
         self.published[topic] += 1
 
     def close(self) -> None:
@@ -178,7 +185,8 @@ def make_executor(kind: str, context=None):
 def main(node_cls, args=None) -> int:
     """Run ``node_cls()`` until SIGINT / SIGTERM, ``node.finished`` or ``FlightDone`` on the executor named by
     the class attribute ``EXECUTOR`` or $F16_ROS_EXECUTOR ('events', the default, or 'single'); a
-    ``NodeStartError`` is printed and exits with status 2."""
+    ``NodeStartError`` is printed and exits with status 2. Ends the process (``os._exit``) once
+    the node is closed: call it only as a process's entry point."""
     argv = sys.argv[1:] if args is None else list(args)
     if {"-h", "--help"} & set(argv[: argv.index("--ros-args")] if "--ros-args" in argv else argv):
         doc = sys.modules[node_cls.__module__].__doc__ or ""
@@ -214,4 +222,10 @@ def main(node_cls, args=None) -> int:
             node.close()
             node.destroy_node()
         rclpy.try_shutdown()
-    return code
+    # The node is closed (bag and counts written, logs flushed below): skip the interpreter's
+    # finalisation, measured at ~0.9 s of module and DDS teardown per node, so the nodes of a
+    # terminated launcher are gone within ~0.2 s (issue 13) instead of ~1 s.
+    sys.stdout.flush()
+    sys.stderr.flush()
+    logging.shutdown()
+    os._exit(code)

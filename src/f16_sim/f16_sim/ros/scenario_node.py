@@ -11,10 +11,9 @@ parameters the other nodes take from the same scenario (the launcher passes them
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import yaml
+from f16_plant.input_models import FaultSpec
 from f16_plant.ros.node_util import STREAM_QOS, TICK_QOS, CountingNode, NodeStartError, declare, main
 from f16_plant.ros.topics import FRAME, INJECT, PILOT, TRIM, named, ns_of, values_of
 from sensor_msgs.msg import JointState
@@ -45,11 +44,7 @@ def graph_settings(sc) -> dict[str, dict]:
 
 def fault_injection(sc) -> str:
     """The scenario's sensor faults as the YAML text of a /plant/inject message."""
-    faults = [
-        {"channel": f.channel, "kind": f.kind, "start_s": f.start_s, "value": f.value}
-        | ({} if math.isinf(f.duration_s) else {"duration_s": f.duration_s})
-        for f in sc.faults
-    ]
+    faults = [FaultSpec.of(f).model_dump(exclude_none=True) for f in sc.faults]
     return yaml.safe_dump({"faults": faults}, default_flow_style=True).strip()
 
 
