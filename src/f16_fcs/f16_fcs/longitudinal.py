@@ -35,6 +35,8 @@ from f16_fcs.discrete import DiscreteLti, input_filters, rate_limit
 from f16_fcs.law_linear import LawPoint, realise_matrices, target_filter_tf
 from f16_fcs.schedule import MEASUREMENTS, GainSchedule
 
+GAIN_SCALE_RANGE = (0.01, 100.0)   # the loop-gain test hook: -40..+40 dB covers every margin test
+
 
 @dataclass(frozen=True)
 class LongitudinalSettings:

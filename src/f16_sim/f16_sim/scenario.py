@@ -30,6 +30,7 @@ from typing import Literal
 
 import numpy as np
 from f16_estimator.settings_schema import EstimatorOverrides
+from f16_fcs.longitudinal import GAIN_SCALE_RANGE
 from f16_plant.input_models import MAX_EXTRA_DELAY_S, MAX_FLIGHT_S, FaultSpec, ic_range
 from f16_plant.loading import InputError, Strict, check, read_yaml
 from f16_plant.sensors import Fault
@@ -148,7 +149,7 @@ class SensorsModel(Strict):
 
 
 class TestHooksModel(Strict):
-    gain_scale: float = Field(default=1.0, ge=0.1, le=10.0)       # the controller node's range
+    gain_scale: float = Field(default=1.0, ge=GAIN_SCALE_RANGE[0], le=GAIN_SCALE_RANGE[1])
     extra_delay_s: float = Field(default=0.0, ge=0.0, le=MAX_EXTRA_DELAY_S)
 
 

@@ -77,6 +77,8 @@ def _pulse(**kw):
     ({"initial": BASE["initial"] | {"altitude_m": 40000.0}},
      "'initial.altitude_m' = 40000.0: Input should be less than or equal to 15240"),
     ({"sensors": {"seed": 1.5}}, "'sensors.seed' = 1.5: Input should be a valid integer"),
+    ({"test": {"gain_scale": 1000.0}},
+     "'test.gain_scale' = 1000.0: Input should be less than or equal to 100"),
 ])
 def test_bad_scenarios_name_the_field(edit, message):
     with pytest.raises(ScenarioError, match=re.escape(message)):

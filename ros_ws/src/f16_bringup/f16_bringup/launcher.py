@@ -179,6 +179,9 @@ class SilLaunch:
             import shutil
 
             shutil.rmtree(self.bag)
+        from f16_bringup.shm_clean import clean_stale_segments
+
+        self.stale_shm_removed = clean_stale_segments()   # left by killed Fast DDS processes
         for name in self.specs:
             self.start_node(name)
 

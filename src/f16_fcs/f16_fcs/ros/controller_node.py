@@ -47,6 +47,7 @@ from rclpy.clock import Clock, ClockType
 from sensor_msgs.msg import JointState
 
 from f16_fcs.fcs import DEFAULT_FCS, FlightControlSystem, PilotInput, load_fcs_config
+from f16_fcs.longitudinal import GAIN_SCALE_RANGE
 from f16_fcs.schedule import DEFAULT_SCHEDULE, load_schedule
 
 VANES = "/sensors/vanes"
@@ -58,7 +59,8 @@ class ControllerNode(CountingNode):
         sched = declare(self, "schedule_file", str(DEFAULT_SCHEDULE), "gain schedule YAML (from f16-design)")
         conf = declare(self, "config_file", str(DEFAULT_FCS), "FCS settings YAML (rate, validity ranges)")
         declare(self, "use_estimator", True, "fly the AoA selected by the estimator, not the vane")
-        declare(self, "gain_scale", 1.0, "feedback-gain multiplier (margin tests)", lo=0.1, hi=10.0)
+        declare(self, "gain_scale", 1.0, "feedback-gain multiplier (margin tests)", lo=GAIN_SCALE_RANGE[0],
+                hi=GAIN_SCALE_RANGE[1])
         self.require_pilot = declare(self, "require_pilot", True, "wait for /pilot/input at every frame")
         self.max_age_s = declare(
             self, "max_age_s", 0.06, "input older than this at a tick: failsafe (s)", lo=0.0, hi=10.0
