@@ -24,9 +24,7 @@ def plot_run(r: RunResult, path: str | Path) -> Path:
     a[0].legend(fontsize=7)
     a[1].plot(t, np.degrees(r["alpha_rad"]), label="alpha truth")
     est = "alpha_hat_rad" in r.signals and np.any(np.isfinite(r["alpha_hat_rad"]))
-    vane = r.signals.get("vane_alpha_rad", None if est else r["meas_alpha_rad"])
-    if vane is not None:
-        a[1].plot(t, np.degrees(vane), lw=0.6, label="alpha vane")
+    a[1].plot(t, np.degrees(r["meas_alpha_rad"]), lw=0.6, label="alpha vane")   # also after a fault
     if est:
         a[1].plot(t, np.degrees(r["alpha_hat_rad"]), "--", lw=0.8, label="alpha estimate")
         a[1].plot(t, np.degrees(r["alpha_used_rad"]), ":", lw=1.0, label="alpha used by the law")

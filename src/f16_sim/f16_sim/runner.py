@@ -34,7 +34,8 @@ RECORD_EXTRA = ("t_s", "nz_cmd_g", "nz_target_g", "throttle_cmd", "elevator_cmd_
 @dataclass
 class RunResult:
     """Time histories at the controller rate: ``signals[name]`` for every plant output (truth),
-    state, sensor sample (prefix ``meas_``) and ``RECORD_EXTRA``; ``aborted`` names why a run
+    state, sensor sample as the sensors gave it (prefix ``meas_``; the alpha the law flew is
+    ``alpha_used_rad``) and ``RECORD_EXTRA``; ``aborted`` names why a run
     stopped early (an envelope limit), empty if it ran to the end."""
 
     scenario: Scenario
@@ -77,16 +78,16 @@ def run(sc: Scenario, schedule: GainSchedule | None = None, *, progress=None) ->
     for i in range(n_steps):
         t = i * dt
         if i % ratio == 0:
-            sample = sim.sensors.sample()
-            eo = None
+            measured = sim.sensors.sample()
+            sample, eo = measured, None
             if est is not None:
-                eo = est.step(sample)
-                sample = sample.copy()
-                sample[IS["alpha_rad"]] = eo.alpha_used_rad
+                eo = est.step(measured)
+                sample = measured.copy()
+                sample[IS["alpha_rad"]] = eo.alpha_used_rad   # the law flies the estimator's choice
             pilot = pilots(j)
             cmd = fcs.step(sample, pilot)
             sim.command(t, cmd)
-            rec_y[j], rec_x[j], rec_s[j] = sim.y, sim.x, sample
+            rec_y[j], rec_x[j], rec_s[j] = sim.y, sim.x, measured   # meas_*: what the sensors said
             rec_e[j] = (t, *fcs.frame_record(pilot, cmd), *aoa_record(eo))
             j += 1
             if progress is not None and j % 500 == 0:

@@ -3,6 +3,7 @@ biases (f16_plant.sensors defaults), vane faults injected mid-manoeuvre."""
 
 import math
 
+import numpy as np
 import pytest
 from f16_sim.aoa_eval import FAULTS, aoa_metrics, manoeuvres, nominal_flights, with_fault
 from f16_sim.metrics import step_metrics
@@ -77,3 +78,17 @@ def test_the_law_keeps_its_step_response_on_the_estimate(gs):
     assert r["vane_failed"][-1] > 0
     m = step_metrics(r, 2.0, 0.5)
     assert abs(m["error_at_5s_g"]) <= 0.02 and m["overshoot_pct"] <= 15.0, m
+
+
+def test_the_recorded_vane_is_the_vane_after_a_fault(gs, pullup):
+    """Issue 13: the run's (and f16-aoa-eval's plot's) 'vane' trace showed the alpha the law
+    flew once the estimator took over. A stuck vane must record as stuck: after the fault its
+    sample stays at the value it froze at while the truth and the alpha the law flies move."""
+    sc, _ = pullup
+    r = run(with_fault(sc, "stuck"), gs)
+    t0 = next(f.start_s for f in with_fault(sc, "stuck").faults if f.kind == "stuck")
+    after = r["t_s"] > t0 + 0.05
+    vane, used, truth = (np.degrees(r[k][after]) for k in ("meas_alpha_rad", "alpha_used_rad", "alpha_rad"))
+    assert np.ptp(vane) < 1e-9                                     # stuck: one value
+    assert np.ptp(truth) > 5.0 and np.ptp(used) > 5.0              # the pull-up goes on
+    assert np.max(np.abs(used - truth)) < 2.5                      # the law flies the estimate
