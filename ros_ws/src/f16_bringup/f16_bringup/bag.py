@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 from f16_plant.ros.node_util import flight_topic
 from f16_plant.ros.topics import AOA, COMMAND, FCS_STATUS, FRAME, SENSOR, SENSOR_TOPICS, TRIM, TRUTH, decode
-from f16_plant.sensors import CHANNEL_NAMES, IS, IS_CH, SAMPLE_NAMES, assemble_sample
+from f16_plant.sensors import CHANNEL_NAMES, IS_CH, SAMPLE_NAMES, assemble_sample
 from rosbags.highlevel import AnyReader
 
 
@@ -117,13 +117,8 @@ def flight_signals(msgs: dict[str, list[Msg]]) -> dict[str, np.ndarray]:
     for k in truth[tick_ns[0]]:
         sig[k] = [truth[n][k] for n in tick_ns]
     nan = math.nan
-    used = np.array([aoa.get(n, {}).get("alpha_used_rad", nan) for n in tick_ns])
-    flew_est = np.any(np.isfinite(used))
-    sig["vane_alpha_rad"] = s[:, IS["alpha_rad"]].copy()
-    if flew_est:
-        s[:, IS["alpha_rad"]] = used
-    for k, n in enumerate(SAMPLE_NAMES):
-        sig["meas_" + n] = s[:, k]
+    for k, n in enumerate(SAMPLE_NAMES):        # what the sensors gave (the vane also after a fault),
+        sig["meas_" + n] = s[:, k]              # as the offline runner records it
     pairs = {
         "nz_cmd_g": (st, "nz_cmd_g"),
         "nz_target_g": (st, "nz_target_g"),
