@@ -79,3 +79,33 @@ def test_nodes_die_with_the_launcher_and_the_bag_is_closed(tmp_path, ros_env, do
     assert counts.get("/clock", 0) > 0 and counts.get("/sensors/imu", 0) > 0, counts
     for f in (out / "logs").glob("*.log"):                # a signal ends the nodes, no callback fails
         assert "FATAL" not in f.read_text(), f.name
+
+
+@pytest.mark.slow
+def test_a_killed_estimator_ends_the_flight_with_its_reason(tmp_path, ros_env, domain_id):
+    """Node loss without a restart (issue 13): SIGKILL the estimator mid-flight; ``f16-sil`` ends
+    the flight (exit 1) naming the node and its exit, stops the other nodes, prints no
+    traceback, and the bag it recorded up to then is closed."""
+    out = tmp_path / "sil"
+    p = subprocess.Popen([sys.executable, "-m", "f16_bringup.launcher", "sil_default", "--quiet",
+                          "--domain-id", str(domain_id), "--out", str(out)], env=ros_env,
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        log, deadline = out / "logs" / "plant.log", time.monotonic() + 240
+        while not (log.is_file() and "flying lockstep" in log.read_text()):
+            assert p.poll() is None and time.monotonic() < deadline, "no flight"
+            time.sleep(0.2)
+        time.sleep(2.0)
+        est = [pid for pid in _nodes(domain_id)
+               if b"estimator_node" in Path(f"/proc/{pid}/cmdline").read_bytes()]
+        assert len(est) == 1
+        os.kill(est[0], signal.SIGKILL)
+        stdout, stderr = p.communicate(timeout=120)
+    finally:
+        if p.poll() is None:
+            p.kill()
+    assert p.returncode == 1, stdout + stderr
+    assert "estimator exited with -9 before the end of the flight" in stderr
+    assert "Traceback" not in stderr
+    assert _nodes(domain_id) == []
+    assert (out / "bag" / "metadata.yaml").is_file()
