@@ -17,3 +17,15 @@ def test_a_flight_with_no_command_or_long_failsafe_is_called_out():
     long = "the controller held failsafe in 161 of 1600 frames (more than 10%)"
     assert flight_problems(161, 1600, ok) == [long]
     assert flight_problems(160, 1600, ok) == []
+
+
+def test_counts_match_allows_a_users_injections_only_on_the_injection_topic():
+    """Issue 13: every run that used the documented /plant/inject route exited 1, because the
+    user's own message made the bag hold one more than the nodes published."""
+    from f16_bringup.report import counts_match
+
+    pub = {"/sensors/imu": 3200, "/plant/inject": 1}
+    assert counts_match(pub, {"/sensors/imu": 3200, "/plant/inject": 2, "/rosout": 7})
+    assert not counts_match(pub, {"/sensors/imu": 3199, "/plant/inject": 2})   # a lost sensor message
+    assert not counts_match(pub, {"/sensors/imu": 3201, "/plant/inject": 1})   # a stray publisher
+    assert not counts_match(pub, {"/sensors/imu": 3200, "/plant/inject": 0})   # the node's own, lost

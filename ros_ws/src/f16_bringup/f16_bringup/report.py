@@ -40,6 +40,17 @@ def flight_problems(failsafe_frames: int, frames: int, plant: dict | None) -> li
     return out
 
 
+EXTERNAL_INPUT_TOPICS = ("/plant/inject",)   # also written from outside the graph, by design
+
+
+def counts_match(published: dict[str, int], in_bag: dict[str, int]) -> bool:
+    """Every message the graph's nodes published is in the bag: equal counts per topic, except
+    on ``EXTERNAL_INPUT_TOPICS``, where a user's own injections add to the nodes' (bag >=
+    published). Topics no node counts (e.g. /rosout) are not compared."""
+    return all(in_bag.get(t, 0) >= p if t in EXTERNAL_INPUT_TOPICS else in_bag.get(t, 0) == p
+               for t, p in published.items())
+
+
 def write_report(
     bag: Path, sc: Scenario, out: Path, *, published: dict[str, int] | None = None, wall_s: float = math.nan,
     plant_stats: dict | None = None,
@@ -65,7 +76,7 @@ def write_report(
     counts = bag_counts(bag)
     pub = published or {}
     rows = {t: (pub.get(t), counts.get(t, 0)) for t in sorted(set(pub) | set(counts))}
-    match = all(b == p for p, b in rows.values() if p is not None)
+    match = counts_match(pub, counts)
     m["counts"] = {t: {"published": p, "bag": b} for t, (p, b) in rows.items()}
     out.mkdir(parents=True, exist_ok=True)
     png = plot_run(r, out / "flight.png")
