@@ -54,6 +54,19 @@ def test_aileron_normalised_by_20_and_rudder_by_30():
     assert c[1] == pytest.approx(t.T_AB1[t.I_CY_R30, j, i], abs=1e-12)
 
 
+@pytest.mark.parametrize("a_deg,b_deg", [(10.0, 4.0), (25.0, -8.0)])
+def test_full_aileron_with_the_flap_up_gives_the_aileron_lef_tables(a_deg, b_deg):
+    """dLEF = 0 (w = 1), de = 0, da = 20 deg: the NASA build-up sums to the aileron-with-LEF
+    tables, Cl = Cl_a20_lef, Cn = Cn_a20_lef, CY = CY_a20_lef (plus the Brett beta terms). A sign
+    error in the aileron-LEF increment (issue 13) passed every test before this one."""
+    i, j = grid(a_deg, b_deg)
+    i2 = list(t.ALPHA2_DEG).index(a_deg)
+    c, _ = coefficients_checked(a_deg, b_deg, 0.0, 20.0, 0.0, 0.0, 0, 0, 0, V, P_REF)
+    assert c[3] == pytest.approx(t.T_AB2[t.I_CL_A20_LEF, j, i2] + t.T_A1[t.I_DCLBETA, i] * b_deg, abs=1e-12)
+    assert c[5] == pytest.approx(t.T_AB2[t.I_CN_A20_LEF, j, i2] + t.T_A1[t.I_DCNBETA, i] * b_deg, abs=1e-12)
+    assert c[1] == pytest.approx(t.T_AB2[t.I_CY_A20_LEF, j, i2], abs=1e-12)
+
+
 def test_multilinear_between_breakpoints():
     c1, _ = coefficients_checked(10.0, 2.0, -10.0, 0, 0, 25.0, 0, 0, 0, V, P_REF)
     c2, _ = coefficients_checked(15.0, 2.0, -10.0, 0, 0, 25.0, 0, 0, 0, V, P_REF)
