@@ -100,14 +100,16 @@ def test_filter_weights_add_to_one(order):
 
 
 def test_rate_bias_is_removed_by_the_second_order_filter():
-    """Constant gyro bias 0.2 deg/s on the kinematic rate, true alpha constant: the 2nd-order
-    filter with the configured tau (3 s, zeta 0.7) is within 0.2 deg after 10 s and converges to
-    zero; the 1st-order filter keeps the steady error tau b = 0.6 deg."""
+    """Constant gyro bias 0.2 deg/s on the kinematic rate, true alpha constant: the shipped
+    filter (its order, tau and zeta, from estimator.yaml) is within 0.2 deg after 10 s and
+    converges to zero (design-reference check 13); the 1st-order filter keeps the steady error
+    tau b. Halving the shipped damping (zeta 0.35) misses the 10 s (issue 13: it passed before)."""
     from f16_estimator.estimator import load_estimator_settings
-    tau = load_estimator_settings().tau_s
-    assert tau == 3.0
+    st = load_estimator_settings()
+    tau = st.tau_s
     b, dt = math.radians(0.2), 0.01
-    f2, f1 = ComplementaryFilter(tau, dt, order=2), ComplementaryFilter(tau, dt, order=1)
+    f2 = ComplementaryFilter(tau, dt, order=st.order, zeta=st.zeta)
+    f1 = ComplementaryFilter(tau, dt, order=1)
     f2.reset(0.0)
     f1.reset(0.0)
     e2 = [f2.step(0.0, b) for _ in range(3000)]
@@ -152,3 +154,22 @@ def test_filter_waits_for_a_finite_model_aoa():
     f = ComplementaryFilter(3.0, 0.01)
     assert math.isnan(f.step(math.nan, 0.0)) and not f.initialised
     assert f.step(0.1, 0.0) == pytest.approx(0.1)
+
+
+@pytest.mark.parametrize("order", [1, 2])
+def test_the_filter_is_the_designed_transfer_function(order):
+    """With the shipped tau and zeta, the estimate's response to a model-AoA step (no rate) is
+    F(s) = 1 / (tau s + 1) (first order) or (2 zeta w s + w^2) / (s^2 + 2 zeta w s + w^2), w = 1 /
+    tau (design-reference 6.3), to 1e-6 of the step at every frame (exact ZOH discretisation of a
+    step input). Halving the damping in the code (issue 13: it passed the suite) misses by 0.1."""
+    import scipy.signal
+    from f16_estimator.estimator import load_estimator_settings
+
+    st = load_estimator_settings()
+    dt, w = 0.01, 1.0 / st.tau_s
+    f = ComplementaryFilter(st.tau_s, dt, order=order, zeta=st.zeta)
+    f.reset(0.0)
+    got = np.array([f.step(1.0, 0.0) for _ in range(3000)])
+    num, den = ([w], [1.0, w]) if order == 1 else ([2 * st.zeta * w, w * w], [1.0, 2 * st.zeta * w, w * w])
+    _, want = scipy.signal.step((num, den), T=dt * np.arange(3001))    # from t = 0
+    np.testing.assert_allclose(got, want[1:], atol=1e-6)               # frame k: t = (k + 1) dt

@@ -154,11 +154,13 @@ def evaluate(schedule: GainSchedule | None = None, *, long: bool = True, progres
 
 
 def bias_settling_s(tau_s: float, bias_rad_s: float = math.radians(0.2), dt_s: float = 0.01,
-                    limit_rad: float = math.radians(0.2)) -> float:
+                    limit_rad: float = math.radians(0.2), zeta: float | None = None) -> float:
     """Time after which the 2nd-order filter's error stays below ``limit_rad`` with a constant
-    rate bias (true alpha constant)."""
+    rate bias (true alpha constant); ``zeta`` default: the shipped estimator setting."""
+    from f16_estimator.estimator import load_estimator_settings
     from f16_estimator.filter import ComplementaryFilter
-    f = ComplementaryFilter(tau_s, dt_s, order=2)
+    z = load_estimator_settings().zeta if zeta is None else zeta
+    f = ComplementaryFilter(tau_s, dt_s, order=2, zeta=z)
     f.reset(0.0)
     e = np.array([f.step(0.0, bias_rad_s) for _ in range(int(120.0 / dt_s))])
     bad = np.nonzero(np.abs(e) >= limit_rad)[0]
