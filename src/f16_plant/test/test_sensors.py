@@ -78,3 +78,26 @@ def test_bad_specs_are_named():
         Fault("alpha_rad", "melted", 1.0)
     with pytest.raises(ValueError, match="unknown sensor channels"):
         channels_with(aoa={"bias": 1.0})
+
+
+def test_every_channel_delivers_what_was_measured_exactly_20_ms_earlier():
+    """The 80 ms loop budget assumes 20 ms of sensor latency on every channel (module docstring).
+    Truth = a ramp equal to time on every output; biases and quantisation off: each newly
+    delivered value is the truth of 20 ms before (to the ramp's float rounding), so a 15 ms
+    latency (issue 13: it passed the offline suite) or a 25 ms one fails."""
+    from f16_plant.sensors import CHANNEL_NAMES
+
+    chans = channels_with(**{c.name: {"bias": 0.0, "quantum": 0.0} for c in DEFAULT_CHANNELS})
+    s = SensorSuite(DT, chans, noise=False)
+    seen = {n: [] for n in CHANNEL_NAMES}
+    for k in range(60):
+        t = k * DT
+        s.update(t, np.full(N_OUTPUT, t))
+        new, _ = s.delivered()
+        vals = s.channel_values()
+        for i, n in enumerate(CHANNEL_NAMES):
+            if new[i]:
+                seen[n].append(t - vals[i])
+    for n, lat in seen.items():
+        assert len(lat) >= 5, n
+        np.testing.assert_allclose(lat, 0.020, atol=1e-9, err_msg=n)
