@@ -92,3 +92,22 @@ def test_the_recorded_vane_is_the_vane_after_a_fault(gs, pullup):
     assert np.ptp(vane) < 1e-9                                     # stuck: one value
     assert np.ptp(truth) > 5.0 and np.ptp(used) > 5.0              # the pull-up goes on
     assert np.max(np.abs(used - truth)) < 2.5                      # the law flies the estimate
+
+
+@pytest.mark.parametrize("kind", ["stuck", "bias"])
+def test_the_switchover_fades_the_last_good_difference(gs, pullup, kind):
+    """Design-reference 6.4 / ``f16_estimator.estimator`` step 4: at the declaration the law's
+    alpha becomes alpha_hat + D, D = vane - alpha_hat ``lookback_s`` before (the last value
+    believed good), and D decays with ``fade_s``. Checked to 1e-9 rad and 1 % of the decay; removing
+    the fade (issue 13: it passed the suite) leaves used - alpha_hat = 0."""
+    from f16_estimator.estimator import load_estimator_settings
+
+    st = load_estimator_settings(**pullup[0].estimator)
+    r = run(with_fault(pullup[0], kind), gs)
+    k = int(np.argmax(r["vane_failed"] > 0))
+    d = r["alpha_used_rad"] - r["alpha_hat_rad"]
+    last_good = (r["meas_alpha_rad"] - r["alpha_hat_rad"])[k - round(st.lookback_s / 0.01) - 1]
+    assert abs(last_good) > math.radians(0.05)                       # a difference to fade
+    assert d[k] == pytest.approx(last_good, abs=1e-9)
+    n_fade = round(st.fade_s / 0.01)
+    assert d[k + n_fade] / d[k] == pytest.approx(math.exp(-1.0), rel=0.01)
