@@ -111,3 +111,16 @@ def test_the_switchover_fades_the_last_good_difference(gs, pullup, kind):
     assert d[k] == pytest.approx(last_good, abs=1e-9)
     n_fade = round(st.fade_s / 0.01)
     assert d[k + n_fade] / d[k] == pytest.approx(math.exp(-1.0), rel=0.01)
+
+
+def test_the_model_aoa_alone_meets_the_peak_bound(gs, pullup):
+    """After a vane failure the estimate rests on the model AoA at low frequency, so the model
+    AoA by itself (5 % Z-force error, healthy vane) stays within check 13's 2.5 deg peak through
+    the pull-up and the Nz steps (measured 1.52 / 1.48 deg). It needs the accelerometer moved to
+    the CG: without the 4.57 m lever arm the pitch acceleration puts 3.5 / 4.8 deg into it
+    (issue 13: ignoring the lever arm passed the suite; alpha_hat hardly shows it)."""
+    runs = {"pullup": pullup[1], "nz_steps": run(manoeuvres()["nz_steps"], gs)}
+    for name, r in runs.items():
+        late = r["t_s"] > 1.0
+        err = np.degrees(np.abs(r["alpha_model_rad"] - r["alpha_rad"]))[late]
+        assert np.nanmax(err) <= 2.5, (name, np.nanmax(err))
