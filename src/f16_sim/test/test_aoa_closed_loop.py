@@ -124,3 +124,15 @@ def test_the_model_aoa_alone_meets_the_peak_bound(gs, pullup):
         late = r["t_s"] > 1.0
         err = np.degrees(np.abs(r["alpha_model_rad"] - r["alpha_rad"]))[late]
         assert np.nanmax(err) <= 2.5, (name, np.nanmax(err))
+
+
+def test_the_evaluation_flies_the_5_percent_model_error(pullup):
+    """The evaluation's estimator scales the database's C_Z by 1.05 (design-reference 6.5: a 5 %
+    model error), so for the measured Z force its model AoA reads about alpha / 1.05, 4.8 % low
+    (measured 5.4 % over alpha > 10 deg in the healthy pull-up; 0.2 % without the error). Issue
+    13: dropping the error passed the suite, and every accuracy result above would be optimistic."""
+    _, r = pullup
+    a = np.degrees(r["alpha_rad"])
+    hi = (a > 10.0) & (r["t_s"] > 1.0)
+    ratio = np.median((np.degrees(r["alpha_model_rad"][hi]) - a[hi]) / a[hi])
+    assert -0.065 < ratio < -0.035, ratio
