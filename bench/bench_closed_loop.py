@@ -4,19 +4,24 @@ Run from the repository root::
 
     .venv/bin/python bench/bench_closed_loop.py [--duration-s 60]
 
-Prints the real-time factor of a stick-input flight at 15 000 ft / 500 ft/s (target >= 100)
-and the per-call cost of its parts, measured after a warm-up run.
+Prints the real-time factor of a stick-input flight at 15 000 ft / 500 ft/s (target >= 100),
+the same beside a busy process with multi-threaded BLAS (the slow-down as a ratio measured in
+the same run; issue 12 target <= 2x) and the per-call cost of its parts, after a warm-up run.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
+import subprocess
+import sys
 import time
 
 import numpy as np
 from f16_fcs.fcs import FlightControlSystem, PilotInput
 from f16_plant.plant import evaluate, rk4_step
 from f16_plant.sensors import SensorSuite
+from f16_plant.threads import limit_math_threads
 from f16_sim.runner import run
 from f16_sim.scenario import parse
 
@@ -24,6 +29,7 @@ from f16_fcs import load_schedule
 from f16_plant import nominal, trim
 
 TARGET = 100.0
+BUSY = "import numpy as np\na = np.random.rand(400, 400)\nwhile True:\n    a = np.tanh(a @ a)\n"
 
 
 def per_call_us(fn, n: int) -> float:
@@ -37,6 +43,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--duration-s", type=float, default=60.0, help="simulated time per run (default 60)")
     args = ap.parse_args()
+    limit_math_threads()
     gs = load_schedule()
     sc = parse({"schema_version": 1, "name": "bench", "duration_s": args.duration_s,
                 "initial": {"altitude_m": 4572.0, "airspeed_mps": 152.4},
@@ -48,6 +55,16 @@ def main() -> None:
     print(f"closed loop, {args.duration_s:.0f} s flight (plant 5 ms RK4, sensors, law 100 Hz): "
           f"wall {w:.3f} s (best of 3), real-time factor {args.duration_s / w:.0f} "
           f"(target {TARGET:.0f}, ratio {args.duration_s / w / TARGET:.2f})")
+    busy = subprocess.Popen([sys.executable, "-c", BUSY], env={k: v for k, v in os.environ.items()
+                                                               if not k.endswith("_NUM_THREADS")})
+    try:
+        time.sleep(2.0)                                   # the neighbour's BLAS threads are spinning
+        wb = min(run(sc, gs).wall_time_s for _ in range(3))
+    finally:
+        busy.kill()
+    print(f"beside a busy process (numpy matmul loop, default BLAS threads): wall {wb:.3f} s, "
+          f"real-time factor {args.duration_s / wb:.0f}, slow-down {wb / w:.2f}x (issue 12 target <= 2x; "
+          f"this process: one BLAS thread, f16_plant.threads)")
     p = nominal()
     tr = trim(p, altitude_m=4572.0, airspeed_mps=152.4)
     prm = p.packed
