@@ -1,12 +1,14 @@
 """Benchmark of the ROS 2 SIL graph (issue 6): lockstep real-time factor of the multi-process
-graph (with and without the recorder) and of the in-process graph; in real-time mode the
-control-period jitter and the frame-tick-to-command latency (median, p99). Prints figures, asserts
+graph (with and without the recorder) and of the in-process graph, the CPU each process spends
+per frame; in real-time mode the control-period jitter and the frame-tick-to-command latency
+(median, p99). Prints figures, asserts
 nothing.  Run: .venv/bin/python bench/bench_ros_graph.py [--scenario NAME] [--repeat N]"""
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import random
 import tempfile
 from pathlib import Path
@@ -14,17 +16,38 @@ from pathlib import Path
 import numpy as np
 from f16_bringup.graph import InProcessGraph
 from f16_bringup.launcher import SilLaunch, fly
+from f16_plant.threads import limit_math_threads
 from f16_sim.scenario import load_scenario
 
 
+def _cpu_s(pid: int) -> float:
+    """User + system CPU time (s) of a process, from /proc (Linux)."""
+    f = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    return (int(f[11]) + int(f[12])) / os.sysconf("SC_CLK_TCK")
+
+
 def multi(scenario: str, mode: str, record: bool) -> dict:
+    """One flight through the launcher; also the CPU each node used between the flight's first
+    sim second and its end (s)."""
+    first, last = {}, {}
+
+    def hook(lc, mon):
+        for n, p in lc.procs.items():
+            try:
+                last[n] = _cpu_s(p.pid)
+            except OSError:
+                pass
+        if mon.t_s >= 0 and not first:
+            first.update(last)
+
     with tempfile.TemporaryDirectory() as d:
         lc = SilLaunch(scenario, Path(d) / "sil", domain_id=random.randint(1, 101), mode=mode, record=record)
-        res = fly(lc, progress=False)
+        res = fly(lc, progress=False, hook=hook)
         if res["error"]:
             raise RuntimeError(res["error"])
         timing = json.loads((lc.out / "counts" / "plant_timing.json").read_text())
-    return {"wall_s": res["wall_s"]} | timing
+    cpu = {n: last[n] - first.get(n, 0.0) for n in last}
+    return {"wall_s": res["wall_s"], "cpu_s": cpu} | timing
 
 
 def inprocess(scenario: str, record: bool) -> float:
@@ -40,10 +63,15 @@ def main() -> None:
     ap.add_argument("--scenario", default="sil_default")
     ap.add_argument("--repeat", type=int, default=2)
     a = ap.parse_args()
+    limit_math_threads()
     T = load_scenario(a.scenario).duration_s
     rows = []
+    cpu_rows = []
     for rec in (True, False):
-        w = [multi(a.scenario, "lockstep", rec)["wall_s"] for _ in range(a.repeat)]
+        runs = [multi(a.scenario, "lockstep", rec) for _ in range(a.repeat)]
+        w = [r_["wall_s"] for r_ in runs]
+        if rec:
+            cpu_rows = runs[-1]["cpu_s"]
         rows.append(
             (f"multi-process lockstep, recorder {'on' if rec else 'off'}", T / np.median(w), T / max(w))
         )
@@ -53,6 +81,12 @@ def main() -> None:
     print("| graph | real-time factor (median) | worst |\n|---|---|---|")
     for name, m, worst in rows:
         print(f"| {name} | {m:.2f} | {worst:.2f} |")
+    frames = T / 0.01
+    print("\nCPU per 10 ms frame, lockstep with the recorder (last run; user + system, /proc):")
+    print("| process | CPU per frame (ms) |\n|---|---|")
+    for n, c in sorted(cpu_rows.items(), key=lambda kv: -kv[1]):
+        print(f"| {n} | {1e3 * c / frames:.2f} |")
+    print(f"| all | {1e3 * sum(cpu_rows.values()) / frames:.2f} |")
     rt = multi(a.scenario, "realtime", True)
     print("\nreal-time mode, multi-process with recorder (wall clock):")
     print(
