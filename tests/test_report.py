@@ -29,3 +29,17 @@ def test_counts_match_allows_a_users_injections_only_on_the_injection_topic():
     assert not counts_match(pub, {"/sensors/imu": 3199, "/plant/inject": 2})   # a lost sensor message
     assert not counts_match(pub, {"/sensors/imu": 3201, "/plant/inject": 1})   # a stray publisher
     assert not counts_match(pub, {"/sensors/imu": 3200, "/plant/inject": 0})   # the node's own, lost
+
+
+def test_the_summary_reports_the_measured_period_and_latency():
+    """Issue 13: real-time mode reports its period and latency in the summary (median, p99,
+    max), from the plant's timing statistics."""
+    from f16_bringup.report import timing_lines
+
+    stats = {"frame_interval_median_s": 0.00995, "frame_interval_p99_s": 0.0173,
+             "frame_interval_max_s": 0.0438, "command_latency_median_s": 0.0033,
+             "command_latency_p99_s": 0.0069, "command_latency_max_s": 0.0146}
+    text = "\n".join(timing_lines(stats))
+    assert "| frame period (tick to tick) | 9.95 | 17.30 | 43.8 |" in text
+    assert "| frame tick to command | 3.30 | 6.90 | 14.6 |" in text
+    assert timing_lines({"applied_commands": 1600}) == []

@@ -51,6 +51,20 @@ def counts_match(published: dict[str, int], in_bag: dict[str, int]) -> bool:
                for t, p in published.items())
 
 
+def timing_lines(plant_stats: dict) -> list[str]:
+    """The wall-clock timing the plant measured (``f16_plant.ros.node_util.timing_stats``): frame
+    period and frame-tick-to-command latency, median / p99 / max in ms. In real-time mode these
+    are the control loop's jitter and latency; in lockstep, how fast the graph ran."""
+    rows = [("frame period (tick to tick)", "frame_interval"), ("frame tick to command", "command_latency")]
+    if not any(f"{key}_median_s" in plant_stats for _, key in rows):
+        return []
+    out = ["", "| plant: wall-clock timing | median (ms) | p99 (ms) | max (ms) |", "|---|---|---|---|"]
+    for label, key in rows:
+        v = [1e3 * float(plant_stats.get(f"{key}_{q}_s", math.nan)) for q in ("median", "p99", "max")]
+        out.append(f"| {label} | {v[0]:.2f} | {v[1]:.2f} | {v[2]:.1f} |")
+    return out
+
+
 def write_report(
     bag: Path, sc: Scenario, out: Path, *, published: dict[str, int] | None = None, wall_s: float = math.nan,
     plant_stats: dict | None = None,
@@ -119,6 +133,8 @@ def write_report(
         lines += ["", "| plant: commands | count |", "|---|---|"]
         lines += [f"| {k.replace('_commands', '')} | {plant_stats.get(k, 0)} |"
                   for k in ("applied_commands", "rejected_commands", "dropped_commands", "replayed_commands")]
+        lines += timing_lines(plant_stats)
+        m["timing_wall_s"] = {k: v for k, v in plant_stats.items() if k.endswith("_s")}
     problems = flight_problems(m["failsafe_frames"], len(r["t_s"]), plant_stats)
     m["problems"] = problems
     lines += [f"\n**This flight did not fly the law: {p}.**" for p in problems]
