@@ -48,17 +48,44 @@ class SweepPoint:
     weight_factor: float
 
 
+CLEARANCE_COLUMNS = ("index", "altitude_m", "mach", "xcg", "weight_factor", "status")
+
+
 def points_from_clearance(csv_path: str | Path, n: int) -> list[SweepPoint]:
-    """The first ``n`` points inside the envelope of a ``clearance.csv``."""
+    """The first ``n`` points inside the envelope of a ``clearance.csv`` (``f16-clear``);
+    InputError naming the file, the row and the column of a malformed one."""
+    from f16_plant.loading import InputError
+
     out = []
     with Path(csv_path).open() as f:
-        for row in csv.DictReader(f):
-            if row["status"] in ("pass", "FAIL"):
-                out.append(SweepPoint(int(row["index"]), float(row["altitude_m"]), float(row["mach"]),
-                                      float(row["xcg"]), float(row["weight_factor"])))
+        reader = csv.DictReader(f)
+        missing = [c for c in CLEARANCE_COLUMNS if c not in (reader.fieldnames or [])]
+        if missing:
+            raise InputError(f"{csv_path}: missing column(s) {missing}: not a clearance.csv from f16-clear "
+                             f"(columns {', '.join(CLEARANCE_COLUMNS)}, ...)")
+        for line, row in enumerate(reader, start=2):
+            if row["status"] not in ("pass", "FAIL"):
+                continue
+            try:
+                vals = [float(row[c]) for c in CLEARANCE_COLUMNS[1:5]]
+                index = int(row["index"])
+            except (TypeError, ValueError):
+                bad = next(c for c in CLEARANCE_COLUMNS[:5] if not _is_number(row[c]))
+                raise InputError(f"{csv_path}: line {line}: '{bad}' = {row[bad]!r} is not a number") from None
+            if not all(math.isfinite(v) for v in vals):
+                raise InputError(f"{csv_path}: line {line}: non-finite value in {vals}")
+            out.append(SweepPoint(index, *vals))
             if len(out) == n:
                 break
     return out
+
+
+def _is_number(text) -> bool:
+    try:
+        float(text)
+        return True
+    except (TypeError, ValueError):
+        return False
 
 
 def _inputs(kind: str) -> tuple[list[dict], float, float]:

@@ -37,3 +37,17 @@ def test_cli_refuses_a_missing_table(tmp_path, capsys):
     rc = sweep_main(["--clearance", str(tmp_path / "none.csv"), "--out", str(tmp_path / "o"), "--quiet"])
     err = capsys.readouterr().err
     assert rc == 2 and "none.csv" in err and len(err.strip().splitlines()) == 1
+
+
+@pytest.mark.parametrize(("text", "message"), [
+    ("a,b\n1,2\n", "missing column(s) ['index', 'altitude_m', 'mach', 'xcg', 'weight_factor', 'status']"),
+    ("index,altitude_m,mach,xcg,weight_factor,status\n0,abc,0.4,0.3,1.0,pass\n",
+     "line 2: 'altitude_m' = 'abc' is not a number"),
+])
+def test_cli_names_a_malformed_table(tmp_path, capsys, text, message):
+    """Issue 13: a table that is not f16-clear's gave the bare message "'status'"."""
+    p = tmp_path / "bad.csv"
+    p.write_text(text)
+    rc = sweep_main(["--clearance", str(p), "--out", str(tmp_path / "o"), "--quiet"])
+    err = capsys.readouterr().err
+    assert rc == 2 and message in err and len(err.strip().splitlines()) == 1, err
