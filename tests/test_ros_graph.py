@@ -266,6 +266,7 @@ def test_bad_gain_schedule_refuses_to_start(tmp_path, ros_env):
     assert "refusing to start" in p.stderr and str(bad) in p.stderr
 
 
+@pytest.mark.slow   # six interpreter starts with the ROS imports (~2 s each): CI, not the fast tier
 @pytest.mark.parametrize(
     "module",
     [
