@@ -115,3 +115,27 @@ def test_cli_refuses_bad_input_by_name(tmp_path, capsys):
     rc = clear_main(["--schedule", str(tmp_path / "none.yaml"), "--out", str(tmp_path / "o"), "--quiet"])
     err = capsys.readouterr().err
     assert rc == 2 and "none.yaml" in err and len(err.strip().splitlines()) == 1
+
+
+def test_a_failing_requirement_is_reported_with_its_shortfall_and_location(cfg, tmp_path):
+    """With a 70 deg phase-margin requirement (above what any point reaches) every point fails
+    it: the check's shortfall is limit - value, and the report's failing-point table names the
+    requirement, its value, the shortfall in degrees and where it occurs."""
+    from f16_design.clearance_report import write_clearance_report
+
+    strict = dataclasses.replace(cfg, requirements=dataclasses.replace(cfg.requirements, phase_margin_deg=70.0))
+    st = dataclasses.replace(cfg.clearance, points=3)
+    run = run_clearance(DEFAULT_SCHEDULE, strict, st, jobs=1, progress=False)
+    text = write_clearance_report(run, tmp_path).read_text()
+    assert len(run.inside) == 3
+    for p in run.inside:
+        pm = [r for r in p.requirements if r.group == "phase_margin" and not r.check.passed
+              and r.check.limit == 70.0]
+        assert pm, p.point
+        c = pm[0].check
+        assert c.shortfall == pytest.approx(70.0 - c.value, abs=1e-12) and c.shortfall > 0
+        assert f"FAIL by {c.shortfall:.3g} deg" in str(c)
+        row = next(line for line in text.splitlines() if line.startswith(f"| {p.index} |"))
+        assert f"{c.value:.3g} deg (>= 70, short by {c.shortfall:.3g} deg) at {pm[0].where}" in row
+        assert f"h {p.point.altitude_m:.0f} m, M {p.point.mach:.3f}" in row
+    assert "**0 of 3 points meet every requirement.**" in text

@@ -61,3 +61,75 @@ def test_trim_lef_is_the_steady_law(trim_nominal):
     want = 1.38 * math.degrees(trim_nominal.alpha_rad) - 9.05 * trim_nominal.qbar_pa / ps + 1.45
     assert math.degrees(trim_nominal.lef_rad) == pytest.approx(want, abs=1e-9)
     assert trim_nominal.x[18] == pytest.approx(-trim_nominal.alpha_rad)  # lead-lag at rest
+
+
+@pytest.mark.parametrize("channel, state, limit_deg, rate_deg_s", [
+    (2, 15, 21.5, 80.0),      # aileron (NASA TP-1538 table: +-21.5 deg, 80 deg/s)
+    (3, 16, 30.0, 120.0),     # rudder (+-30 deg, 120 deg/s)
+])
+def test_aileron_and_rudder_rate_limit_and_stop(params, trim_nominal, channel, state, limit_deg,
+                                                rate_deg_s):
+    """A 40 deg command: the surface moves at its rate limit (0.1 s -> rate/10 deg) and ends
+    on its stop, never beyond it, both ways."""
+    plant = F16Plant(params)
+    for sign in (1.0, -1.0):
+        u = trim_nominal.u.copy()
+        u[channel] = sign * math.radians(40.0)
+        th = plant.simulate(trim_nominal.x, np.tile(u, (100, 1)), 1e-3)
+        moved = math.degrees(th.x[100, state] - trim_nominal.x[state])
+        assert moved == pytest.approx(sign * rate_deg_s / 10.0, abs=1e-6)
+        x = trim_nominal.x.copy()
+        x[state] = sign * math.radians(limit_deg - 1.0)
+        th = plant.simulate(x, np.tile(u, (300, 1)), 1e-3)
+        assert np.degrees(np.abs(th.x[:, state])).max() <= limit_deg + 1e-9
+        assert math.degrees(th.x[-1, state]) == pytest.approx(sign * limit_deg, abs=0.01)
+
+
+def test_lef_lead_lag_is_2s_plus_7_25_over_s_plus_7_25():
+    """alpha_f = (2s + 7.25)/(s + 7.25) alpha: a 1 deg alpha step gives 1 + e^(-7.25 t) deg
+    (integrated here at 0.1 ms with the plant's own filter derivative)."""
+    from f16_plant.actuators import lef_filter
+    from f16_plant.params import nominal
+
+    prm = nominal().packed
+    a, x, dt = math.radians(1.0), -0.0, 1e-4         # filter at rest for alpha = 0
+    out = []
+    for k in range(5001):
+        af, xdot = lef_filter(a, x, prm)
+        out.append(af)
+        k1 = xdot
+        k2 = lef_filter(a, x + 0.5 * dt * k1, prm)[1]
+        k3 = lef_filter(a, x + 0.5 * dt * k2, prm)[1]
+        k4 = lef_filter(a, x + dt * k3, prm)[1]
+        x += dt * (k1 + 2 * k2 + 2 * k3 + k4) / 6
+    t = np.arange(5001) * dt
+    np.testing.assert_allclose(np.degrees(out), 1.0 + np.exp(-7.25 * t), atol=1e-9)
+
+
+def test_lef_command_travel_is_0_to_25_deg():
+    from f16_plant.actuators import lef_command
+    from f16_plant.params import nominal
+
+    prm = nominal().packed
+    assert math.degrees(lef_command(math.radians(30.0), 0.1, prm)) == pytest.approx(25.0)
+    assert math.degrees(lef_command(math.radians(-8.0), 0.1, prm)) == pytest.approx(0.0)
+    mid = 1.38 * 5.0 - 9.05 * 0.1 + 1.45
+    assert math.degrees(lef_command(math.radians(5.0), 0.1, prm)) == pytest.approx(mid, abs=1e-12)
+
+
+def test_lef_follows_its_command_with_tau_0_136_s_and_25_deg_s(params, trim_nominal):
+    """The flap 1 deg below its command returns with tau 0.136 s (after one tau: 1 - e^-1 of
+    the way, to 0.01 deg: the command itself moves a little as alpha responds); 10 deg below it
+    moves at 25 deg/s (2.5 deg in 0.1 s)."""
+    plant = F16Plant(params)
+    u = np.tile(trim_nominal.u, (136, 1))
+    x = trim_nominal.x.copy()
+    x[17] -= math.radians(1.0)
+    th = plant.simulate(x, u, 1e-3)
+    gap0 = th.output("lef_cmd_rad")[0] - th.x[0, 17]
+    gap = th.output("lef_cmd_rad")[-1] - th.x[-1, 17]
+    assert math.degrees(gap) == pytest.approx(math.degrees(gap0) * math.exp(-1.0), abs=0.01)
+    x = trim_nominal.x.copy()
+    x[17] = trim_nominal.x[17] - math.radians(10.0)
+    th = plant.simulate(x, np.tile(trim_nominal.u, (100, 1)), 1e-3)
+    assert math.degrees(th.x[100, 17] - x[17]) == pytest.approx(2.5, abs=1e-6)
