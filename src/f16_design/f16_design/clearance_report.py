@@ -143,7 +143,8 @@ def write_clearance_report(run: ClearanceRun, out: Path) -> Path:
                   "| # | location | what fails (value vs limit) |", "|---|---|---|"]
         for p in fails:
             what = "; ".join(f"{r.check.name} {r.check.value:.3g} {r.check.unit} ({r.check.sense} "
-                             f"{r.check.limit:g}, short by {r.check.shortfall:.3g} {r.check.unit}) at {r.where}"
+                             f"{r.check.limit:g}, short by {r.check.shortfall:.3g} {r.check.unit}) "
+                             f"at {r.where}"
                              for r in p.requirements if not r.check.passed)
             lines.append(f"| {p.index} | {_where(p)} | {what} |")
     clamped = [p for p in ins if p.clamped]

@@ -123,7 +123,8 @@ def test_a_failing_requirement_is_reported_with_its_shortfall_and_location(cfg, 
     requirement, its value, the shortfall in degrees and where it occurs."""
     from f16_design.clearance_report import write_clearance_report
 
-    strict = dataclasses.replace(cfg, requirements=dataclasses.replace(cfg.requirements, phase_margin_deg=70.0))
+    req = dataclasses.replace(cfg.requirements, phase_margin_deg=70.0)
+    strict = dataclasses.replace(cfg, requirements=req)
     st = dataclasses.replace(cfg.clearance, points=3)
     run = run_clearance(DEFAULT_SCHEDULE, strict, st, jobs=1, progress=False)
     text = write_clearance_report(run, tmp_path).read_text()

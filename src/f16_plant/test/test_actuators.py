@@ -94,7 +94,7 @@ def test_lef_lead_lag_is_2s_plus_7_25_over_s_plus_7_25():
     prm = nominal().packed
     a, x, dt = math.radians(1.0), -0.0, 1e-4         # filter at rest for alpha = 0
     out = []
-    for k in range(5001):
+    for _ in range(5001):
         af, xdot = lef_filter(a, x, prm)
         out.append(af)
         k1 = xdot
