@@ -5,7 +5,6 @@ flight of a 1 g command."""
 import numpy as np
 import pytest
 from f16_fcs.schedule import DEFAULT_SCHEDULE, load_schedule
-
 from f16_sim.runner import run
 from f16_sim.scenario import parse
 
