@@ -38,3 +38,30 @@ def test_reduced_grid_regenerates_the_reference(tmp_path, jobs):
     assert [p["targets"] for p in new.points] == [p["targets"] for p in ref.points]
     assert new.metadata["common_candidate"] == ref.metadata["common_candidate"]
     assert all(c.passed for c in run.cells) and len(run.cells) == 1
+
+
+def test_the_report_shows_the_flown_law_at_the_published_point(tmp_path):
+    """The report's published-point table is the written schedule's interpolated law there
+    (re-analysed here from the saved file, as the FCS would fly it), its count of designed points
+    meeting every requirement is the run's, and every figure it links exists."""
+    import re
+
+    from f16_design.report import published_point_flown, write_report
+
+    run = run_design(DATA / "grid_reduced.yaml", DATA / "design_reduced.yaml", jobs=1, progress=False)
+    sched = tmp_path / "schedule.yaml"
+    run.schedule.save(sched)
+    text = write_report(run, tmp_path / "report", sched).read_text()
+    n_pass = sum(d.passed for d in run.designs)
+    assert f"**Requirements met at {n_pass} of {len(run.designs)} designed points" in text
+    run_flown = type(run)(**{**run.__dict__, "schedule": load_schedule(sched)})
+    pub = published_point_flown(run_flown)
+    for loop, m in pub.analysis.margins.items():
+        assert (f"| {loop} | {m.gain_increase_db:.2f} ({m.gain_increase_freq_rad_s:.3g}) | "
+                f"{m.gain_reduction_db:.2f} ({m.gain_reduction_freq_rad_s:.3g}) | "
+                f"{m.phase_margin_deg:.1f} |") in text, loop
+    assert f"CAP {pub.analysis.cap:.2f}" in text
+    figs = re.findall(r"!\[[^]]*\]\(([^)]+)\)", text)
+    assert len(figs) == 4
+    for f in figs:
+        assert (tmp_path / "report" / f).stat().st_size > 10_000, f
