@@ -79,15 +79,36 @@ def test_5g_pullup(gs, name):
     assert np.sqrt(np.mean(hp[late] ** 2)) < 0.02 or oscillation_growth(nz[t > 5.0], 0.01) <= 1.2
 
 
+@pytest.mark.xfail(strict=True, reason="issue 11 open: 0.142 g (low qbar) and 0.146 g (high qbar) from 3 s "
+                   "after the release, against 0.05 g (the command path's release tail)")
+@pytest.mark.parametrize("name", ["pullup_5g_low_qbar", "pullup_5g_high_qbar"])
+def test_5g_pullup_release_meets_the_requirement(gs, name):
+    """Issue 11 item 5: Nz within 0.05 g of the command from 3 s after the release on."""
+    r = run(load_scenario(name), gs)
+    t, nz, cmd = r["t_s"], r["nz_g"], 1.0 + r["nz_cmd_limited_g"]
+    after = t > 7.0
+    assert np.max(np.abs(nz[after] - cmd[after])) <= 0.05
+
+
 @pytest.mark.parametrize("name", ["nz_step_aft_cg", "nz_step_heavy"])
 def test_off_nominal_cg_and_weight_fly_stable(gs, name):
     """Aft CG 0.38 (open-loop unstable) and +20 % weight with the scheduled gains: no
-    divergence, no growing oscillation, the 0.5 g step reached within 0.06 g at 5 s."""
+    divergence, no growing oscillation."""
     r = run(load_scenario(name), gs)
     assert not r.aborted
-    m = step_metrics(r, 1.0, 0.5)
-    assert abs(m["error_at_5s_g"]) < 0.06, m
     assert oscillation_growth(r["nz_g"], 0.01) <= 1.2
+
+
+HEAVY_5S = pytest.mark.xfail(strict=True, reason="issue 11 open: +20 % weight misses the 5-s error by "
+                             "0.019 g (measured -0.039 g; the command path's slow deficit)")
+
+
+@pytest.mark.parametrize("name", ["nz_step_aft_cg", pytest.param("nz_step_heavy", marks=HEAVY_5S)])
+def test_off_nominal_step_error_at_5_s_meets_the_requirement(gs, name):
+    """Issue 11 item 7: |Nz - command| <= 0.02 g 5 s after a feasible step (aft CG measured
+    -0.005 g)."""
+    m = step_metrics(run(load_scenario(name), gs), 1.0, 0.5)
+    assert abs(m["error_at_5s_g"]) <= 0.02, m
 
 
 def test_vane_dropout_is_rejected(gs):
