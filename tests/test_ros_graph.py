@@ -318,3 +318,24 @@ def test_the_bag_carries_qos_and_type_hashes(sil_default):
     assert trim.durability == QosDurability.TRANSIENT_LOCAL and trim.reliability == QosReliability.RELIABLE
     imu = conns["/sensors/imu"].ext.offered_qos_profiles[0]   # history / depth: not in DDS discovery
     assert imu.reliability == QosReliability.RELIABLE
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("body, named", [
+    ("    max_ags_s: 0.06\n", "unknown parameter(s) ['max_ags_s'] for node 'controller'"),
+    ("    max_age_s: \"abc\"\n", "'max_age_s' to 'abc' of type 'STRING', expecting type 'DOUBLE'"),
+    ("    gain_scale: 1000.0\n", "(1000.0)"),
+    ("  - 1\n", "Couldn't parse params file"),
+])
+def test_a_bad_params_file_is_refused_by_name(tmp_path, ros_env, body, named):
+    """Issue 13: a node's parameters file goes through a strict check too: a key the node does not
+    declare (rclpy would keep it unused, silently), a wrong type, a value outside the declared
+    range and a malformed file each give one 'refusing to start' line naming it, and exit 2."""
+    f = tmp_path / "controller.yaml"
+    f.write_text("/**/controller:\n  ros__parameters:\n" + body)
+    p = subprocess.run([sys.executable, "-m", "f16_fcs.ros.controller_node", "--ros-args", "--params-file",
+                        str(f)], env=ros_env, capture_output=True, text=True, timeout=120)
+    assert p.returncode == 2, p.stderr
+    refusals = [line for line in p.stderr.splitlines() if "refusing to start" in line]
+    assert len(refusals) == 1 and named in refusals[0], p.stderr
+    assert "Traceback" not in p.stderr

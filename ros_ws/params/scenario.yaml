@@ -3,4 +3,3 @@
   ros__parameters:
     use_sim_time: true
     scenario: sil_default          # a shipped name or a file
-    configure_graph: true

@@ -11,7 +11,7 @@ from pathlib import Path
 import rclpy
 from f16_estimator.ros.estimator_node import EstimatorNode
 from f16_fcs.ros.controller_node import ControllerNode
-from f16_plant.ros.node_util import make_executor, network_safe_env
+from f16_plant.ros.node_util import check_overrides, make_executor, network_safe_env
 from f16_plant.ros.plant_node import PlantNode
 from f16_sim.ros.scenario_node import ScenarioNode
 from rclpy.parameter import Parameter
@@ -85,6 +85,7 @@ class InProcessGraph:
                     parameter_overrides=_overrides(p | params.get(name, {})),
                     namespace=ns or None,
                 )
+                check_overrides(self.nodes[name])
                 if getattr(cls, "EXECUTOR", None) == "single" and executor != "single":
                     self.rec_executor = make_executor("single", self.ctx)  # its own, in a thread
                     self.rec_executor.add_node(self.nodes[name])

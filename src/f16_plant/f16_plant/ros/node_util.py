@@ -13,6 +13,7 @@ from pathlib import Path
 import rclpy
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy._rclpy_pybind11 import RCLError
+from rclpy.exceptions import InvalidParameterTypeException, InvalidParameterValueException
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
@@ -156,6 +157,16 @@ class CountingNode(Node):
             Path(self._counts_file).write_text(json.dumps(dict(self.published), indent=1, sort_keys=True))
 
 
+def check_overrides(node: Node) -> None:
+    """Refuse a parameter given at launch (``--params-file``, ``-p``) that the node does not
+    declare: rclpy keeps such an override silently unused, so a misspelt key would fly the
+    default. Types and ranges of the declared ones are rclpy's (``declare``)."""
+    unknown = sorted(set(node._parameter_overrides) - set(node._parameters))
+    if unknown:
+        raise NodeStartError(f"unknown parameter(s) {unknown} for node '{node.get_name()}'; it declares "
+                             f"{sorted(node._parameters)}")
+
+
 def timing_stats(wall_ticks: list[float], latencies_s: list[float]) -> dict:
     """Frame-tick intervals and tick-to-command latencies (wall s): median, p99, max."""
     import numpy as np
@@ -201,19 +212,25 @@ def main(node_cls, args=None) -> int:
         print(
             "warning: ROS_DOMAIN_ID is not set (domain 0); the project's launcher sets one", file=sys.stderr
         )
-    rclpy.init(args=args)
     node = None
     code = 0
     try:
+        rclpy.init(args=args)
+    except RCLError as e:                    # e.g. a malformed --params-file: rcl's own message
+        print(f"[{node_cls.__name__}] refusing to start: {str(e).splitlines()[0]}", file=sys.stderr)
+        sys.stderr.flush()
+        os._exit(2)
+    try:
         node = node_cls()
+        check_overrides(node)
         ex = make_executor(
             getattr(node_cls, "EXECUTOR", None) or os.environ.get("F16_ROS_EXECUTOR", "events")
         )
         ex.add_node(node)
         while rclpy.ok() and not getattr(node, "finished", False):  # (EventsExecutor.spin(): none served)
             ex.spin_once(timeout_sec=0.1)
-    except NodeStartError as e:
-        print(f"[{node_cls.__name__}] refusing to start: {e}", file=sys.stderr)
+    except (NodeStartError, InvalidParameterTypeException, InvalidParameterValueException) as e:
+        print(f"[{node_cls.__name__}] refusing to start: {' '.join(str(e).split())}", file=sys.stderr)
         code = 2
     except (KeyboardInterrupt, ExternalShutdownException, FlightDone):
         pass
