@@ -108,6 +108,41 @@ def test_controller_killed_and_restarted_mid_flight(tmp_path, domain_id):
 
 
 @pytest.mark.slow
+def test_estimator_killed_and_restarted_mid_flight(tmp_path, domain_id):
+    """Issue 13 (node loss): SIGKILL the estimator at 2.5 s, restart it 3.5 s (wall) later. In
+    lockstep the controller waits for the AoA message of every frame, so no sim time passes
+    without it; the new estimator starts its filter from the measurements at its first frame. The
+    vane is good until 8.8 s, so the flight equals the uninterrupted one until then (measured: 0 g
+    of Nz difference); after the vane fails, the restarted filter (6 s old instead of 8.8 s) takes
+    over and meets the AoA requirement (measured 0.0124 deg from the uninterrupted AoA, 0.0014 g
+    of Nz)."""
+    launch = SilLaunch("sil_default", tmp_path / "sil", domain_id=domain_id)
+    state = {"killed": None}
+
+    def hook(lc, mon):
+        if state["killed"] is None and mon.t_s >= 2.5:
+            lc.kill("estimator", signal.SIGKILL)
+            state["killed"] = mon.t_s
+            time.sleep(3.5)
+            lc.restart("estimator")
+
+    res = fly(launch, timeout_s=900, progress=False, hook=hook)
+    assert res["error"] == "" and state["killed"] is not None
+    assert res["exit"]["plant"] == 0
+    s, r = flight_signals(read_bag(launch.bag)), run(load_scenario("sil_default"))
+    t = s["t_s"]
+    assert len(t) == 1600 and np.all(np.isfinite(s["nz_g"]))
+    before = t < 8.8
+    print(f"max |dNz| vs uninterrupted: {np.max(np.abs(s['nz_g'][before] - r['nz_g'][before])):.3g} g before "
+          f"the vane fault, {np.max(np.abs(s['nz_g'] - r['nz_g'])):.3g} g overall; "
+          f"AoA used {np.degrees(np.max(np.abs(s['alpha_used_rad'] - r['alpha_used_rad']))):.3g} deg")
+    np.testing.assert_allclose(s["nz_g"][before], r["nz_g"][before], atol=1e-6)
+    # after the fault the restarted estimator meets the AoA requirement (peak error <= 2.5 deg)
+    after = t >= 8.8
+    assert np.degrees(np.max(np.abs(s["alpha_used_rad"][after] - s["alpha_rad"][after]))) <= 2.5
+
+
+@pytest.mark.slow
 def test_lockstep_never_goes_without_an_input_on_wall_time(tmp_path, domain_id):
     """Issue 12: two busy-loop processes beside the graph, and the controller's wall-clock input
     timeout at its 10 ms minimum (one frame's chain plant -> estimator -> controller takes longer
