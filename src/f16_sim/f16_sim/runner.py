@@ -17,8 +17,9 @@ from dataclasses import dataclass, field
 import numpy as np
 from f16_fcs.fcs import FlightControlSystem, PilotInput
 from f16_fcs.schedule import GainSchedule
+from f16_fcs.supervisor import Supervisor
 from f16_plant.plant import OUTPUT_NAMES
-from f16_plant.sensors import IS, SAMPLE_NAMES
+from f16_plant.sensors import SAMPLE_NAMES
 from f16_plant.simulation import TRANSPORT_S, PlantSimulation
 from f16_plant.state import STATE_NAMES
 
@@ -66,7 +67,8 @@ def run(sc: Scenario, schedule: GainSchedule | None = None, *, progress=None) ->
     if sc.estimator is not None:
         from f16_estimator.estimator import AoaEstimator, load_estimator_settings
         est = AoaEstimator(load_estimator_settings(**sc.estimator), frame, sim.params)
-    fcs.engage(sim.sensors.sample(), elevator_rad=tr.elevator_rad, throttle=tr.throttle)
+    sup = Supervisor(fcs, trim_elevator_rad=tr.elevator_rad, trim_throttle=tr.throttle,
+                     use_estimator=est is not None)
     t_grid = np.arange(0, n_steps, ratio) * dt
     pilots = pilot_inputs(sc, t_grid, tr.throttle)
     n_rec = len(t_grid)
@@ -79,16 +81,12 @@ def run(sc: Scenario, schedule: GainSchedule | None = None, *, progress=None) ->
         t = i * dt
         if i % ratio == 0:
             measured = sim.sensors.sample()
-            sample, eo = measured, None
-            if est is not None:
-                eo = est.step(measured)
-                sample = measured.copy()
-                sample[IS["alpha_rad"]] = eo.alpha_used_rad   # the law flies the estimator's choice
+            eo = est.step(measured) if est is not None else None
             pilot = pilots(j)
-            cmd = fcs.step(sample, pilot)
-            sim.command(t, cmd)
+            out = sup.frame(t, measured, [], pilot, eo.alpha_used_rad if eo is not None else math.nan)
+            sim.command(t, out.command)
             rec_y[j], rec_x[j], rec_s[j] = sim.y, sim.x, measured   # meas_*: what the sensors said
-            rec_e[j] = (t, *fcs.frame_record(pilot, cmd), *aoa_record(eo))
+            rec_e[j] = (t, *out.record, *aoa_record(eo))
             j += 1
             if progress is not None and j % 500 == 0:
                 progress(j / n_rec)

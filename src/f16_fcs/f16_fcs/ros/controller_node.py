@@ -42,13 +42,13 @@ from f16_plant.ros.topics import (
     stamp,
     values_of,
 )
-from f16_plant.sensors import IS
 from rclpy.clock import Clock, ClockType
 from sensor_msgs.msg import JointState
 
 from f16_fcs.fcs import DEFAULT_FCS, FlightControlSystem, PilotInput, load_fcs_config
 from f16_fcs.longitudinal import GAIN_SCALE_RANGE
 from f16_fcs.schedule import DEFAULT_SCHEDULE, load_schedule
+from f16_fcs.supervisor import Supervisor
 
 VANES = "/sensors/vanes"
 
@@ -90,7 +90,7 @@ class ControllerNode(CountingNode):
         self.publisher(DiagnosticArray, DIAGNOSTICS, LOG_QOS)
         self.create_timer(0.05, self._watchdog, clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.fcs, self.ticks, self.pilot, self.aoa = None, [], (-1, None), (-1, math.nan)
-        self.engaged, self.last_cmd, self.failsafe, self.rejected, self.last_diag = False, None, "", 0, None
+        self.failsafe, self.rejected, self.last_diag = "", 0, None
         self.late_frames, self.last_tick = 0, -1
 
     def _on_trim(self, msg: JointState) -> None:
@@ -105,6 +105,8 @@ class ControllerNode(CountingNode):
         self.fcs.lon.gain_scale = self.get_parameter("gain_scale").value
         self.use_est = self.get_parameter("use_estimator").value
         self.lockstep = self.trim.get("lockstep", 1.0) > 0.5
+        self.sup = Supervisor(self.fcs, trim_elevator_rad=self.trim["elevator_rad"],
+                              trim_throttle=self.trim["throttle"], use_estimator=self.use_est)
         self.warm_ns, self.frame_ns = round(self.trim["warmup_s"] * 1e9), round(self.trim["frame_s"] * 1e9)
         self._process()  # ticks that came before the trim
 
@@ -198,49 +200,22 @@ class ControllerNode(CountingNode):
                 self._frame(now)
 
     def _frame(self, now: int) -> None:
-        lim = now - round(self.max_age_s * 1e9)
         stale = self.asm.stale(now, self.max_age_s)
         lost = [t for t in stale if not (self.use_est and t == VANES)]
-        if self.use_est and self.aoa[0] < lim:
+        if self.use_est and self.aoa[0] < now - round(self.max_age_s * 1e9):
             lost.append(AOA)
         pilot = self.pilot[1] or PilotInput(throttle=self.trim["throttle"])
-        sample = self.asm.sample(stale)
-        rec = (pilot.nz_cmd_g, math.nan, 0, False, pilot.autothrottle, math.nan, 0, 0)
-        if not lost and not self.engaged:
-            first = self.last_cmd is None and now == self.warm_ns
-            elev = (
-                self.trim["elevator_rad"]
-                if first
-                else (self.last_cmd[1] if self.last_cmd else sample[IS["elevator_rad"]])
-            )
-            thr = self.trim["throttle"] if first else (self.last_cmd[0] if self.last_cmd else pilot.throttle)
-            try:
-                thr = thr if math.isfinite(thr) else self.trim["throttle"]
-                self.fcs.engage(sample, elevator_rad=elev, throttle=thr)
-                self.engaged = True
-                if not first:
-                    self.get_logger().warning(f"engaged at t = {(now - self.warm_ns) * 1e-9:.2f} s")
-            except ValueError as e:
-                lost.append(str(e))
-        if lost:
-            self.engaged = False
-            self.failsafe = f"failsafe hold: no valid input from {lost}"
-            cmd = self.last_cmd or [self.trim["throttle"], self.trim["elevator_rad"], 0.0, 0.0]
-        else:
-            self.failsafe = ""
-            if self.use_est:
-                sample[IS["alpha_rad"]] = self.aoa[1]
-            cmd = list(self.fcs.step(sample, pilot))
-            n_c, target, _, _, _, _, faults, sat, at_on, n_lim, prot, sched = self.fcs.frame_record(
-                pilot, cmd)
-            rec = (n_c, target, faults, sat, at_on, n_lim, prot, sched)
-            if faults:
-                self.get_logger().error(
-                    f"rejected sensor values {self.fcs.status.faulted()}: last good held",
-                    throttle_duration_sec=1.0,
-                )
-        self.last_cmd = cmd
-        self.pub(COMMAND, named(now, COMMAND_NAMES, cmd, BODY_FRAME))
+        out = self.sup.frame((now - self.warm_ns) * 1e-9, self.asm.sample(stale), lost, pilot, self.aoa[1])
+        self.failsafe = out.failsafe
+        if out.reengaged:
+            self.get_logger().warning(f"engaged at t = {(now - self.warm_ns) * 1e-9:.2f} s")
+        r = out.record
+        rec = (pilot.nz_cmd_g, math.nan, 0, False, pilot.autothrottle, math.nan, 0, 0) if r is None else (
+            r[0], r[1], *r[6:12])
+        if rec[2]:
+            self.get_logger().error(f"rejected sensor values {self.fcs.status.faulted()}: last good held",
+                                    throttle_duration_sec=1.0)
+        self.pub(COMMAND, named(now, COMMAND_NAMES, out.command, BODY_FRAME))
         self.pub(FCS_STATUS, named(now, STATUS_NAMES, (*rec, bool(self.failsafe))))
         self._diagnose(now, rec[2])
 
