@@ -16,7 +16,8 @@ from f16_fcs import load_schedule
 @pytest.fixture(scope="module")
 def flight():
     gs = load_schedule()
-    sim = PlantSimulation(altitude_m=4572.0, airspeed_mps=152.4, dt_s=0.005, frame_s=0.01, seed=1, noise=False)
+    sim = PlantSimulation(altitude_m=4572.0, airspeed_mps=152.4, dt_s=0.005, frame_s=0.01, seed=1,
+                          noise=False)
     return gs, sim
 
 
