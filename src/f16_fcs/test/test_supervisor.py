@@ -45,15 +45,16 @@ def test_a_lost_input_holds_the_last_command_and_the_return_reengages_bumplessly
     gs, sim = flight
     s = sim.sensors.sample()
     _, sup = _sup(gs, sim)
-    pilot = PilotInput(nz_cmd_g=0.0, throttle=sim.trim.throttle)
+    pilot = PilotInput(nz_cmd_g=1.0, throttle=sim.trim.throttle)
     held = None
-    for k in range(20):
+    for k in range(150):                        # the law pulls (sample frozen): elevator off trim
         held = sup.frame(0.01 * k, s, [], pilot).command
-    lost = sup.frame(0.2, s, ["/sensors/imu"], pilot)
+    assert abs(held[1] - sim.trim.elevator_rad) > math.radians(2.0)
+    lost = sup.frame(1.5, s, ["/sensors/imu"], pilot)
     assert lost.command == held and lost.record is None and not sup.engaged
     assert lost.failsafe == "failsafe hold: no valid input from ['/sensors/imu']"
-    assert sup.frame(0.21, s, ["/sensors/imu"], pilot).command == held
-    back = sup.frame(0.22, s, [], pilot)
+    assert sup.frame(1.51, s, ["/sensors/imu"], pilot).command == held
+    back = sup.frame(1.52, s, [], pilot)
     assert back.reengaged and back.failsafe == "" and sup.engaged
     # bumpless: the law engages on the held elevator; one frame of the 60 deg/s rate limit at most
     assert abs(back.command[1] - held[1]) <= math.radians(60.0) * 0.01 + 1e-12
