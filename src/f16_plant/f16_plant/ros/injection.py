@@ -7,6 +7,7 @@ from __future__ import annotations
 from f16_plant.input_models import DelaySpec, FaultSpec, InjectionSpec, LossSpec
 from f16_plant.loading import InputError, check, parse_yaml
 from f16_plant.sensors import Fault
+from f16_plant.transport import transport_fault_active  # noqa: F401  (the plant node's import)
 
 TRANSPORT_FAULTS = {
     "loss_topics": ("", "comma-separated topics whose messages are dropped"),
@@ -62,11 +63,3 @@ def parse_injection(text: str, faults: tuple[Fault, ...], transport: dict) -> tu
         for k, v in block.model_dump().items():
             out[f"{kind}_{k}"] = ",".join(v) if k == "topics" else float(v)
     return faults, out
-
-
-def transport_fault_active(settings: dict, kind: str, topic: str, t_s: float) -> bool:
-    """Whether the 'loss' or 'delay' fault applies to ``topic`` at flight time ``t_s``."""
-    return (
-        topic in settings[f"{kind}_topics"].split(",")
-        and settings[f"{kind}_start_s"] <= t_s < settings[f"{kind}_end_s"]
-    )

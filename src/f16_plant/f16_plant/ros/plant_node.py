@@ -28,7 +28,6 @@ from f16_plant.ros.injection import (
     TRANSPORT_FAULTS,
     parse_faults,
     parse_injection,
-    transport_fault_active,
     transport_settings,
 )
 from f16_plant.ros.node_util import (
@@ -67,6 +66,7 @@ from f16_plant.ros.topics import (
 )
 from f16_plant.sensors import DEFAULT_CHANNELS
 from f16_plant.simulation import WARMUP_S, PlantSimulation, command_problems
+from f16_plant.transport import TransportLink
 
 LOCKSTEP_WAIT_LOG_S = 2.0   # a lockstep wait this long (wall s) is logged, once per second
 
@@ -119,8 +119,6 @@ class PlantNode(CountingNode):
         self.sim, self.done = None, False
         self.warm_ns = round(WARMUP_S * 1e9)
         self.cmds = CommandLedger(window_ns=10 * round(self.frame_s * 1e9))  # applied / rejected / late
-        self.outbox: list = []
-        self.released = {t.name: 0 for t in SENSOR_TOPICS}  # latest release time (ns) per topic
         self.last = {t.name: [-1, 0] for t in SENSOR_TOPICS}  # last stamp ns, count published
         self.tick_ns, self.tick_wall, self.ready_wall = -1, 0.0, None
         self.wall_ticks: list[float] = []
@@ -135,6 +133,7 @@ class PlantNode(CountingNode):
             return
         if self.sim is not None:
             self.sim.sensors.set_faults(self.faults)
+            self.link.settings = dict(self.rf)
         self.get_logger().info(
             f"fault injection: {len(self.faults)} sensor faults, loss "
             f"{self.rf['loss_topics'] or '-'}, delay {self.rf['delay_topics'] or '-'}"
@@ -144,37 +143,18 @@ class PlantNode(CountingNode):
         return round(t_s * 1e9) + self.warm_ns
 
     def _deliver(self, t_s: float, sensors) -> None:
-        """After each sensor update: /clock, then the messages the sensors deliver now."""
+        """After each sensor update: /clock, then the messages the link releases now."""
         now = self._ns(t_s)
         self.pub(CLOCK, Clock(clock=stamp(now)))
         fresh, lat = sensors.delivered()
         vals = sensors.channel_values()
         for t in SENSOR_TOPICS:
             idx = CHANNEL_INDEX[t.name]
-            if not fresh[idx[0]]:  # the channels of a topic share rate and latency (checked at start)
-                continue
-            if (
-                transport_fault_active(self.rf, "loss", t.name, t_s)
-                and self.rng.random() < self.rf["loss_probability"]
-            ):
-                continue
-            extra = (
-                round(self.rf["delay_extra_s"] * 1e9)
-                if transport_fault_active(self.rf, "delay", t.name, t_s)
-                else 0
-            )
-            release = max(now + extra, self.released[t.name])  # a topic stays in order (FIFO link)
-            self.released[t.name] = release
-            self.outbox.append((release, t.name, now - int(lat[idx[0]]) * self.dt_ns, vals[idx]))
-        keep = []
-        for item in self.outbox:
-            release, name, meas_ns, v = item
-            if release > now:
-                keep.append(item)
-                continue
+            if fresh[idx[0]]:  # the channels of a topic share rate and latency (checked at start)
+                self.link.offer(t.name, t_s, now, now - int(lat[idx[0]]) * self.dt_ns, vals[idx])
+        for name, meas_ns, v in self.link.due(now):
             self.pub(name, encode(SENSOR[name], meas_ns, v))
             self.last[name] = [meas_ns, self.last[name][1] + 1]
-        self.outbox = keep
 
     def _start(self) -> None:
         g = {
@@ -184,7 +164,7 @@ class PlantNode(CountingNode):
         self.ic = {k: g[k] for k in IC_RANGES}
         self.duration_s, self.dt_s = g["duration_s"], g["plant_dt_s"]
         self.dt_ns, self.n_steps = round(self.dt_s * 1e9), int(round(self.duration_s / self.dt_s))
-        self.rng = np.random.default_rng(g["sensor_seed"] + 7)
+        self.link = TransportLink(self.rf, g["sensor_seed"])
         try:
             check_topic_grouping(DEFAULT_CHANNELS)
             self.sim = PlantSimulation(

@@ -13,121 +13,26 @@ message is (time it was logged) - stamp.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 from builtin_interfaces.msg import Time
 from sensor_msgs.msg import FluidPressure, Imu, JointState
 
 from f16_plant.plant import OUTPUT_NAMES
-from f16_plant.sensors import CHANNEL_NAMES, DEFAULT_CHANNELS, IS_CH, assemble_sample
+from f16_plant.sensors import DEFAULT_CHANNELS
 from f16_plant.state import STATE_NAMES
-
-BODY_FRAME = "f16/base_link_frd"
-EARTH_FRAME = "f16/ned"
-WIND_FRAME = "f16/wind"
-
-
-@dataclass(frozen=True)
-class Topic:
-    name: str
-    type: str  # ROS interface name pkg/msg/Name
-    rate: str
-    units: str
-    frame: str
-    qos: str
-    description: str
-    channels: tuple[str, ...] = ()  # sensor-sample channels carried (sensor topics)
-
-
-_S = "reliable, transient local, depth 100"
-SENSOR_TOPICS: tuple[Topic, ...] = (
-    Topic(
-        "/sensors/imu",
-        "sensor_msgs/msg/Imu",
-        "200 Hz",
-        "rad/s; m/s^2 (specific force at the IMU)",
-        BODY_FRAME,
-        _S,
-        "gyros p, q, r and accelerometers fx, fy, fz; no orientation (covariance[0] = -1)",
-        ("p_rps", "q_rps", "r_rps", "fx_mps2", "fy_mps2", "fz_mps2"),
-    ),
-    Topic(
-        "/sensors/attitude",
-        "sensor_msgs/msg/JointState",
-        "100 Hz",
-        "rad",
-        BODY_FRAME,
-        _S,
-        "INS Euler angles of the FRD body frame from NED (3-2-1): phi_rad, theta_rad, psi_rad",
-        ("phi_rad", "theta_rad", "psi_rad"),
-    ),
-    Topic(
-        "/sensors/static_pressure",
-        "sensor_msgs/msg/FluidPressure",
-        "100 Hz",
-        "Pa",
-        BODY_FRAME,
-        _S,
-        "static pressure ps",
-        ("ps_pa",),
-    ),
-    Topic(
-        "/sensors/dynamic_pressure",
-        "sensor_msgs/msg/FluidPressure",
-        "100 Hz",
-        "Pa",
-        BODY_FRAME,
-        _S,
-        "dynamic pressure qbar",
-        ("qbar_pa",),
-    ),
-    Topic(
-        "/sensors/air_data",
-        "sensor_msgs/msg/JointState",
-        "100 Hz",
-        "m/s, 1, m",
-        WIND_FRAME,
-        _S,
-        "air-data computer: vt_mps, mach, alt_m (pressure altitude)",
-        ("vt_mps", "mach", "alt_m"),
-    ),
-    Topic(
-        "/sensors/vanes",
-        "sensor_msgs/msg/JointState",
-        "100 Hz",
-        "rad",
-        WIND_FRAME,
-        _S,
-        "AoA and sideslip vanes: alpha_rad, beta_rad",
-        ("alpha_rad", "beta_rad"),
-    ),
-    Topic(
-        "/sensors/surfaces",
-        "sensor_msgs/msg/JointState",
-        "100 Hz",
-        "rad",
-        BODY_FRAME,
-        _S,
-        "surface position transducers: elevator_rad, lef_rad",
-        ("elevator_rad", "lef_rad"),
-    ),
+from f16_plant.topic_contract import (  # noqa: F401  (re-exported: the topic contract)
+    BODY_FRAME,
+    CHANNEL_INDEX,
+    EARTH_FRAME,
+    SENSOR,
+    SENSOR_TOPICS,
+    STREAM_QOS_TEXT,
+    WIND_FRAME,
+    Topic,
+    check_topic_grouping,
 )
-SENSOR = {t.name: t for t in SENSOR_TOPICS}
-CHANNEL_INDEX = {t.name: np.array([IS_CH[c] for c in t.channels]) for t in SENSOR_TOPICS}  # in CHANNEL_NAMES
-
-
-def check_topic_grouping(channels) -> None:
-    """The channels one topic carries must share rate and latency (one message per sample);
-    ValueError naming the topic otherwise. ``channels``: the sensor suite's ``ChannelSpec``s."""
-    spec = {c.name: c for c in channels}
-    for t in SENSOR_TOPICS:
-        timing = {(spec[c].rate_hz, spec[c].latency_s) for c in t.channels}
-        if len(timing) > 1:
-            raise ValueError(
-                f"{t.name}: channels {t.channels} have different (rate Hz, latency s) {sorted(timing)}"
-            )
-
+from f16_plant.transport import SampleHold
 
 CLOCK = "/clock"
 FRAME = "/plant/frame"
@@ -189,7 +94,7 @@ OTHER_TOPICS: tuple[Topic, ...] = (
         "100 Hz",
         "s; count",
         "-",
-        _S,
+        STREAM_QOS_TEXT,
         "frame tick at the stamp: per sensor topic (name) the stamp of the last message published "
         "(position, s) and the messages published so far (velocity)",
     ),
@@ -199,7 +104,7 @@ OTHER_TOPICS: tuple[Topic, ...] = (
         "once",
         "SI (names)",
         "-",
-        _S,
+        STREAM_QOS_TEXT,
         "the trim the flight starts from and the timing: " + ", ".join(TRIM_NAMES),
     ),
     Topic(
@@ -208,7 +113,7 @@ OTHER_TOPICS: tuple[Topic, ...] = (
         "on demand",
         "s, SI",
         "-",
-        _S,
+        STREAM_QOS_TEXT,
         "fault injection, YAML: {faults: [scenario-format sensor faults], loss: {topics, probability, "
         "start_s, end_s}, delay: {topics, extra_s, start_s, end_s}}",
     ),
@@ -227,7 +132,7 @@ OTHER_TOPICS: tuple[Topic, ...] = (
         "100 Hz",
         "g, N, rad/s, 1, bool, m/s",
         "-",
-        _S,
+        STREAM_QOS_TEXT,
         "pilot inputs of the scenario (stick_force_n / speed_ref_mps only when given): "
         + ", ".join(PILOT_NAMES),
     ),
@@ -237,7 +142,7 @@ OTHER_TOPICS: tuple[Topic, ...] = (
         "100 Hz",
         "rad; bool",
         WIND_FRAME,
-        _S,
+        STREAM_QOS_TEXT,
         "AoA estimate and the AoA selected for the law: " + ", ".join(AOA_NAMES),
     ),
     Topic(
@@ -246,7 +151,7 @@ OTHER_TOPICS: tuple[Topic, ...] = (
         "100 Hz",
         "1, rad",
         BODY_FRAME,
-        _S,
+        STREAM_QOS_TEXT,
         "actuator commands, stamped with the frame they answer: " + ", ".join(COMMAND_NAMES),
     ),
     Topic(
@@ -255,7 +160,7 @@ OTHER_TOPICS: tuple[Topic, ...] = (
         "100 Hz",
         "g; bits; bool",
         "-",
-        _S,
+        STREAM_QOS_TEXT,
         "control-law status: " + ", ".join(STATUS_NAMES),
     ),
     Topic(
@@ -353,24 +258,19 @@ MSG_TYPES = {
 }
 
 
-class SampleAssembler:
-    """Rebuilds the sensor sample from the sensor topics: the latest message of each topic
-    (zero-order hold, as the flight computer reads its inputs), completeness against a frame
-    tick, and the age of each topic."""
+class SampleAssembler(SampleHold):
+    """Rebuilds the sensor sample from the sensor topics (``SampleHold``: the latest message of
+    each topic, their stamps and ages), and completeness against a frame tick."""
 
-    def __init__(self, topics: tuple[Topic, ...] = SENSOR_TOPICS):
-        self.topics = topics
-        self.values = np.full(len(CHANNEL_NAMES), np.nan)
-        self.stamp_ns = {t.name: -1 for t in topics}
-        self.received = {t.name: 0 for t in topics}
-        self._idx = CHANNEL_INDEX
+    def __init__(self):
+        super().__init__()
+        self.received = {t.name: 0 for t in SENSOR_TOPICS}
 
     def update(self, topic_name: str, msg) -> list[str]:
         """Take one message; returns the channels whose value is not finite (to be logged)."""
         t = SENSOR[topic_name]
         v = decode(t, msg)
-        self.values[self._idx[topic_name]] = v
-        self.stamp_ns[topic_name] = max(self.stamp_ns[topic_name], ns_of(msg.header.stamp))
+        self.put(topic_name, ns_of(msg.header.stamp), v)
         self.received[topic_name] += 1
         return [c for c, x in zip(t.channels, v) if not math.isfinite(x)]
 
@@ -382,15 +282,3 @@ class SampleAssembler:
     def complete(self, frame: JointState) -> bool:
         """True when every topic has delivered up to the last stamp the frame tick lists."""
         return not self.missing(frame)
-
-    def stale(self, now_ns: int, max_age_s: float) -> list[str]:
-        """Topics whose latest message was measured more than ``max_age_s`` before ``now_ns``."""
-        lim = now_ns - round(max_age_s * 1e9)
-        return [n for n, s in self.stamp_ns.items() if s < lim]
-
-    def sample(self, blank: list[str] = ()) -> np.ndarray:
-        """The sensor sample; the channels of the topics in ``blank`` are NaN (no valid value)."""
-        v = self.values.copy()
-        for n in blank:
-            v[self._idx[n]] = np.nan
-        return assemble_sample(v)
