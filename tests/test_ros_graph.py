@@ -339,3 +339,25 @@ def test_a_bad_params_file_is_refused_by_name(tmp_path, ros_env, body, named):
     refusals = [line for line in p.stderr.splitlines() if "refusing to start" in line]
     assert len(refusals) == 1 and named in refusals[0], p.stderr
     assert "Traceback" not in p.stderr
+
+
+@pytest.mark.slow
+def test_a_loss_window_flies_the_same_in_the_graph_and_offline(tmp_path, domain_id):
+    """Issue 12: the scenario's transport fault (/sensors/imu lost from 1.0 to 1.5 s) flown by the
+    in-process graph and by the offline runner (the same link and sample hold, the same mode
+    logic): the failsafe hold on the same 46 frames (1.04-1.49 s), the re-engage, and the whole
+    flight equal bit for bit."""
+    sc = _scenario_file(tmp_path, "nz_step_15kft_500fps", duration_s=3.0, name="loss_window",
+                        transport={"loss": {"topics": ["/sensors/imu"], "probability": 1.0,
+                                            "start_s": 1.0, "end_s": 1.5}})
+    bag = tmp_path / "bag"
+    with InProcessGraph(sc, domain_id, bag_dir=bag) as g:
+        g.run(timeout_s=300)
+    s, r = flight_signals(read_bag(bag)), run(load_scenario(sc))
+    for name, sig in (("graph", s), ("offline", r)):
+        t, fs = sig["t_s"], sig["failsafe"] > 0
+        assert np.count_nonzero(fs) == 46, name
+        assert t[fs][0] == pytest.approx(1.04, abs=1e-9) and t[fs][-1] == pytest.approx(1.49, abs=1e-9), name
+    assert len(s["t_s"]) == len(r["t_s"]) == 300
+    for k in ("nz_g", "alpha_rad", "elevator_cmd_rad", "failsafe", "state_elevator_rad"):
+        np.testing.assert_allclose(s[k], r[k], rtol=1e-9, atol=0, err_msg=k)

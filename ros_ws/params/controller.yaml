@@ -4,5 +4,6 @@
   ros__parameters:
     use_sim_time: true
     require_pilot: true
-    max_age_s: 0.06                # an input older than this at a tick puts the law in failsafe hold
+    # max_age_s (s): an input older than this at a tick puts the law in failsafe hold; default
+    # f16_plant.transport.MAX_INPUT_AGE_S (0.06), which the offline runner flies too
     input_timeout_s: 0.5           # realtime: wall time a frame waits for a late input; lockstep: log only

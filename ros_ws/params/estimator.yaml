@@ -2,4 +2,5 @@
 /**/estimator:                    # any namespace (f16-sil --namespace)
   ros__parameters:
     use_sim_time: true
-    max_age_s: 0.06                # a sensor topic older than this at a tick counts as dropped out
+    # max_age_s (s): a sensor topic older than this at a tick counts as dropped out; default
+    # f16_plant.transport.MAX_INPUT_AGE_S (0.06), which the offline runner flies too

@@ -17,6 +17,9 @@ import numpy as np
 from f16_plant.sensors import CHANNEL_NAMES, assemble_sample
 from f16_plant.topic_contract import CHANNEL_INDEX, SENSOR_TOPICS
 
+MAX_INPUT_AGE_S = 0.06   # s: a sensor topic whose newest sample is older at a frame is lost (failsafe);
+                         # 3 periods of the slowest stream the law needs (the 50 Hz air data) less
+                         # its 20 ms latency
 NO_TRANSPORT_FAULTS = {"loss_topics": "", "loss_probability": 0.0, "loss_start_s": 0.0, "loss_end_s": 1e9,
                        "delay_topics": "", "delay_extra_s": 0.0, "delay_start_s": 0.0, "delay_end_s": 1e9}
 

@@ -20,16 +20,19 @@ from f16_fcs.schedule import GainSchedule
 from f16_fcs.supervisor import Supervisor
 from f16_plant.plant import OUTPUT_NAMES
 from f16_plant.sensors import SAMPLE_NAMES
-from f16_plant.simulation import TRANSPORT_S, PlantSimulation
+from f16_plant.simulation import TRANSPORT_S, WARMUP_S, PlantSimulation
 from f16_plant.state import STATE_NAMES
+from f16_plant.topic_contract import CHANNEL_INDEX, SENSOR_TOPICS
+from f16_plant.transport import MAX_INPUT_AGE_S, SampleHold, TransportLink
 
 from f16_sim.scenario import Scenario
 
+VANES = "/sensors/vanes"   # with the estimator the law does not need the vanes (it flies its AoA)
 __all__ = ["RECORD_EXTRA", "TRANSPORT_S", "RunResult", "run", "pilot_inputs"]
 RECORD_EXTRA = ("t_s", "nz_cmd_g", "nz_target_g", "throttle_cmd", "elevator_cmd_rad", "aileron_cmd_rad",
                 "rudder_cmd_rad", "input_faults", "elevator_saturated", "autothrottle_on", "nz_cmd_limited_g",
                 "protection_active", "schedule_out_of_range", "alpha_hat_rad",
-                "alpha_used_rad", "alpha_model_rad", "aoa_residual_rad", "vane_failed")
+                "alpha_used_rad", "alpha_model_rad", "aoa_residual_rad", "vane_failed", "failsafe")
 
 
 @dataclass
@@ -58,9 +61,24 @@ def run(sc: Scenario, schedule: GainSchedule | None = None, *, progress=None) ->
     fcs.lon.gain_scale = sc.gain_scale
     frame = fcs.cfg.dt_s
     dt = sc.plant_dt_s
+    link, hold = TransportLink(sc.transport, sc.seed), SampleHold()
+    warm_ns, dt_ns = round(WARMUP_S * 1e9), round(dt * 1e9)
+
+    def deliver(t_s: float, sensors) -> None:          # the plant node's sensor link, message for message
+        now = round(t_s * 1e9) + warm_ns
+        fresh, lat = sensors.delivered()
+        vals = sensors.channel_values()
+        for t in SENSOR_TOPICS:
+            idx = CHANNEL_INDEX[t.name]
+            if fresh[idx[0]]:
+                link.offer(t.name, t_s, now, now - int(lat[idx[0]]) * dt_ns, vals[idx])
+        for name, meas_ns, v in link.due(now):
+            hold.put(name, meas_ns, v)
+
     sim = PlantSimulation(altitude_m=sc.altitude_m, airspeed_mps=sc.airspeed_mps, gamma_rad=sc.gamma_rad,
                           xcg=sc.xcg, weight_factor=sc.weight_factor, dt_s=dt, frame_s=frame, seed=sc.seed,
-                          faults=sc.faults, noise=sc.noise, extra_elevator_delay_s=sc.extra_delay_s)
+                          faults=sc.faults, noise=sc.noise, extra_elevator_delay_s=sc.extra_delay_s,
+                          on_update=deliver)
     tr, ratio = sim.trim, sim.ratio
     n_steps = int(round(sc.duration_s / dt))
     est = None
@@ -80,13 +98,18 @@ def run(sc: Scenario, schedule: GainSchedule | None = None, *, progress=None) ->
     for i in range(n_steps):
         t = i * dt
         if i % ratio == 0:
-            measured = sim.sensors.sample()
-            eo = est.step(measured) if est is not None else None
+            now = round(sim.t_s * 1e9) + warm_ns
+            stale = hold.stale(now, MAX_INPUT_AGE_S)        # what the link lost (a transport fault)
+            sample = hold.sample(stale)
+            eo = est.step(sample) if est is not None else None
             pilot = pilots(j)
-            out = sup.frame(t, measured, [], pilot, eo.alpha_used_rad if eo is not None else math.nan)
+            lost = [n for n in stale if not (est is not None and n == VANES)]
+            out = sup.frame(t, sample, lost, pilot, eo.alpha_used_rad if eo is not None else math.nan)
             sim.command(t, out.command)
-            rec_y[j], rec_x[j], rec_s[j] = sim.y, sim.x, measured   # meas_*: what the sensors said
-            rec_e[j] = (t, *out.record, *aoa_record(eo))
+            rec_y[j], rec_x[j], rec_s[j] = sim.y, sim.x, sim.sensors.sample()   # meas_*: as measured
+            record = out.record or (pilot.nz_cmd_g, math.nan, *out.command, 0, False, pilot.autothrottle,
+                                    math.nan, 0, 0)
+            rec_e[j] = (t, *record, *aoa_record(eo), bool(out.failsafe))
             j += 1
             if progress is not None and j % 500 == 0:
                 progress(j / n_rec)

@@ -13,6 +13,8 @@ ROS scenario node.
     faults: [{channel (a sensor channel), kind: stuck|bias|runaway|noise|dropout, start_s,
               duration_s (omit: to the end), value}]
     sensors: {seed (0), noise (true)}
+    transport: {loss: {topics, probability, start_s, end_s}, delay: {topics, extra_s, start_s, end_s}}
+               message loss / added latency on sensor topics (the SIL link; offline the same)
     estimator: true | {cz_scale, tau_s, order, ...}  fly the AoA estimator's output instead of the vane
     plant_dt_s (0.005)
     test: {gain_scale (1), extra_delay_s (0)}   hooks for the margin checks on the nonlinear loop
@@ -31,9 +33,11 @@ from typing import Literal
 import numpy as np
 from f16_estimator.settings_schema import EstimatorOverrides
 from f16_fcs.longitudinal import GAIN_SCALE_RANGE
-from f16_plant.input_models import MAX_EXTRA_DELAY_S, MAX_FLIGHT_S, FaultSpec, ic_range
+from f16_plant.input_models import MAX_EXTRA_DELAY_S, MAX_FLIGHT_S, DelaySpec, FaultSpec, LossSpec, ic_range
 from f16_plant.loading import InputError, Strict, check, read_yaml
 from f16_plant.sensors import Fault
+from f16_plant.topic_contract import SENSOR
+from f16_plant.transport import NO_TRANSPORT_FAULTS
 from pydantic import Field, field_validator, model_validator
 
 SCENARIO_DIR = Path(__file__).resolve().parent / "scenarios"
@@ -87,6 +91,7 @@ class Scenario:
     source: str = ""
     tags: tuple[str, ...] = field(default=())
     estimator: dict | None = None          # None: the law flies the vane; else AoaEstimator overrides
+    transport: dict = field(default_factory=lambda: dict(NO_TRANSPORT_FAULTS))   # flat link settings
 
     def channel(self, name: str, t) -> np.ndarray:
         out = np.zeros_like(np.asarray(t, dtype=float))
@@ -153,6 +158,31 @@ class TestHooksModel(Strict):
     extra_delay_s: float = Field(default=0.0, ge=0.0, le=MAX_EXTRA_DELAY_S)
 
 
+class TransportModel(Strict):
+    """Transport faults of the sensor link (``f16_plant.transport``); topics from the contract."""
+
+    loss: LossSpec | None = None
+    delay: DelaySpec | None = None
+
+    @model_validator(mode="after")
+    def _known_topics(self):
+        for kind in ("loss", "delay"):
+            bad = [t for t in (getattr(self, kind).topics if getattr(self, kind) else []) if t not in SENSOR]
+            if bad:
+                raise ValueError(f"{kind}.topics: unknown sensor topic(s) {bad} (known: {', '.join(SENSOR)})")
+        return self
+
+    def settings(self) -> dict:
+        """The flat settings of ``TransportLink`` (the plant node's ``TRANSPORT_FAULTS`` keys)."""
+        out = dict(NO_TRANSPORT_FAULTS)
+        for kind in ("loss", "delay"):
+            block = getattr(self, kind)
+            if block is not None:
+                for k, v in block.model_dump().items():
+                    out[f"{kind}_{k}"] = ",".join(v) if k == "topics" else float(v)
+        return out
+
+
 class ScenarioModel(Strict):
     """The scenario file (module docstring); relations: every input and fault starts before the
     end of the flight, plant_dt_s divides the 10 ms frame."""
@@ -167,6 +197,7 @@ class ScenarioModel(Strict):
     faults: list[FaultSpec] = Field(default_factory=list)
     autothrottle: AutothrottleModel = AutothrottleModel()
     sensors: SensorsModel = SensorsModel()
+    transport: TransportModel = TransportModel()
     estimator: EstimatorOverrides | None = None
 
     @field_validator("estimator", mode="before")
@@ -203,7 +234,8 @@ def parse(d, source: str = "") -> Scenario:
                     ini.weight_factor, math.radians(ini.gamma_deg), segs,
                     math.inf if at.on_s is None else at.on_s, at.speed_ref_mps,
                     tuple(f.to_fault() for f in m.faults), m.sensors.seed, m.sensors.noise, m.plant_dt_s,
-                    m.test.gain_scale, m.test.extra_delay_s, source, tuple(m.tags), est)
+                    m.test.gain_scale, m.test.extra_delay_s, source, tuple(m.tags), est,
+                    m.transport.settings())
 
 
 def load_scenario(path: str | Path) -> Scenario:

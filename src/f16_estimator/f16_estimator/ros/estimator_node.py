@@ -31,6 +31,7 @@ from f16_plant.ros.topics import (
     ns_of,
     values_of,
 )
+from f16_plant.transport import MAX_INPUT_AGE_S
 from sensor_msgs.msg import JointState
 
 from f16_estimator.estimator import DEFAULT_ESTIMATOR, AoaEstimator, load_estimator_settings
@@ -44,7 +45,8 @@ class EstimatorNode(CountingNode):
             self, "settings", "{}", "YAML mapping of settings overriding the file (e.g. {cz_scale: 1.05})"
         )
         self.max_age_s = declare(
-            self, "max_age_s", 0.06, "older sensor topics count as dropped out (s)", lo=0.0, hi=10.0
+            self, "max_age_s", MAX_INPUT_AGE_S, "older sensor topics count as dropped out (s)", lo=0.0,
+            hi=10.0
         )
         self.asm = SampleAssembler()
         for t in SENSOR_TOPICS:

@@ -42,6 +42,7 @@ from f16_plant.ros.topics import (
     stamp,
     values_of,
 )
+from f16_plant.transport import MAX_INPUT_AGE_S
 from rclpy.clock import Clock, ClockType
 from sensor_msgs.msg import JointState
 
@@ -63,7 +64,8 @@ class ControllerNode(CountingNode):
                 hi=GAIN_SCALE_RANGE[1])
         self.require_pilot = declare(self, "require_pilot", True, "wait for /pilot/input at every frame")
         self.max_age_s = declare(
-            self, "max_age_s", 0.06, "input older than this at a tick: failsafe (s)", lo=0.0, hi=10.0
+            self, "max_age_s", MAX_INPUT_AGE_S, "input older than this at a tick: failsafe (s)", lo=0.0,
+            hi=10.0
         )
         self.timeout_s = declare(
             self, "input_timeout_s", 0.5, "realtime: wall time a frame waits for a late input; lockstep: "

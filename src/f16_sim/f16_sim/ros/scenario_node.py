@@ -43,9 +43,14 @@ def graph_settings(sc) -> dict[str, dict]:
 
 
 def fault_injection(sc) -> str:
-    """The scenario's sensor faults as the YAML text of a /plant/inject message."""
-    faults = [FaultSpec.of(f).model_dump(exclude_none=True) for f in sc.faults]
-    return yaml.safe_dump({"faults": faults}, default_flow_style=True).strip()
+    """The scenario's sensor faults and transport faults (message loss, added latency) as the
+    YAML text of a /plant/inject message."""
+    d = {"faults": [FaultSpec.of(f).model_dump(exclude_none=True) for f in sc.faults]}
+    for kind in ("loss", "delay"):
+        block = {k[len(kind) + 1:]: v for k, v in sc.transport.items() if k.startswith(kind + "_")}
+        if block["topics"]:
+            d[kind] = block | {"topics": block["topics"].split(",")}
+    return yaml.safe_dump(d, default_flow_style=True).strip()
 
 
 class ScenarioNode(CountingNode):
