@@ -22,7 +22,7 @@ import math
 import time
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from f16_plant.ros.node_util import LOG_QOS, STREAM_QOS, TICK_QOS, CountingNode, NodeStartError, declare, main
+from f16_plant.ros.node_util import LOG_QOS, STREAM_QOS, FrameNode, NodeStartError, declare, main
 from f16_plant.ros.topics import (
     AOA,
     BODY_FRAME,
@@ -30,12 +30,10 @@ from f16_plant.ros.topics import (
     COMMAND_NAMES,
     DIAGNOSTICS,
     FCS_STATUS,
-    FRAME,
     MSG_TYPES,
     PILOT,
     SENSOR_TOPICS,
     STATUS_NAMES,
-    TRIM,
     SampleAssembler,
     named,
     ns_of,
@@ -54,7 +52,7 @@ from f16_fcs.supervisor import Supervisor
 VANES = "/sensors/vanes"
 
 
-class ControllerNode(CountingNode):
+class ControllerNode(FrameNode):
     def __init__(self, **kw):
         super().__init__("controller", **kw)
         sched = declare(self, "schedule_file", str(DEFAULT_SCHEDULE), "gain schedule YAML (from f16-design)")
@@ -80,37 +78,27 @@ class ControllerNode(CountingNode):
             self.create_subscription(
                 MSG_TYPES[t.type], t.name, lambda m, n=t.name: self._on_sensor(n, m), STREAM_QOS
             )
-        for topic, cb in (
-            (TRIM, self._on_trim),
-            (PILOT, self._on_pilot),
-            (AOA, self._on_aoa),
-        ):
-            self.create_subscription(JointState, topic, cb, STREAM_QOS)
-        self.create_subscription(JointState, FRAME, self._on_frame, TICK_QOS)
+        self.create_subscription(JointState, PILOT, self._on_pilot, STREAM_QOS)
+        self.create_subscription(JointState, AOA, self._on_aoa, STREAM_QOS)
+        self.start_frames()
         for topic in (COMMAND, FCS_STATUS):
             self.publisher(JointState, topic, STREAM_QOS)
         self.publisher(DiagnosticArray, DIAGNOSTICS, LOG_QOS)
         self.create_timer(0.05, self._watchdog, clock=Clock(clock_type=ClockType.STEADY_TIME))
-        self.fcs, self.ticks, self.pilot, self.aoa = None, [], (-1, None), (-1, math.nan)
-        self.failsafe, self.rejected, self.last_diag = "", 0, None
-        self.late_frames, self.last_tick = 0, -1
+        self.fcs, self.pilot, self.aoa = None, (-1, None), (-1, math.nan)
+        self.failsafe, self.rejected, self.last_diag, self.late_frames = "", 0, None, 0
 
-    def _on_trim(self, msg: JointState) -> None:
-        self.trim = values_of(msg)
-        if abs(self.trim["frame_s"] - self.cfg.dt_s) > 1e-12:
-            raise NodeStartError(
-                f"the plant's frame {self.trim['frame_s']} s is not the FCS period {self.cfg.dt_s} s"
-            )
-        self.fcs = FlightControlSystem(
-            self.schedule, self.cfg, xcg=self.trim["xcg"], weight_factor=self.trim["weight_factor"]
-        )
+    def on_trim(self, trim: dict) -> None:
+        if abs(trim["frame_s"] - self.cfg.dt_s) > 1e-12:
+            raise NodeStartError(f"the plant's frame {trim['frame_s']} s is not the FCS period "
+                                 f"{self.cfg.dt_s} s")
+        self.fcs = FlightControlSystem(self.schedule, self.cfg, xcg=trim["xcg"],
+                                       weight_factor=trim["weight_factor"])
         self.fcs.lon.gain_scale = self.get_parameter("gain_scale").value
         self.use_est = self.get_parameter("use_estimator").value
-        self.lockstep = self.trim.get("lockstep", 1.0) > 0.5
-        self.sup = Supervisor(self.fcs, trim_elevator_rad=self.trim["elevator_rad"],
-                              trim_throttle=self.trim["throttle"], use_estimator=self.use_est)
-        self.warm_ns, self.frame_ns = round(self.trim["warmup_s"] * 1e9), round(self.trim["frame_s"] * 1e9)
-        self._process()  # ticks that came before the trim
+        self.lockstep = trim.get("lockstep", 1.0) > 0.5
+        self.sup = Supervisor(self.fcs, trim_elevator_rad=trim["elevator_rad"],
+                              trim_throttle=trim["throttle"], use_estimator=self.use_est)
 
     def _reject(self, topic: str, why: str) -> None:
         self.rejected += 1
@@ -120,7 +108,7 @@ class ControllerNode(CountingNode):
 
     def _on_sensor(self, name: str, msg) -> None:
         self.asm.update(name, msg)  # invalid values: rejected by the FCS input check
-        self._process()
+        self.process()
 
     def _on_pilot(self, msg: JointState) -> None:
         d = values_of(msg)
@@ -138,20 +126,14 @@ class ControllerNode(CountingNode):
                 d.get("speed_ref_mps"),
             ),
         )
-        self._process()
+        self.process()
 
     def _on_aoa(self, msg: JointState) -> None:
         a = values_of(msg).get("alpha_used_rad", math.nan)
         if not math.isfinite(a):
             return self._reject(AOA, f"alpha_used_rad = {a!r}")
         self.aoa = (ns_of(msg.header.stamp), a)
-        self._process()
-
-    def _on_frame(self, msg: JointState) -> None:
-        if ns_of(msg.header.stamp) > self.last_tick:  # a re-sent tick is not a new frame
-            self.last_tick = ns_of(msg.header.stamp)
-            self.ticks.append((msg, time.monotonic()))
-        self._process()
+        self.process()
 
     def _missing(self, tick: JointState) -> list[str]:
         """The inputs frame ``tick`` still waits for."""
@@ -183,25 +165,12 @@ class ControllerNode(CountingNode):
             f"({self.late_frames} so far)",
             throttle_duration_sec=2.0,
         )
-        self._process(force=True)
+        self.process(force=True)
 
-    def _process(self, force: bool = False) -> None:
-        while self.fcs is not None and self.ticks:
-            tick = self.ticks[0][0]
-            now = ns_of(tick.header.stamp)
-            ready = (
-                self.asm.complete(tick)
-                and (not self.require_pilot or self.pilot[0] >= now)
-                and (not self.use_est or self.aoa[0] >= now)
-            )
-            if not (ready or force or len(self.ticks) > 1):
-                return
-            self.ticks.pop(0)
-            force = False
-            if now >= self.warm_ns:  # not during the sensor warm-up
-                self._frame(now)
+    def ready(self, tick) -> bool:
+        return not self._missing(tick)
 
-    def _frame(self, now: int) -> None:
+    def on_frame(self, now: int) -> None:
         stale = self.asm.stale(now, self.max_age_s)
         lost = [t for t in stale if not (self.use_est and t == VANES)]
         if self.use_est and self.aoa[0] < now - round(self.max_age_s * 1e9):

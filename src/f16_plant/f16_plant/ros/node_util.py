@@ -7,6 +7,7 @@ import json
 import logging
 import os
 import sys
+import time
 from collections import Counter
 from pathlib import Path
 
@@ -17,7 +18,9 @@ from rclpy.exceptions import InvalidParameterTypeException, InvalidParameterValu
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from sensor_msgs.msg import JointState
 
+from f16_plant.ros.topics import FRAME, TRIM, ns_of, values_of
 from f16_plant.threads import limit_math_threads
 
 
@@ -155,6 +158,56 @@ class CountingNode(Node):
         if self._counts_file:
             Path(self._counts_file).parent.mkdir(parents=True, exist_ok=True)
             Path(self._counts_file).write_text(json.dumps(dict(self.published), indent=1, sort_keys=True))
+
+
+class FrameNode(CountingNode):
+    """The frame-tick protocol of the flight computer's nodes (estimator, controller, scenario):
+    /plant/trim (latched, once) gives the timing (``on_trim(trim)``, then ``warm_ns``,
+    ``frame_ns`` and ``trim`` are set); each /plant/frame tick (a re-sent one is not a new frame)
+    waits in ``ticks`` with its wall arrival time until ``ready(tick)`` or a later tick has come,
+    then ``on_frame(now_ns)`` runs for the ticks at or after flight time 0 (not the sensor
+    warm-up). Call ``start_frames()`` at the end of ``__init__``, after the node's own
+    subscriptions; call ``process()`` when an input arrives."""
+
+    def start_frames(self) -> None:
+        self.trim, self.ticks, self.last_tick = None, [], -1
+        self.create_subscription(JointState, TRIM, self._trim_cb, STREAM_QOS)
+        self.create_subscription(JointState, FRAME, self._frame_cb, TICK_QOS)
+
+    def _trim_cb(self, msg) -> None:
+        tr = values_of(msg)
+        self.warm_ns, self.frame_ns = round(tr["warmup_s"] * 1e9), round(tr["frame_s"] * 1e9)
+        self.on_trim(tr)
+        self.trim = tr
+        self.process()                  # the ticks that came before the trim
+
+    def _frame_cb(self, msg) -> None:
+        if ns_of(msg.header.stamp) > self.last_tick:
+            self.last_tick = ns_of(msg.header.stamp)
+            self.ticks.append((msg, time.monotonic()))
+        self.process()
+
+    def process(self, force: bool = False) -> None:
+        """Run every queued frame whose inputs are complete (``force``: the first one anyway)."""
+        while self.trim is not None and self.ticks:
+            tick = self.ticks[0][0]
+            if not (force or len(self.ticks) > 1 or self.ready(tick)):
+                return
+            self.ticks.pop(0)
+            force = False
+            now = ns_of(tick.header.stamp)
+            if now >= self.warm_ns:
+                self.on_frame(now)
+
+    def on_trim(self, trim: dict) -> None:
+        """The plant's trim and timing (``TRIM_NAMES``) arrived: set the node up."""
+
+    def ready(self, tick) -> bool:
+        """Whether the inputs of frame ``tick`` are complete."""
+        return True
+
+    def on_frame(self, now_ns: int) -> None:
+        raise NotImplementedError
 
 
 def check_overrides(node: Node) -> None:

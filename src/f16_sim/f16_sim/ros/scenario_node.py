@@ -14,8 +14,8 @@ from __future__ import annotations
 import numpy as np
 import yaml
 from f16_plant.input_models import FaultSpec
-from f16_plant.ros.node_util import STREAM_QOS, TICK_QOS, CountingNode, NodeStartError, declare, main
-from f16_plant.ros.topics import FRAME, INJECT, PILOT, TRIM, named, ns_of, values_of
+from f16_plant.ros.node_util import STREAM_QOS, FrameNode, NodeStartError, declare, main
+from f16_plant.ros.topics import INJECT, PILOT, named
 from sensor_msgs.msg import JointState
 from std_msgs.msg import String
 
@@ -53,7 +53,7 @@ def fault_injection(sc) -> str:
     return yaml.safe_dump(d, default_flow_style=True).strip()
 
 
-class ScenarioNode(CountingNode):
+class ScenarioNode(FrameNode):
     def __init__(self, **kw):
         super().__init__("scenario", **kw)
         name = declare(self, "scenario", "sil_default", "scenario file or shipped name (f16-scenario --list)")
@@ -67,31 +67,14 @@ class ScenarioNode(CountingNode):
             )
         self.publisher(JointState, PILOT, STREAM_QOS)
         self.publisher(String, INJECT, STREAM_QOS)
-        self.create_subscription(JointState, TRIM, self._on_trim, STREAM_QOS)
-        self.trim, self.early, self.last_tick = None, [], -1
         self.pub(INJECT, String(data=fault_injection(self.sc)))
-        self.create_subscription(JointState, FRAME, self._on_frame, TICK_QOS)
+        self.start_frames()
         self.get_logger().info(f"scenario {self.sc.name}: {self.sc.description}")
 
-    def _on_trim(self, msg: JointState) -> None:
-        tr = values_of(msg)
-        self.trim = tr
-        self.warm_ns, self.frame_ns = round(tr["warmup_s"] * 1e9), round(tr["frame_s"] * 1e9)
+    def on_trim(self, tr: dict) -> None:
         self.ratio = int(round(tr["frame_s"] / tr["plant_dt_s"]))
-        for m in self.early:  # ticks that came before the trim
-            self._on_frame(m)
-        self.early = []
 
-    def _on_frame(self, msg: JointState) -> None:
-        if ns_of(msg.header.stamp) <= self.last_tick:  # a re-sent tick: answered already
-            return
-        self.last_tick = ns_of(msg.header.stamp)
-        if self.trim is None:
-            self.early.append(msg)
-            return
-        now = ns_of(msg.header.stamp)
-        if now < self.warm_ns:
-            return
+    def on_frame(self, now: int) -> None:
         j = round((now - self.warm_ns) / self.frame_ns)
         p = pilot_inputs(self.sc, np.array([j * self.ratio]) * self.sc.plant_dt_s, self.trim["throttle"])(0)
         d = {
