@@ -4,6 +4,8 @@ each package's ``ros`` subpackage, one-way dependencies, units only in f16_plant
 import re
 from pathlib import Path
 
+import pytest
+
 SRC = Path(__file__).resolve().parents[1] / "src"
 CORES = ("f16_plant", "f16_design", "f16_fcs", "f16_estimator", "f16_sim")
 
@@ -63,20 +65,27 @@ def test_rclpy_only_in_node_modules():
     assert {"topics.py", "injection.py"} <= {p.name for p in ros_modules} - with_rclpy
 
 
-def test_ros_nodes_stay_thin():
-    """Node adapters stay thin: at most 240 code lines after the imports (the plant node has 231,
-    the others 79-182; the issue asked for about 150); the logic lives in the cores."""
-    for p in (
-        SRC / "f16_plant/f16_plant/ros/plant_node.py",
-        SRC / "f16_fcs/f16_fcs/ros/controller_node.py",
-        SRC / "f16_estimator/f16_estimator/ros/estimator_node.py",
-        SRC / "f16_sim/f16_sim/ros/scenario_node.py",
-    ):
-        text = p.read_text()
-        last_import = text.rindex("\nfrom ", 0, text.index("\nclass "))
-        body = text[text.index("\n", last_import) :]  # after the imports
-        code = [ln for ln in body.splitlines() if ln.strip() and not ln.strip().startswith("#")]
-        assert len(code) <= 240, (p.name, len(code))
+THIN_NODE_LINES = 150   # the requirement (issue 13 / the issue that split the nodes: "about 150")
+PLANT_NODE_XFAIL = pytest.mark.xfail(strict=True, reason="issue 12 open: the plant node has 162 code lines "
+                                     "(the frame clock, the lockstep wait, the real-time pacing and the "
+                                     "start-up handshake, which a lifecycle transition would replace)")
+
+
+@pytest.mark.parametrize("path", [
+    pytest.param("f16_plant/f16_plant/ros/plant_node.py", marks=PLANT_NODE_XFAIL),
+    "f16_fcs/f16_fcs/ros/controller_node.py",
+    "f16_estimator/f16_estimator/ros/estimator_node.py",
+    "f16_sim/f16_sim/ros/scenario_node.py",
+])
+def test_ros_nodes_stay_thin(path):
+    """Node adapters stay thin: at most 150 code lines after the imports (measured: controller
+    138, estimator 71, scenario 63; the plant 162); the logic lives in the cores and the shared
+    node base (``FrameNode``)."""
+    text = (SRC / path).read_text()
+    last_import = text.rindex("\nfrom ", 0, text.index("\nclass "))
+    body = text[text.index("\n", last_import) :]  # after the imports
+    code = [ln for ln in body.splitlines() if ln.strip() and not ln.strip().startswith("#")]
+    assert len(code) <= THIN_NODE_LINES, (path, len(code))
 
 
 def test_dependencies_point_one_way():

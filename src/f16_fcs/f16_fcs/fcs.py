@@ -80,6 +80,16 @@ class PilotInput:
     autothrottle: bool = False
     speed_ref_mps: float | None = None
 
+    @classmethod
+    def from_values(cls, d: dict[str, float]) -> PilotInput:
+        """From the values of a /pilot/input message (``PILOT_NAMES``; nz_cmd_g required, the
+        others optional); ValueError naming a missing or non-finite value."""
+        bad = [k for k, v in d.items() if not math.isfinite(v)]
+        if bad or "nz_cmd_g" not in d:
+            raise ValueError(f"not finite: {bad}" if bad else "no nz_cmd_g")
+        return cls(d["nz_cmd_g"], d.get("stick_force_n"), d.get("roll_rate_cmd_rps", 0.0),
+                   d.get("throttle", math.nan), bool(d.get("autothrottle", 0.0)), d.get("speed_ref_mps"))
+
 
 @dataclass
 class FcsStatus:

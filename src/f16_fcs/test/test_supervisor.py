@@ -90,3 +90,13 @@ def test_with_the_estimator_the_law_flies_its_aoa(flight):
     s2[IS["alpha_rad"]] = a
     np.testing.assert_array_equal(out.command, ref.step(s2, pilot))
     assert s[IS["alpha_rad"]] != a                # the caller's sample is not modified
+
+
+def test_pilot_input_from_message_values():
+    p = PilotInput.from_values({"nz_cmd_g": 0.5, "throttle": 0.3, "autothrottle": 1.0})
+    assert (p.nz_cmd_g, p.throttle, p.autothrottle, p.stick_force_n, p.roll_rate_cmd_rps) == (0.5, 0.3, True,
+                                                                                              None, 0.0)
+    with pytest.raises(ValueError, match=r"not finite: \['throttle'\]"):
+        PilotInput.from_values({"nz_cmd_g": 0.5, "throttle": math.nan})
+    with pytest.raises(ValueError, match="no nz_cmd_g"):
+        PilotInput.from_values({"throttle": 0.3})

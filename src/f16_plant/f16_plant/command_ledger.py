@@ -5,7 +5,12 @@ Stamps in integer nanoseconds of sim time; ROS-free, so the plant node stays an 
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
+
+import numpy as np
+
+from f16_plant.simulation import command_problems
 
 
 @dataclass
@@ -17,6 +22,21 @@ class CommandLedger:
     dropped: int = 0
     replayed: int = 0
     last_applied_ns: int = -1
+
+    def validate(self, values: Callable[[], dict], names, params=None) -> tuple[np.ndarray | None, str]:
+        """The command [throttle, elevator, aileron, rudder] from a message's values (``values()``
+        returns name -> value; ValueError if malformed), or None and why it is refused (then
+        counted as rejected): a missing name, a non-finite value or one outside its limits."""
+        try:
+            d = values()
+            cmd = np.array([d[n] for n in names], dtype=float)
+            why = ", ".join(command_problems(cmd, params))
+        except (KeyError, ValueError) as e:
+            cmd, why = None, f"malformed ({e})"
+        if why:
+            self.rejected += 1
+            return None, why
+        return cmd, ""
 
     def offer(self, stamp_ns: int, cmd, tick_ns: int) -> bool:
         """Take a valid command; False (and counted) when it is too late or history."""

@@ -42,6 +42,7 @@ class TransportLink:
         self.rng = np.random.default_rng(seed + 7)
         self.released = {t.name: 0 for t in SENSOR_TOPICS}   # latest release time (ns) per topic
         self.outbox: list[tuple[int, str, int, np.ndarray]] = []
+        self.delivered = {t.name: [-1, 0] for t in SENSOR_TOPICS}   # stamp (ns) of the last released, count
 
     def offer(self, topic: str, t_s: float, now_ns: int, meas_ns: int, values: np.ndarray) -> None:
         """A message of ``topic`` measured at ``meas_ns``, sent at ``now_ns``: dropped, delayed or
@@ -54,11 +55,24 @@ class TransportLink:
         self.released[topic] = release
         self.outbox.append((release, topic, meas_ns, values))
 
+    def offer_update(self, t_s: float, now_ns: int, sensors, dt_ns: int) -> None:
+        """Offer what ``sensors`` (a ``SensorSuite`` just updated) delivered at ``now_ns``: one
+        message per topic whose channels are fresh, stamped with its measurement time (the
+        channels of a topic share rate and latency, ``check_topic_grouping``)."""
+        fresh, lat = sensors.delivered()
+        vals = sensors.channel_values()
+        for t in SENSOR_TOPICS:
+            idx = CHANNEL_INDEX[t.name]
+            if fresh[idx[0]]:
+                self.offer(t.name, t_s, now_ns, now_ns - int(lat[idx[0]]) * dt_ns, vals[idx])
+
     def due(self, now_ns: int) -> list[tuple[str, int, np.ndarray]]:
         """The messages released by ``now_ns``, in the order they were offered: (topic, meas_ns,
         values)."""
         out = [(name, meas, v) for release, name, meas, v in self.outbox if release <= now_ns]
         self.outbox = [item for item in self.outbox if item[0] > now_ns]
+        for name, meas, _ in out:
+            self.delivered[name] = [meas, self.delivered[name][1] + 1]
         return out
 
 

@@ -22,7 +22,6 @@ from f16_plant.plant import OUTPUT_NAMES
 from f16_plant.sensors import SAMPLE_NAMES
 from f16_plant.simulation import TRANSPORT_S, WARMUP_S, PlantSimulation
 from f16_plant.state import STATE_NAMES
-from f16_plant.topic_contract import CHANNEL_INDEX, SENSOR_TOPICS
 from f16_plant.transport import MAX_INPUT_AGE_S, SampleHold, TransportLink
 
 from f16_sim.scenario import Scenario
@@ -66,12 +65,7 @@ def run(sc: Scenario, schedule: GainSchedule | None = None, *, progress=None) ->
 
     def deliver(t_s: float, sensors) -> None:          # the plant node's sensor link, message for message
         now = round(t_s * 1e9) + warm_ns
-        fresh, lat = sensors.delivered()
-        vals = sensors.channel_values()
-        for t in SENSOR_TOPICS:
-            idx = CHANNEL_INDEX[t.name]
-            if fresh[idx[0]]:
-                link.offer(t.name, t_s, now, now - int(lat[idx[0]]) * dt_ns, vals[idx])
+        link.offer_update(t_s, now, sensors, dt_ns)
         for name, meas_ns, v in link.due(now):
             hold.put(name, meas_ns, v)
 

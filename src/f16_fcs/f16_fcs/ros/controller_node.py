@@ -111,21 +111,10 @@ class ControllerNode(FrameNode):
         self.process()
 
     def _on_pilot(self, msg: JointState) -> None:
-        d = values_of(msg)
-        bad = [k for k, v in d.items() if not math.isfinite(v)]
-        if bad or "nz_cmd_g" not in d:
-            return self._reject(PILOT, f"not finite: {bad}" if bad else "no nz_cmd_g")
-        self.pilot = (
-            ns_of(msg.header.stamp),
-            PilotInput(
-                d["nz_cmd_g"],
-                d.get("stick_force_n"),
-                d.get("roll_rate_cmd_rps", 0.0),
-                d.get("throttle", math.nan),
-                bool(d.get("autothrottle", 0.0)),
-                d.get("speed_ref_mps"),
-            ),
-        )
+        try:
+            self.pilot = (ns_of(msg.header.stamp), PilotInput.from_values(values_of(msg)))
+        except ValueError as e:
+            return self._reject(PILOT, str(e))
         self.process()
 
     def _on_aoa(self, msg: JointState) -> None:
@@ -191,13 +180,8 @@ class ControllerNode(FrameNode):
         self._diagnose(now, rec[2])
 
     def _diagnose(self, now: int, faults: int) -> None:
-        level = (
-            DiagnosticStatus.ERROR
-            if self.failsafe
-            else DiagnosticStatus.WARN
-            if faults
-            else DiagnosticStatus.OK
-        )
+        ds = DiagnosticStatus
+        level = ds.ERROR if self.failsafe else ds.WARN if faults else ds.OK
         msg = self.failsafe or (f"rejected {self.fcs.status.faulted()}" if faults else "engaged")
         if (level, msg) == self.last_diag and (now - self.warm_ns) // self.frame_ns % 10:
             return

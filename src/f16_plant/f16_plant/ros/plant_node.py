@@ -17,7 +17,6 @@ import math
 import time
 from pathlib import Path
 
-import numpy as np
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 from std_msgs.msg import String
@@ -43,7 +42,6 @@ from f16_plant.ros.node_util import (
     timing_stats,
 )
 from f16_plant.ros.topics import (
-    CHANNEL_INDEX,
     CLOCK,
     COMMAND,
     COMMAND_NAMES,
@@ -65,7 +63,7 @@ from f16_plant.ros.topics import (
     values_of,
 )
 from f16_plant.sensors import DEFAULT_CHANNELS
-from f16_plant.simulation import WARMUP_S, PlantSimulation, command_problems
+from f16_plant.simulation import WARMUP_S, PlantSimulation
 from f16_plant.transport import TransportLink
 
 LOCKSTEP_WAIT_LOG_S = 2.0   # a lockstep wait this long (wall s) is logged, once per second
@@ -74,9 +72,7 @@ LOCKSTEP_WAIT_LOG_S = 2.0   # a lockstep wait this long (wall s) is logged, once
 class PlantNode(CountingNode):
     def __init__(self, **kw):
         super().__init__("plant", **kw)
-        self.mode = declare(
-            self, "mode", "lockstep", "lockstep (waits for each command) | realtime (wall clock)"
-        )
+        self.mode = declare(self, "mode", "lockstep", "lockstep (waits for each command) | realtime")
         if self.mode not in ("lockstep", "realtime"):
             raise NodeStartError(f"parameter mode must be 'lockstep' or 'realtime', got {self.mode!r}")
         # the flight's settings are read when it starts: the scenario node may set them before
@@ -84,9 +80,7 @@ class PlantNode(CountingNode):
         for k, (v, lo, hi, desc) in IC_RANGES.items():
             declare(self, k, v, desc, lo=lo, hi=hi)
         declare(self, "plant_dt_s", 0.005, "integration step (s)", lo=0.001, hi=0.01)
-        self.frame_s = declare(
-            self, "frame_s", 0.01, "control frame (s), the controller's period", lo=0.001, hi=0.1
-        )
+        self.frame_s = declare(self, "frame_s", 0.01, "control frame (s), the FCS period", lo=0.001, hi=0.1)
         declare(self, "sensor_seed", 0, "sensor noise seed", lo=0, hi=2**31 - 1)
         declare(self, "sensor_noise", True, "sensor noise on")
         try:
@@ -96,16 +90,10 @@ class PlantNode(CountingNode):
             self.faults = parse_faults(faults)
         except ValueError as e:
             raise NodeStartError(str(e)) from None
-        self.ready = [
-            s.rsplit(":", 1)
-            for s in declare(
-                self, "ready_subscriptions", "", "comma-separated topic:count subscribed before the start"
-            ).split(",")
-            if s
-        ]
-        self.resend_s = declare(
-            self, "clock_resend_s", 0.05, "lockstep /clock re-send (wall s)", lo=0.005, hi=1.0
-        )
+        ready = declare(self, "ready_subscriptions", "", "comma-separated topic:count subscribed to start")
+        self.ready = [s.rsplit(":", 1) for s in ready.split(",") if s]
+        self.resend_s = declare(self, "clock_resend_s", 0.05, "lockstep /clock re-send (wall s)", lo=0.005,
+                                hi=1.0)
         self.exit_when_done = declare(self, "exit_when_done", False, "exit the process when the flight ends")
         self.stats_file = declare(self, "stats_file", "", "JSON file for the timing statistics at exit")
         for t in SENSOR_TOPICS:
@@ -119,7 +107,6 @@ class PlantNode(CountingNode):
         self.sim, self.done = None, False
         self.warm_ns = round(WARMUP_S * 1e9)
         self.cmds = CommandLedger(window_ns=10 * round(self.frame_s * 1e9))  # applied / rejected / late
-        self.last = {t.name: [-1, 0] for t in SENSOR_TOPICS}  # last stamp ns, count published
         self.tick_ns, self.tick_wall, self.ready_wall = -1, 0.0, None
         self.wall_ticks: list[float] = []
         self.cmd_latency_s: list[float] = []
@@ -134,10 +121,8 @@ class PlantNode(CountingNode):
         if self.sim is not None:
             self.sim.sensors.set_faults(self.faults)
             self.link.settings = dict(self.rf)
-        self.get_logger().info(
-            f"fault injection: {len(self.faults)} sensor faults, loss "
-            f"{self.rf['loss_topics'] or '-'}, delay {self.rf['delay_topics'] or '-'}"
-        )
+        self.get_logger().info(f"fault injection: {len(self.faults)} sensor faults, loss "
+                               f"{self.rf['loss_topics'] or '-'}, delay {self.rf['delay_topics'] or '-'}")
 
     def _ns(self, t_s: float) -> int:
         return round(t_s * 1e9) + self.warm_ns
@@ -146,74 +131,47 @@ class PlantNode(CountingNode):
         """After each sensor update: /clock, then the messages the link releases now."""
         now = self._ns(t_s)
         self.pub(CLOCK, Clock(clock=stamp(now)))
-        fresh, lat = sensors.delivered()
-        vals = sensors.channel_values()
-        for t in SENSOR_TOPICS:
-            idx = CHANNEL_INDEX[t.name]
-            if fresh[idx[0]]:  # the channels of a topic share rate and latency (checked at start)
-                self.link.offer(t.name, t_s, now, now - int(lat[idx[0]]) * self.dt_ns, vals[idx])
+        self.link.offer_update(t_s, now, sensors, self.dt_ns)
         for name, meas_ns, v in self.link.due(now):
             self.pub(name, encode(SENSOR[name], meas_ns, v))
-            self.last[name] = [meas_ns, self.last[name][1] + 1]
 
     def _start(self) -> None:
-        g = {
-            k: self.get_parameter(k).value
-            for k in (*IC_RANGES, "duration_s", "plant_dt_s", "sensor_seed", "sensor_noise")
-        }
+        names = (*IC_RANGES, "duration_s", "plant_dt_s", "sensor_seed", "sensor_noise")
+        g = {k: self.get_parameter(k).value for k in names}
         self.ic = {k: g[k] for k in IC_RANGES}
         self.duration_s, self.dt_s = g["duration_s"], g["plant_dt_s"]
         self.dt_ns, self.n_steps = round(self.dt_s * 1e9), int(round(self.duration_s / self.dt_s))
         self.link = TransportLink(self.rf, g["sensor_seed"])
         try:
             check_topic_grouping(DEFAULT_CHANNELS)
-            self.sim = PlantSimulation(
-                **self.ic,
-                dt_s=self.dt_s,
-                frame_s=self.frame_s,
-                seed=g["sensor_seed"],
-                faults=self.faults,
-                noise=g["sensor_noise"],
-                on_update=self._deliver,
-            )
+            self.sim = PlantSimulation(**self.ic, dt_s=self.dt_s, frame_s=self.frame_s, seed=g["sensor_seed"],
+                                       faults=self.faults, noise=g["sensor_noise"], on_update=self._deliver)
         except ValueError as e:  # infeasible trim, bad timing
             raise NodeStartError(str(e)) from None
         tr = self.sim.trim
-        vals = (
-            *self.ic.values(),
-            tr.alpha_rad,
-            tr.elevator_rad,
-            tr.throttle,
-            tr.qbar_pa,
-            tr.mach,
-            self.dt_s,
-            self.frame_s,
-            WARMUP_S,
-            self.duration_s,
-            float(self.mode == "lockstep"),
-        )
+        vals = (*self.ic.values(), tr.alpha_rad, tr.elevator_rad, tr.throttle, tr.qbar_pa, tr.mach, self.dt_s,
+                self.frame_s, WARMUP_S, self.duration_s, float(self.mode == "lockstep"))
         self.pub(TRIM, named(0, TRIM_NAMES, vals))
         self.pub(CLOCK, Clock(clock=stamp(self._ns(0.0))))
-        self.get_logger().info(
-            f"trimmed: alpha {math.degrees(tr.alpha_rad):.3f} deg, elevator "
-            f"{math.degrees(tr.elevator_rad):.3f} deg, throttle {tr.throttle:.3f}; flying {self.mode}"
-        )
+        self.get_logger().info(f"trimmed: alpha {math.degrees(tr.alpha_rad):.3f} deg, elevator "
+                               f"{math.degrees(tr.elevator_rad):.3f} deg, throttle {tr.throttle:.3f}; "
+                               f"flying {self.mode}")
         self._frame_tick()
 
     def _frame_tick(self) -> None:
         sim = self.sim
         if sim.i >= self.n_steps or sim.aborted:
             self.done = True
-            self.get_logger().info(
-                f"flight done at t = {sim.t_s:.2f} s {sim.aborted}; commands {self.cmds.stats()}"
-            )
+            self.get_logger().info(f"flight done at t = {sim.t_s:.2f} s {sim.aborted}; "
+                                   f"commands {self.cmds.stats()}")
             if self.exit_when_done:
                 self.finished = True     # main() exits after this callback, nothing raised through rclpy
             return
         self.tick_ns = self._ns(sim.t_s)
         self.pub(TRUTH, named(self.tick_ns, TRUTH_NAMES, [*sim.y, *sim.x], EARTH_FRAME))
-        m = named(self.tick_ns, list(self.last), [v[0] * 1e-9 for v in self.last.values()])
-        m.velocity = [float(v[1]) for v in self.last.values()]
+        last = self.link.delivered              # per topic: stamp of the last message released, count
+        m = named(self.tick_ns, list(last), [v[0] * 1e-9 for v in last.values()])
+        m.velocity = [float(v[1]) for v in last.values()]
         self.pub(FRAME, m)
         self.tick_msg, self.tick_resent = m, 0.0
         self.tick_wall = time.monotonic()
@@ -229,18 +187,11 @@ class PlantNode(CountingNode):
 
     def _on_command(self, msg: JointState) -> None:
         ns = ns_of(msg.header.stamp)
-        try:
-            d = values_of(msg)
-            cmd = np.array([d[n] for n in COMMAND_NAMES], dtype=float)
-            why = ", ".join(command_problems(cmd, self.sim.params if self.sim else None))
-        except (KeyError, ValueError) as e:
-            cmd, why = None, f"malformed ({e})"
-        if why or self.sim is None or self.done:
-            if why:
-                self.cmds.rejected += 1
-                self.get_logger().error(
-                    f"rejected command stamped {ns * 1e-9:.3f} s: {why}; the last one holds"
-                )
+        params = self.sim.params if self.sim else None
+        cmd, why = self.cmds.validate(lambda: values_of(msg), COMMAND_NAMES, params)
+        if why:
+            self.get_logger().error(f"rejected command stamped {ns * 1e-9:.3f} s: {why}; the last one holds")
+        if cmd is None or self.sim is None or self.done:
             return
         if ns == self.tick_ns:
             self.cmd_latency_s.append(time.monotonic() - self.tick_wall)
@@ -275,10 +226,8 @@ class PlantNode(CountingNode):
                 self.pub(FRAME, self.tick_msg)
                 self.tick_resent = waited
             return
-        while (
-            not self.done
-            and time.monotonic() - self.t_wall0 >= (self.tick_ns - self.warm_ns) * 1e-9 + self.frame_s
-        ):
+        while not self.done and time.monotonic() - self.t_wall0 >= (self.tick_ns - self.warm_ns) * 1e-9 \
+                + self.frame_s:
             self._advance_frame()
 
     def close(self) -> None:
