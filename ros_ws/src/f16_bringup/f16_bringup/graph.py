@@ -16,6 +16,7 @@ from f16_plant.ros.plant_node import PlantNode
 from f16_sim.ros.scenario_node import ScenarioNode
 from rclpy.parameter import Parameter
 
+from f16_bringup.bringup import plan
 from f16_bringup.recorder_node import RecorderNode
 
 
@@ -25,7 +26,9 @@ def _overrides(d: dict) -> list[Parameter]:
 
 class InProcessGraph:
     """Plant, estimator, controller, scenario (and a recorder if ``bag_dir``) nodes on one
-    single-threaded executor. ``params`` = {node name: {parameter: value}} on top of the defaults."""
+    executor, with the parameters of the shared bring-up plan (``f16_bringup.bringup.plan``: the
+    nodes' parameter files and the flight's parameters, as ``f16-sil``); ``params`` = {node name:
+    {parameter: value}} on top."""
 
     def __init__(
         self,
@@ -36,45 +39,24 @@ class InProcessGraph:
         params: dict[str, dict] | None = None,
         executor: str = "events",
         namespace: str = "",
+        bringup: str | Path | None = None,
     ):
         if not 1 <= domain_id <= 101:
             raise ValueError(f"domain_id must be in 1..101, got {domain_id}")
         from f16_bringup.launcher import check_namespace
 
         ns = check_namespace(namespace)
+        rec = bag_dir is not None
+        extra = dict(params or {})
+        if rec:
+            extra["recorder"] = extra.get("recorder", {}) | {"bag_dir": str(bag_dir)}
+        self.specs = plan(scenario, None, record=rec, bringup=bringup, params=extra)
+        classes = {"plant": PlantNode, "estimator": EstimatorNode, "controller": ControllerNode,
+                   "scenario": ScenarioNode, "recorder": RecorderNode}
+        spec = {n: (classes[n], s.file_parameters() | s.overrides) for n, s in self.specs.items()}
         network_safe_env()
         self.ctx = rclpy.Context()
         rclpy.init(context=self.ctx, domain_id=domain_id)
-        from f16_sim.ros.scenario_node import graph_settings
-        from f16_sim.scenario import load_scenario
-
-        base = graph_settings(load_scenario(scenario))
-        params = {
-            n: base.get(n, {}) | (params or {}).get(n, {})
-            for n in ("plant", "estimator", "controller", "scenario", "recorder")
-        }
-        rec = bag_dir is not None
-        logged = (
-            "/clock",
-            "/truth/state",
-            "/diagnostics",
-            "/fcs/actuator_cmd",
-            "/fcs/status",
-            "/estimator/aoa",
-            "/pilot/input",
-        )
-        ready = "/plant/frame:estimator+controller+scenario" + (
-            "+recorder," + ",".join(f"{t}:recorder" for t in logged) if rec else ""
-        )
-        sim = {"use_sim_time": True}
-        spec = {
-            "plant": (PlantNode, {"ready_subscriptions": ready}),
-            "estimator": (EstimatorNode, sim),
-            "controller": (ControllerNode, sim),
-            "scenario": (ScenarioNode, sim | {"scenario": str(scenario)}),
-        }
-        if bag_dir is not None:
-            spec["recorder"] = (RecorderNode, {"bag_dir": str(bag_dir)})
         self.nodes, self._stop_rec = {}, False
         self.executor = make_executor(executor, self.ctx)
         self.rec_executor, self._rec_thread = None, None
@@ -82,7 +64,7 @@ class InProcessGraph:
             for name, (cls, p) in spec.items():
                 self.nodes[name] = cls(
                     context=self.ctx,
-                    parameter_overrides=_overrides(p | params.get(name, {})),
+                    parameter_overrides=_overrides(p),
                     namespace=ns or None,
                 )
                 check_overrides(self.nodes[name])

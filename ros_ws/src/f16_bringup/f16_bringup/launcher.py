@@ -19,20 +19,11 @@ import signal
 import subprocess
 import sys
 import time
-from dataclasses import dataclass
 from pathlib import Path
-from typing import Literal
 
 from f16_plant.cli.entry import cli_entry
-from f16_plant.loading import InputError, Strict, load
-from pydantic import Field
 
-
-def default_ws() -> Path:
-    """ros_ws/ of the source tree this package runs from (or $F16_ROS_WS)."""
-    if os.environ.get("F16_ROS_WS"):
-        return Path(os.environ["F16_ROS_WS"])
-    return Path(__file__).resolve().parents[3]
+from f16_bringup.bringup import default_ws, plan  # noqa: F401  (default_ws: the launcher's API)
 
 
 def _die_with_parent() -> None:
@@ -43,46 +34,6 @@ def _die_with_parent() -> None:
         ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
     except OSError:
         pass
-
-
-@dataclass(frozen=True)
-class NodeSpec:
-    name: str
-    package: str
-    executable: str
-    module: str
-    params: Path
-
-
-class _NodeEntry(Strict):
-    package: str = Field(min_length=1)
-    executable: str = Field(min_length=1)
-    module: str = Field(pattern=r"^[A-Za-z_][\w.]*$")
-    params: str = Field(min_length=1)
-
-
-class BringupFile(Strict):
-    """``bringup.yaml``: schema_version 1 and the nodes (name -> package, executable, module,
-    params file relative to the description), started in this order."""
-
-    schema_version: Literal[1]
-    nodes: dict[str, _NodeEntry]
-
-
-def load_bringup(path: str | Path) -> dict[str, NodeSpec]:
-    """The bring-up description (``BringupFile``); InputError naming the file and the field."""
-    path = Path(path)
-    f = load(path, BringupFile, "bring-up description")
-    out = {}
-    for name, n in f.nodes.items():
-        p = (path.parent / n.params).resolve()
-        if not p.is_file():
-            raise InputError(f"{path}: 'nodes.{name}.params': no file {p}")
-        out[name] = NodeSpec(name, n.package, n.executable, n.module, p)
-    for need in ("plant", "estimator", "controller", "scenario"):
-        if need not in out:
-            raise InputError(f"{path}: the graph needs a node {need!r} (has {', '.join(out)})")
-    return out
 
 
 _NS = re.compile(r"^(/?[A-Za-z][A-Za-z0-9_]*)+$")
@@ -119,24 +70,9 @@ class SilLaunch:
         self.domain_id = random.randint(1, 101) if domain_id is None else domain_id
         if not 1 <= self.domain_id <= 101:
             raise ValueError(f"domain ID must be in 1..101, got {self.domain_id}")
-        self.specs = load_bringup(bringup or default_ws() / "bringup.yaml")
-        if not record:
-            self.specs.pop("recorder", None)
+        self.specs = plan(scenario, self.out, mode=mode, record=record, bringup=bringup, params=params)
         self.bag = self.out / "bag"
-        self.params = {n: {"counts_file": str(self.out / "counts" / f"{n}.json")} for n in self.specs}
-        self.params["plant"] |= {"mode": mode, "stats_file": str(self.out / "counts" / "plant_timing.json")}
-        self.params["scenario"] |= {"scenario": str(scenario)}
-        if record:
-            self.params["recorder"] |= {"bag_dir": str(self.bag)}
-        else:
-            self.params["plant"] |= {"ready_subscriptions": "/plant/frame:estimator+controller+scenario"}
-        from f16_sim.ros.scenario_node import graph_settings
-        from f16_sim.scenario import load_scenario
-
-        for n, p in graph_settings(load_scenario(scenario)).items():
-            self.params[n] |= p
-        for n, p in (params or {}).items():
-            self.params[n] |= p
+        self.params = {n: dict(spec.overrides) for n, spec in self.specs.items()}
         from f16_plant.ros.node_util import network_safe_env
         from f16_plant.threads import THREAD_ENV
 

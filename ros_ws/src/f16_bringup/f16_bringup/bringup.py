@@ -1,0 +1,119 @@
+"""One bring-up description of the SIL graph (issue 12): which nodes run, as which executable,
+with which parameter file and which per-flight parameters. ``f16-sil`` (``SilLaunch``), the
+in-process graph (``InProcessGraph``) and ``sil.launch.py`` all build their nodes with ``plan``,
+so the three fly the same graph. No rclpy here.
+
+Per-flight parameters, on top of each node's parameter file (``ros_ws/params``):
+- from the scenario (``f16_sim.ros.scenario_node.graph_settings``): the plant's initial
+  condition, duration, step, sensor seed and noise; the controller's AoA source and gain scale;
+  the estimator's settings; the scenario node's scenario;
+- from the flight: the plant's mode, the recorder's bag directory, the count and timing files
+  under the output directory (when there is one); without a recorder the plant starts when the
+  three flight-computer nodes have subscribed;
+- the caller's overrides, last.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Literal
+
+import yaml
+from f16_plant.loading import InputError, Strict, load
+from pydantic import Field
+
+UNRECORDED_READY = "/plant/frame:estimator+controller+scenario"
+
+
+def default_ws() -> Path:
+    """ros_ws/ of the source tree this package runs from (or $F16_ROS_WS)."""
+    if os.environ.get("F16_ROS_WS"):
+        return Path(os.environ["F16_ROS_WS"])
+    return Path(__file__).resolve().parents[3]
+
+
+@dataclass(frozen=True)
+class NodeSpec:
+    """One node of the plan: its executable and parameter file, and its per-flight parameters."""
+
+    name: str
+    package: str
+    executable: str
+    module: str
+    params: Path
+    overrides: dict = field(default_factory=dict)
+
+    def file_parameters(self) -> dict:
+        """The parameters its file gives this node (the ``/**/name`` or ``name`` entry)."""
+        d = yaml.safe_load(self.params.read_text()) or {}
+        out: dict = {}
+        for key in (f"/**/{self.name}", self.name, f"/{self.name}"):
+            out |= (d.get(key) or {}).get("ros__parameters", {})
+        return out
+
+
+class _NodeEntry(Strict):
+    package: str = Field(min_length=1)
+    executable: str = Field(min_length=1)
+    module: str = Field(pattern=r"^[A-Za-z_][\w.]*$")
+    params: str = Field(min_length=1)
+
+
+class BringupFile(Strict):
+    """``bringup.yaml``: schema_version 1 and the nodes (name -> package, executable, module,
+    params file relative to the description), started in this order."""
+
+    schema_version: Literal[1]
+    nodes: dict[str, _NodeEntry]
+
+
+def load_bringup(path: str | Path) -> dict[str, NodeSpec]:
+    """The bring-up description (``BringupFile``); InputError naming the file and the field."""
+    path = Path(path)
+    f = load(path, BringupFile, "bring-up description")
+    out = {}
+    for name, n in f.nodes.items():
+        p = (path.parent / n.params).resolve()
+        if not p.is_file():
+            raise InputError(f"{path}: 'nodes.{name}.params': no file {p}")
+        out[name] = NodeSpec(name, n.package, n.executable, n.module, p)
+    for need in ("plant", "estimator", "controller", "scenario"):
+        if need not in out:
+            raise InputError(f"{path}: the graph needs a node {need!r} (has {', '.join(out)})")
+    return out
+
+
+def plan(scenario: str | Path, out_dir: str | Path | None = None, *, mode: str = "lockstep",
+         record: bool = True, bringup: str | Path | None = None, params: dict | None = None
+         ) -> dict[str, NodeSpec]:
+    """The nodes of one flight in start order, with their per-flight parameters (module
+    docstring). ``out_dir`` None: no count, timing or bag files (the recorder then needs its
+    ``bag_dir`` in ``params``)."""
+    from f16_sim.ros.scenario_node import graph_settings
+    from f16_sim.scenario import load_scenario
+
+    specs = load_bringup(bringup or default_ws() / "bringup.yaml")
+    if not record:
+        specs.pop("recorder", None)
+    over: dict[str, dict] = {n: {} for n in specs}
+    if out_dir is not None:
+        out = Path(out_dir)
+        for n in specs:
+            over[n]["counts_file"] = str(out / "counts" / f"{n}.json")
+        over["plant"]["stats_file"] = str(out / "counts" / "plant_timing.json")
+        if record:
+            over["recorder"]["bag_dir"] = str(out / "bag")
+    over["plant"]["mode"] = mode
+    over["scenario"]["scenario"] = str(scenario)
+    if not record:
+        over["plant"]["ready_subscriptions"] = UNRECORDED_READY
+    for n, p in graph_settings(load_scenario(scenario)).items():
+        over[n] |= p
+    for n, p in (params or {}).items():
+        if n not in over:
+            raise InputError(f"parameters for a node {n!r} that the graph does not have ({', '.join(over)})")
+        over[n] |= p
+    return {n: NodeSpec(s.name, s.package, s.executable, s.module, s.params, over[n])
+            for n, s in specs.items()}

@@ -1,0 +1,101 @@
+"""``sil.launch.py`` describes the graph ``f16-sil`` flies (issue 12): the same nodes, packages,
+executables, parameter files and per-flight parameters, built by the one bring-up function, and
+a shutdown when the plant ends. The ``launch`` / ``launch_ros`` packages are not on these
+machines, so they are replaced by recorders of what the file asks them to build."""
+
+from __future__ import annotations
+
+import importlib.util
+import sys
+import types
+from pathlib import Path
+
+import pytest
+
+LAUNCH_FILE = Path(__file__).resolve().parents[1] / "ros_ws" / "launch" / "sil.launch.py"
+
+
+class _Recorded:
+    def __init__(self, *args, **kwargs):
+        self.args, self.kwargs = args, kwargs
+
+
+def _fake_launch(monkeypatch):
+    names = {
+        "launch": ["LaunchDescription"],
+        "launch.actions": ["DeclareLaunchArgument", "EmitEvent", "OpaqueFunction", "RegisterEventHandler"],
+        "launch.event_handlers": ["OnProcessExit"],
+        "launch.events": ["Shutdown"],
+        "launch_ros": [],
+        "launch_ros.actions": ["Node"],
+    }
+    for mod, classes in names.items():
+        m = types.ModuleType(mod)
+        for c in classes:
+            setattr(m, c, type(c, (_Recorded,), {}))
+        monkeypatch.setitem(sys.modules, mod, m)
+
+    class LaunchConfiguration:
+        def __init__(self, name):
+            self.name = name
+
+        def perform(self, context):
+            return context[self.name]
+
+    subs = types.ModuleType("launch.substitutions")
+    subs.LaunchConfiguration = LaunchConfiguration
+    monkeypatch.setitem(sys.modules, "launch.substitutions", subs)
+
+
+@pytest.fixture
+def described(monkeypatch):
+    pytest.importorskip("rclpy")
+    _fake_launch(monkeypatch)
+    spec = importlib.util.spec_from_file_location("sil_launch", LAUNCH_FILE)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    ld = mod.generate_launch_description()
+    args = {a.args[0]: a.kwargs["default_value"] for a in ld.args[0]
+            if type(a).__name__ == "DeclareLaunchArgument"}
+    opaque = [a for a in ld.args[0] if type(a).__name__ == "OpaqueFunction"]
+    return args, opaque[0].kwargs["function"]
+
+
+def test_the_launch_file_builds_the_graph_f16_sil_flies(described, tmp_path):
+    from f16_bringup.launcher import SilLaunch
+
+    args, build = described
+    assert args == {"scenario": "sil_default", "out": "out/sil/launch", "mode": "lockstep"}
+    actions = build({"scenario": "nz_step_aft_cg", "out": str(tmp_path), "mode": "lockstep"})
+    nodes = [a for a in actions if type(a).__name__ == "Node"]
+    sil = SilLaunch("nz_step_aft_cg", tmp_path, domain_id=7)
+    assert [n.kwargs["name"] for n in nodes] == list(sil.specs)
+    for n in nodes:
+        name = n.kwargs["name"]
+        s = sil.specs[name]
+        assert (n.kwargs["package"], n.kwargs["executable"]) == (s.package, s.executable)
+        file, overrides = n.kwargs["parameters"]
+        assert file == str(s.params) and overrides == sil.params[name], name
+        assert n.kwargs["additional_env"] == {"ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST"}
+    plant = nodes[[n.kwargs["name"] for n in nodes].index("plant")]
+    assert plant.kwargs["parameters"][1]["xcg"] == 0.38           # the scenario's, not the default
+    assert plant.kwargs["parameters"][1]["duration_s"] == 12.0
+    handlers = [a for a in actions if type(a).__name__ == "RegisterEventHandler"]
+    assert len(handlers) == 1
+    on_exit = handlers[0].args[0]
+    assert on_exit.kwargs["target_action"] is plant
+    assert [type(e.kwargs["event"]).__name__ for e in on_exit.kwargs["on_exit"]] == ["Shutdown"]
+
+
+def test_the_in_process_graph_has_the_parameters_of_f16_sil(tmp_path):
+    """The in-process graph builds its nodes from the same plan: every parameter a node of
+    ``f16-sil`` gets from its file or the flight (except the per-run files) it gets too."""
+    pytest.importorskip("rclpy")
+    from f16_bringup.bringup import plan
+
+    sil = plan("sil_default", tmp_path)
+    mem = plan("sil_default", None, params={"recorder": {"bag_dir": str(tmp_path / "bag")}})
+    for name, s in sil.items():
+        want = {k: v for k, v in (s.file_parameters() | s.overrides).items()
+                if k not in ("counts_file", "stats_file")}
+        assert mem[name].file_parameters() | mem[name].overrides == want, name
