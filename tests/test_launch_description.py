@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-LAUNCH_FILE = Path(__file__).resolve().parents[1] / "ros_ws" / "launch" / "sil.launch.py"
+LAUNCH_FILE = Path(__file__).resolve().parents[1] / "ros_ws/src/f16_bringup/launch/sil.launch.py"
 
 
 class _Recorded:

@@ -1,5 +1,7 @@
 """ament_python / pip package of the F-16 SIL bring-up: recorder, launcher, bag tools."""
 
+from glob import glob
+
 from setuptools import find_packages, setup
 
 PACKAGE = "f16_bringup"
@@ -11,6 +13,9 @@ setup(
     data_files=[
         ("share/ament_index/resource_index/packages", [f"resource/{PACKAGE}"]),
         (f"share/{PACKAGE}", ["package.xml"]),
+        (f"share/{PACKAGE}/config", ["config/bringup.yaml"]),       # the bring-up description
+        (f"share/{PACKAGE}/config/params", glob("config/params/*.yaml")),
+        (f"share/{PACKAGE}/launch", ["launch/sil.launch.py"]),
     ],
     install_requires=["setuptools"],
     zip_safe=False,

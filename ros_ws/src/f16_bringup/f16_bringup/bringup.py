@@ -27,11 +27,18 @@ from pydantic import Field
 UNRECORDED_READY = "/plant/frame:estimator+controller+scenario"
 
 
-def default_ws() -> Path:
-    """ros_ws/ of the source tree this package runs from (or $F16_ROS_WS)."""
-    if os.environ.get("F16_ROS_WS"):
-        return Path(os.environ["F16_ROS_WS"])
-    return Path(__file__).resolve().parents[3]
+def default_bringup() -> Path:
+    """The bring-up description: $F16_BRINGUP, else the package's ``config/bringup.yaml`` next to
+    this module (the source tree, an editable or a ``colcon build --symlink-install``), else the
+    installed one in the package's share directory (a plain ``colcon build``, via the ament index)."""
+    if os.environ.get("F16_BRINGUP"):
+        return Path(os.environ["F16_BRINGUP"])
+    here = Path(__file__).resolve().parents[1] / "config" / "bringup.yaml"
+    if here.is_file():
+        return here
+    from ament_index_python.packages import get_package_share_directory
+
+    return Path(get_package_share_directory("f16_bringup")) / "config" / "bringup.yaml"
 
 
 @dataclass(frozen=True)
@@ -94,7 +101,7 @@ def plan(scenario: str | Path, out_dir: str | Path | None = None, *, mode: str =
     from f16_sim.ros.scenario_node import graph_settings
     from f16_sim.scenario import load_scenario
 
-    specs = load_bringup(bringup or default_ws() / "bringup.yaml")
+    specs = load_bringup(bringup or default_bringup())
     if not record:
         specs.pop("recorder", None)
     over: dict[str, dict] = {n: {} for n in specs}

@@ -1,10 +1,11 @@
 """``f16-sil``: fly a scenario through the ROS 2 graph, each node its own process.
 
-Reads the bring-up description (``ros_ws/bringup.yaml``: nodes, executables, parameter files),
-starts every node with ``ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST`` and one domain ID, shows the
-flight's progress (sim time), stops the nodes cleanly when the plant ends the flight (SIGINT;
-the recorder last, so the bag is complete), then checks the bag against what the nodes
-published and writes the report (plots, metrics, latency) from the bag.
+Builds the graph with ``f16_bringup.bringup.plan`` (``config/bringup.yaml``, the nodes' parameter
+files and the flight's parameters), starts every node with
+``ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST`` and one domain ID, shows the flight's progress
+(sim time), stops the nodes cleanly when the plant ends the flight (SIGINT; the recorder last, so
+the bag is complete), then checks the bag against what the nodes published and writes the report
+(plots, metrics, latency) from the bag.
 """
 
 from __future__ import annotations
@@ -23,7 +24,7 @@ from pathlib import Path
 
 from f16_plant.cli.entry import cli_entry
 
-from f16_bringup.bringup import default_ws, plan  # noqa: F401  (default_ws: the launcher's API)
+from f16_bringup.bringup import plan
 
 
 def _die_with_parent() -> None:
@@ -310,7 +311,8 @@ def parser() -> argparse.ArgumentParser:
         "under two namespaces share a domain without mixing",
     )
     ap.add_argument(
-        "--bringup", type=Path, default=None, help="bring-up description (default: ros_ws/bringup.yaml)"
+        "--bringup", type=Path, default=None,
+        help="bring-up description (default: f16_bringup's config/bringup.yaml)"
     )
     ap.add_argument("--schedule", type=Path, default=None, help="gain schedule YAML for the controller")
     ap.add_argument("--no-record", action="store_true", help="no recorder, no bag, no report (for timing)")

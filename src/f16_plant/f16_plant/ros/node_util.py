@@ -256,7 +256,8 @@ def main(node_cls, args=None) -> int:
         doc = sys.modules[node_cls.__module__].__doc__ or ""
         print(
             f"{doc.strip()}\n\nusage: {Path(sys.argv[0]).name} [--ros-args --params-file FILE -p NAME:=VALUE "
-            f"-r FROM:=TO ...]\nparameters: ros_ws/params/*.yaml (one file per node) lists them with comments"
+            f"-r FROM:=TO ...]\nparameters: f16_bringup/config/params/*.yaml (one file per node) lists "
+            "them with comments"
         )
         return 0
     network_safe_env()

@@ -1,5 +1,6 @@
-# The SIL bring-up description, read by `f16-sil` (and ros_ws/launch/sil.launch.py on a full ROS 2
-# install): which nodes run, as which executable, with which parameter file (relative to ros_ws/).
+# The SIL bring-up description, read by `f16-sil`, the in-process graph and launch/sil.launch.py
+# (f16_bringup.bringup.plan; installed to share/f16_bringup/config): which nodes run, as which
+# executable, with which parameter file (relative to this file).
 # Each node runs as its own process, in this order; the plant starts the flight when the nodes
 # named in its ready_subscriptions have subscribed.
 schema_version: 1
