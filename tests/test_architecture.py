@@ -66,21 +66,18 @@ def test_rclpy_only_in_node_modules():
 
 
 THIN_NODE_LINES = 150   # the requirement (issue 13 / the issue that split the nodes: "about 150")
-PLANT_NODE_XFAIL = pytest.mark.xfail(strict=True, reason="issue 12 open: the plant node has 162 code lines "
-                                     "(the frame clock, the lockstep wait, the real-time pacing and the "
-                                     "start-up handshake, which a lifecycle transition would replace)")
 
 
 @pytest.mark.parametrize("path", [
-    pytest.param("f16_plant/f16_plant/ros/plant_node.py", marks=PLANT_NODE_XFAIL),
+    "f16_plant/f16_plant/ros/plant_node.py",
     "f16_fcs/f16_fcs/ros/controller_node.py",
     "f16_estimator/f16_estimator/ros/estimator_node.py",
     "f16_sim/f16_sim/ros/scenario_node.py",
 ])
 def test_ros_nodes_stay_thin(path):
-    """Node adapters stay thin: at most 150 code lines after the imports (measured: controller
-    138, estimator 71, scenario 63; the plant 162); the logic lives in the cores and the shared
-    node base (``FrameNode``)."""
+    """Node adapters stay thin: at most 150 code lines after the imports (measured: plant 150,
+    controller 138, estimator 71, scenario 63); the logic lives in the cores (the sensor link,
+    the command ledger, the mode logic) and the shared node base (``FrameNode``)."""
     text = (SRC / path).read_text()
     last_import = text.rindex("\nfrom ", 0, text.index("\nclass "))
     body = text[text.index("\n", last_import) :]  # after the imports

@@ -121,6 +121,42 @@ def subscribed(node: Node, topic: str, who: str) -> bool:
     return set(who.split("+")) <= {i.node_name for i in subs if i.node_namespace == node.get_namespace()}
 
 
+class GraphReady:
+    """A start-up handshake on the ROS graph: ready once every ``topic:who`` of ``spec``
+    (comma-separated, ``subscribed``) has its subscribers and every topic of ``publishers`` a
+    publisher, then ``settle_s`` of wall time for the endpoint matching to settle."""
+
+    def __init__(self, spec: str, publishers: tuple[str, ...] = (), settle_s: float = 0.3):
+        self.wants = [s.rsplit(":", 1) for s in spec.split(",") if s]
+        self.publishers, self.settle_s, self.since = publishers, settle_s, None
+
+    def check(self, node: Node) -> bool:
+        if self.since is None and all(subscribed(node, t, who) for t, who in self.wants) and all(
+                node.count_publishers(relative(p)) for p in self.publishers):
+            self.since = time.monotonic()
+        return self.since is not None and time.monotonic() - self.since > self.settle_s
+
+
+class WallTiming:
+    """Wall-clock statistics of a flight (reported, never acted on in lockstep): the frame ticks'
+    times and each tick-to-command latency (``timing_stats``)."""
+
+    def __init__(self):
+        self.ticks: list[float] = []
+        self.latencies_s: list[float] = []
+
+    def tick(self) -> float:
+        self.ticks.append(time.monotonic())
+        return self.ticks[-1]
+
+    def answered(self) -> None:
+        """The command of the last tick arrived."""
+        self.latencies_s.append(time.monotonic() - self.ticks[-1])
+
+    def stats(self) -> dict:
+        return timing_stats(self.ticks, self.latencies_s)
+
+
 class CountingNode(Node):
     """A Node of the flight graph: its topics are namespace-relative (``relative``; the sim-time
     /clock subscription too), and it counts what it publishes per canonical topic name

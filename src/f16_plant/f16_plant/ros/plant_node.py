@@ -34,12 +34,11 @@ from f16_plant.ros.node_util import (
     LOG_QOS,
     STREAM_QOS,
     CountingNode,
+    GraphReady,
     NodeStartError,
+    WallTiming,
     declare,
     main,
-    relative,
-    subscribed,
-    timing_stats,
 )
 from f16_plant.ros.topics import (
     CLOCK,
@@ -84,14 +83,12 @@ class PlantNode(CountingNode):
         declare(self, "sensor_seed", 0, "sensor noise seed", lo=0, hi=2**31 - 1)
         declare(self, "sensor_noise", True, "sensor noise on")
         try:
-            rf = {k: declare(self, k, v, d) for k, (v, d) in TRANSPORT_FAULTS.items()}
-            self.rf = transport_settings(rf)
-            faults = declare(self, "faults", "[]", "sensor faults: YAML list, scenario format")
-            self.faults = parse_faults(faults)
+            self.rf = transport_settings({k: declare(self, k, *vd) for k, vd in TRANSPORT_FAULTS.items()})
+            self.faults = parse_faults(declare(self, "faults", "[]", "sensor faults: YAML list (scenario)"))
         except ValueError as e:
             raise NodeStartError(str(e)) from None
         ready = declare(self, "ready_subscriptions", "", "comma-separated topic:count subscribed to start")
-        self.ready = [s.rsplit(":", 1) for s in ready.split(",") if s]
+        self.handshake = GraphReady(ready, publishers=(COMMAND,))
         self.resend_s = declare(self, "clock_resend_s", 0.05, "lockstep /clock re-send (wall s)", lo=0.005,
                                 hi=1.0)
         self.exit_when_done = declare(self, "exit_when_done", False, "exit the process when the flight ends")
@@ -99,25 +96,20 @@ class PlantNode(CountingNode):
         for t in SENSOR_TOPICS:
             self.publisher(MSG_TYPES[t.type], t.name, STREAM_QOS)
         self.publisher(Clock, CLOCK, CLOCK_QOS)
-        for name in (FRAME, TRIM):
-            self.publisher(JointState, name, STREAM_QOS)
-        self.publisher(JointState, TRUTH, LOG_QOS)
+        for name, qos in ((FRAME, STREAM_QOS), (TRIM, STREAM_QOS), (TRUTH, LOG_QOS)):
+            self.publisher(JointState, name, qos)
         self.create_subscription(JointState, COMMAND, self._on_command, STREAM_QOS)
         self.create_subscription(String, INJECT, self._on_inject, STREAM_QOS)
-        self.sim, self.done = None, False
-        self.warm_ns = round(WARMUP_S * 1e9)
+        self.sim, self.done, self.warm_ns = None, False, round(WARMUP_S * 1e9)
         self.cmds = CommandLedger(window_ns=10 * round(self.frame_s * 1e9))  # applied / rejected / late
-        self.tick_ns, self.tick_wall, self.ready_wall = -1, 0.0, None
-        self.wall_ticks: list[float] = []
-        self.cmd_latency_s: list[float] = []
+        self.tick_ns, self.tick_wall, self.timing = -1, 0.0, WallTiming()
         self.create_timer(0.002 if self.mode == "realtime" else self.resend_s, self._on_timer)
 
     def _on_inject(self, msg: String) -> None:
         try:
             self.faults, self.rf = parse_injection(msg.data, self.faults, self.rf)
         except ValueError as e:
-            self.get_logger().error(f"rejected fault injection {msg.data!r}: {e}")
-            return
+            return self.get_logger().error(f"rejected fault injection {msg.data!r}: {e}")
         if self.sim is not None:
             self.sim.sensors.set_faults(self.faults)
             self.link.settings = dict(self.rf)
@@ -174,8 +166,7 @@ class PlantNode(CountingNode):
         m.velocity = [float(v[1]) for v in last.values()]
         self.pub(FRAME, m)
         self.tick_msg, self.tick_resent = m, 0.0
-        self.tick_wall = time.monotonic()
-        self.wall_ticks.append(self.tick_wall)
+        self.tick_wall = self.timing.tick()
 
     def _advance_frame(self) -> None:
         for ns, cmd in self.cmds.due(self.tick_ns):  # by the frame they answer
@@ -194,7 +185,7 @@ class PlantNode(CountingNode):
         if cmd is None or self.sim is None or self.done:
             return
         if ns == self.tick_ns:
-            self.cmd_latency_s.append(time.monotonic() - self.tick_wall)
+            self.timing.answered()
         if not self.cmds.offer(ns, cmd, self.tick_ns) and self.cmds.dropped:
             self.get_logger().warning(f"dropped {self.cmds.dropped} late commands so far (stamped "
                                       f"{ns * 1e-9:.3f} s at tick {self.tick_ns * 1e-9:.3f} s)",
@@ -206,11 +197,7 @@ class PlantNode(CountingNode):
         if self.done:
             return
         if self.sim is None:
-            ok = all(subscribed(self, t, who) for t, who in self.ready)
-            ok = ok and self.count_publishers(relative(COMMAND))
-            if ok and self.ready_wall is None:
-                self.ready_wall = time.monotonic()
-            if self.ready_wall is not None and time.monotonic() - self.ready_wall > 0.3:  # matching settles
+            if self.handshake.check(self):
                 self.t_wall0 = time.monotonic()
                 self._start()
             return
@@ -233,7 +220,7 @@ class PlantNode(CountingNode):
     def close(self) -> None:
         super().close()
         if self.stats_file:
-            stats = timing_stats(self.wall_ticks, self.cmd_latency_s) | self.cmds.stats()
+            stats = self.timing.stats() | self.cmds.stats()
             Path(self.stats_file).write_text(json.dumps(stats, indent=1))
 
 
