@@ -36,12 +36,16 @@ def test_a_real_time_flight_accounts_for_every_command(tmp_path, ros_env, domain
     plant = json.loads((out / "counts" / "plant_timing.json").read_text())
     sent = json.loads((out / "counts" / "controller.json").read_text())["/fcs/actuator_cmd"]
     assert plant["frames"] == 400                                   # 4 s of 10 ms frames
-    outcomes = ("applied_commands", "rejected_commands", "dropped_commands", "replayed_commands")
-    assert sum(plant[k] for k in outcomes) == sent == 400
-    assert bag_counts(out / "bag")["/fcs/actuator_cmd"] == sent
+    outcomes = ("applied_commands", "rejected_commands", "dropped_commands", "replayed_commands",
+                "after_end_commands")
+    assert sent == 400 and bag_counts(out / "bag")["/fcs/actuator_cmd"] == sent
+    received = sum(plant[k] for k in outcomes)               # each command the plant got, by fate
     summary = (out / "summary.md").read_text()
-    assert f"| applied | {plant['applied_commands']} |" in summary
-    assert f"| dropped | {plant['dropped_commands']} |" in summary
+    for k in outcomes:
+        assert f"| {k[:-len('_commands')].replace('_', ' ')} | {plant[k]} |" in summary, k
+    # what the plant never received (in transit when it ended) is shown, not lost from the books
+    assert f"| sent by the controller, not received | {sent - received} |" in summary
+    assert plant["applied_commands"] > 0
     med, p99 = plant["frame_interval_median_s"], plant["frame_interval_p99_s"]
     assert f"| frame period (tick to tick) | {1e3 * med:.2f} | {1e3 * p99:.2f} |" in summary
     assert 0.0 < med <= p99

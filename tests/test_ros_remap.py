@@ -25,7 +25,8 @@ def test_a_remapped_plant_node_publishes_under_the_new_name(ros_env, domain_id):
     try:
         names: set[str] = set()
         deadline = time.monotonic() + 60.0           # not a timing assertion: a bound on the wait
-        while time.monotonic() < deadline and "/ac7/imu_remapped" not in names and p.poll() is None:
+        want = {"/ac7/imu_remapped", "/ac7/sensors/air_data"}        # discovered one by one
+        while time.monotonic() < deadline and not want <= names and p.poll() is None:
             time.sleep(0.2)
             names = {n for n, _ in node.get_topic_names_and_types()}
         assert "/ac7/imu_remapped" in names, (sorted(names), p.poll())

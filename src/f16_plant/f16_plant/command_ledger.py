@@ -21,6 +21,7 @@ class CommandLedger:
     rejected: int = 0
     dropped: int = 0
     replayed: int = 0
+    after_end: int = 0                   # valid, but received after the flight had ended
     last_applied_ns: int = -1
 
     def validate(self, values: Callable[[], dict], names, params=None) -> tuple[np.ndarray | None, str]:
@@ -37,6 +38,12 @@ class CommandLedger:
             self.rejected += 1
             return None, why
         return cmd, ""
+
+    def ended(self, done: bool) -> bool:
+        """``done``; a valid command received when the flight has ended is counted as after the end
+        (in real time the last frames' commands can arrive after the plant's last step)."""
+        self.after_end += bool(done)
+        return done
 
     def offer(self, stamp_ns: int, cmd, tick_ns: int) -> bool:
         """Take a valid command; False (and counted) when it is too late or history."""
@@ -59,4 +66,5 @@ class CommandLedger:
 
     def stats(self) -> dict[str, int]:
         return {"applied_commands": self.applied, "rejected_commands": self.rejected,
-                "dropped_commands": self.dropped, "replayed_commands": self.replayed}
+                "dropped_commands": self.dropped, "replayed_commands": self.replayed,
+                "after_end_commands": self.after_end}

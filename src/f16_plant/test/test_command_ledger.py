@@ -14,9 +14,9 @@ def test_each_command_is_counted_once_by_its_fate():
     assert not led.offer(20 * F, "late", tick_ns=31 * F)        # 11 frames late: dropped
     assert led.offer(25 * F, "b", tick_ns=31 * F)               # 6 frames late: still applied
     assert led.due(31 * F) == [(25 * F, "b")]
+    assert not led.ended(False) and led.ended(True)            # received after the flight's end
     assert led.stats() == {"applied_commands": 2, "rejected_commands": 0, "dropped_commands": 1,
-                           "replayed_commands": 1}
-
+                           "replayed_commands": 1, "after_end_commands": 1}
 
 
 def test_an_invalid_command_is_refused_with_its_reason_and_counted():

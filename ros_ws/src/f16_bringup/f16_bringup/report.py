@@ -131,8 +131,12 @@ def write_report(
     ]
     if plant_stats is not None:
         lines += ["", "| plant: commands | count |", "|---|---|"]
-        lines += [f"| {k.replace('_commands', '')} | {plant_stats.get(k, 0)} |"
-                  for k in ("applied_commands", "rejected_commands", "dropped_commands", "replayed_commands")]
+        kinds = ("applied_commands", "rejected_commands", "dropped_commands", "replayed_commands",
+                 "after_end_commands")
+        lines += [f"| {k[:-len('_commands')].replace('_', ' ')} | {plant_stats.get(k, 0)} |" for k in kinds]
+        if published and "/fcs/actuator_cmd" in published:     # sent, but never reached the plant
+            missing = published["/fcs/actuator_cmd"] - sum(plant_stats.get(k, 0) for k in kinds)
+            lines.append(f"| sent by the controller, not received | {missing} |")
         lines += timing_lines(plant_stats)
         m["timing_wall_s"] = {k: v for k, v in plant_stats.items() if k.endswith("_s")}
     problems = flight_problems(m["failsafe_frames"], len(r["t_s"]), plant_stats)

@@ -182,7 +182,7 @@ class PlantNode(CountingNode):
         cmd, why = self.cmds.validate(lambda: values_of(msg), COMMAND_NAMES, params)
         if why:
             self.get_logger().error(f"rejected command stamped {ns * 1e-9:.3f} s: {why}; the last one holds")
-        if cmd is None or self.sim is None or self.done:
+        if cmd is None or self.sim is None or self.cmds.ended(self.done):
             return
         if ns == self.tick_ns:
             self.timing.answered()
