@@ -137,6 +137,11 @@ def test_estimator_killed_and_restarted_mid_flight(tmp_path, domain_id):
           f"the vane fault, {np.max(np.abs(s['nz_g'] - r['nz_g'])):.3g} g overall; "
           f"AoA used {np.degrees(np.max(np.abs(s['alpha_used_rad'] - r['alpha_used_rad']))):.3g} deg")
     np.testing.assert_allclose(s["nz_g"][before], r["nz_g"][before], atol=1e-6)
+    # the controller said what its frame waited for, in its log and on /diagnostics (issue 12)
+    msgs = read_bag(launch.bag)
+    waits = [st for m in msgs["/diagnostics"] for st in m.msg.status
+             if st.name == "f16_fcs: control law" and "waited" in st.message]
+    assert waits and all(st.level == 1 and "/estimator/aoa" in st.message for st in waits), waits
     # after the fault the restarted estimator meets the AoA requirement (peak error <= 2.5 deg)
     after = t >= 8.8
     assert np.degrees(np.max(np.abs(s["alpha_used_rad"][after] - s["alpha_rad"][after]))) <= 2.5

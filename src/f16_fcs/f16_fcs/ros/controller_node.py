@@ -87,6 +87,7 @@ class ControllerNode(FrameNode):
         self.create_timer(0.05, self._watchdog, clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.fcs, self.pilot, self.aoa = None, (-1, None), (-1, math.nan)
         self.failsafe, self.rejected, self.last_diag, self.late_frames = "", 0, None, 0
+        self.wait_diag_wall = -math.inf        # wall time of the last waiting-frame diagnostic
 
     def on_trim(self, trim: dict) -> None:
         if abs(trim["frame_s"] - self.cfg.dt_s) > 1e-12:
@@ -143,10 +144,13 @@ class ControllerNode(FrameNode):
         frame_s = ns_of(self.ticks[0][0].header.stamp) * 1e-9
         missing = self._missing(self.ticks[0][0])
         if self.lockstep:        # wall time never changes a lockstep flight: wait, and say so
-            self.get_logger().warning(
-                f"lockstep frame {frame_s:.3f} s has waited {waited:.1f} s of wall time for {missing}",
-                throttle_duration_sec=1.0,
-            )
+            why = f"lockstep frame {frame_s:.3f} s has waited {waited:.1f} s of wall time for {missing}"
+            self.get_logger().warning(why, throttle_duration_sec=1.0)
+            if time.monotonic() - self.wait_diag_wall >= 1.0:
+                self.wait_diag_wall = time.monotonic()
+                st = DiagnosticStatus(name="f16_fcs: control law", hardware_id="fcs",
+                                      level=DiagnosticStatus.WARN, message=why)
+                self.pub(DIAGNOSTICS, DiagnosticArray(header=self.ticks[0][0].header, status=[st]))
             return
         self.late_frames += 1
         self.get_logger().warning(
