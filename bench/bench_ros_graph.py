@@ -1,7 +1,8 @@
 """Benchmark of the ROS 2 SIL graph (issue 6): lockstep real-time factor of the multi-process
 graph (with and without the recorder) and of the in-process graph, the CPU each process spends
 per frame; in real-time mode the control-period jitter and the frame-tick-to-command latency
-(median, p99). Prints figures, asserts
+(median, p99), the failsafe frames and dropped commands, and the Nz difference to the lockstep
+flight. Prints figures, asserts
 nothing.  Run: .venv/bin/python bench/bench_ros_graph.py [--scenario NAME] [--repeat N]"""
 
 from __future__ import annotations
@@ -14,6 +15,7 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
+from f16_bringup.bag import flight_signals, read_bag
 from f16_bringup.graph import InProcessGraph
 from f16_bringup.launcher import SilLaunch, fly
 from f16_plant.threads import limit_math_threads
@@ -46,8 +48,9 @@ def multi(scenario: str, mode: str, record: bool) -> dict:
         if res["error"]:
             raise RuntimeError(res["error"])
         timing = json.loads((lc.out / "counts" / "plant_timing.json").read_text())
+        sig = flight_signals(read_bag(lc.bag)) if record else {}
     cpu = {n: last[n] - first.get(n, 0.0) for n in last}
-    return {"wall_s": res["wall_s"], "cpu_s": cpu} | timing
+    return {"wall_s": res["wall_s"], "cpu_s": cpu, "sig": sig} | timing
 
 
 def inprocess(scenario: str, record: bool) -> float:
@@ -71,7 +74,7 @@ def main() -> None:
         runs = [multi(a.scenario, "lockstep", rec) for _ in range(a.repeat)]
         w = [r_["wall_s"] for r_ in runs]
         if rec:
-            cpu_rows = runs[-1]["cpu_s"]
+            cpu_rows, lock_sig = runs[-1]["cpu_s"], runs[-1]["sig"]
         rows.append(
             (f"multi-process lockstep, recorder {'on' if rec else 'off'}", T / np.median(w), T / max(w))
         )
@@ -97,6 +100,10 @@ def main() -> None:
         f"  frame tick -> command received: median {1e3 * rt['command_latency_median_s']:.2f} ms, p99 "
         f"{1e3 * rt['command_latency_p99_s']:.2f} ms, max {1e3 * rt['command_latency_max_s']:.1f} ms"
     )
+    n = min(len(rt["sig"]["t_s"]), len(lock_sig["t_s"]))
+    print(f"  failsafe frames {int(np.nansum(rt['sig']['failsafe']))}, commands applied "
+          f"{rt['applied_commands']}, dropped {rt['dropped_commands']}; max |Nz - Nz of the lockstep flight| "
+          f"{np.max(np.abs(rt['sig']['nz_g'][:n] - lock_sig['nz_g'][:n])):.4f} g over {n} frames")
 
 
 if __name__ == "__main__":

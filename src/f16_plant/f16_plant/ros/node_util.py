@@ -149,9 +149,11 @@ class WallTiming:
         self.ticks.append(time.monotonic())
         return self.ticks[-1]
 
-    def answered(self) -> None:
-        """The command of the last tick arrived."""
-        self.latencies_s.append(time.monotonic() - self.ticks[-1])
+    def answered(self) -> float:
+        """The command of the last tick arrived; returns the wall time it did (monotonic s)."""
+        now = time.monotonic()
+        self.latencies_s.append(now - self.ticks[-1])
+        return now
 
     def stats(self) -> dict:
         return timing_stats(self.ticks, self.latencies_s)

@@ -102,7 +102,7 @@ class PlantNode(CountingNode):
         self.create_subscription(String, INJECT, self._on_inject, STREAM_QOS)
         self.sim, self.done, self.warm_ns = None, False, round(WARMUP_S * 1e9)
         self.cmds = CommandLedger(window_ns=10 * round(self.frame_s * 1e9))  # applied / rejected / late
-        self.tick_ns, self.tick_wall, self.timing = -1, 0.0, WallTiming()
+        self.tick_ns, self.tick_wall, self.timing, self.t_wall0 = -1, 0.0, WallTiming(), math.inf
         self.create_timer(0.002 if self.mode == "realtime" else self.resend_s, self._on_timer)
 
     def _on_inject(self, msg: String) -> None:
@@ -184,8 +184,8 @@ class PlantNode(CountingNode):
             self.get_logger().error(f"rejected command stamped {ns * 1e-9:.3f} s: {why}; the last one holds")
         if cmd is None or self.sim is None or self.cmds.ended(self.done):
             return
-        if ns == self.tick_ns:
-            self.timing.answered()
+        if ns == self.tick_ns:             # real time starts when the loop has closed once (first command)
+            self.t_wall0 = min(self.t_wall0, self.timing.answered() - (ns - self.warm_ns) * 1e-9)
         if not self.cmds.offer(ns, cmd, self.tick_ns) and self.cmds.dropped:
             self.get_logger().warning(f"dropped {self.cmds.dropped} late commands so far (stamped "
                                       f"{ns * 1e-9:.3f} s at tick {self.tick_ns * 1e-9:.3f} s)",
@@ -198,7 +198,6 @@ class PlantNode(CountingNode):
             return
         if self.sim is None:
             if self.handshake.check(self):
-                self.t_wall0 = time.monotonic()
                 self._start()
             return
         if self.mode == "lockstep":
