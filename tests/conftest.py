@@ -10,7 +10,7 @@ import pytest
 
 os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
 try:
-    from f16_plant.ros.node_util import network_safe_env
+    from f16_nodes.node_util import network_safe_env
 
     network_safe_env()
 except ImportError:  # the ROS wheels are not installed: the ROS tests skip themselves
@@ -29,7 +29,7 @@ def domain_id() -> int:
 @pytest.fixture
 def ros_env(domain_id) -> dict:
     """The environment for ROS subprocesses of this test."""
-    from f16_plant.ros.node_util import network_safe_env
+    from f16_nodes.node_util import network_safe_env
 
     return network_safe_env(
         dict(

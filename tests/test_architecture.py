@@ -1,5 +1,5 @@
-"""Repository-wide architecture rules (architecture.md): pure cores with thin ROS adapters in
-each package's ``ros`` subpackage, one-way dependencies, units only in f16_plant.units."""
+"""Repository-wide architecture rules (architecture.md): pure cores in src/, thin ROS nodes in
+the ROS packages under ros_ws/src, one-way dependencies, units only in f16_plant.units."""
 
 import re
 from pathlib import Path
@@ -23,37 +23,36 @@ ROS_IMPORTS = {
 }
 
 
-def sources(pkg, *, ros: bool = False):
-    """The core modules of ``pkg`` (or, with ``ros``, its ROS adapters in ``<pkg>/ros/``)."""
-    return sorted(
-        p
-        for p in (SRC / pkg / pkg).rglob("*.py")
-        if ("ros" in p.relative_to(SRC / pkg / pkg).parts[:-1]) == ros
-    )
+def sources(pkg):
+    """The modules of the core ``pkg``."""
+    return sorted((SRC / pkg / pkg).rglob("*.py"))
 
 
 def imports(path):
     return set(re.findall(r"^\s*(?:import|from)\s+([a-zA-Z_][\w]*)", path.read_text(), re.M))
 
 
+ROS_WS = SRC.parent / "ros_ws" / "src"
+NODES = ROS_WS / "f16_nodes" / "f16_nodes"
+
+
 def test_cores_never_import_rclpy():
-    """No ROS module outside the ``ros`` adapters, and no core module imports an adapter."""
+    """The cores import no ROS module and declare none (the target layout, architecture.md):
+    the ROS code lives in the ROS packages under ros_ws/src, and no core has a ``ros`` package."""
     bad = [str(p) for pkg in CORES for p in sources(pkg) if imports(p) & ROS_IMPORTS]
     assert bad == []
-    assert sum(len(sources(pkg, ros=True)) for pkg in CORES) >= 8  # the adapters exist
-    reach = [
-        str(p)
-        for pkg in CORES
-        for p in sources(pkg)
-        if re.search(r"^\s*(from|import)\s+f16_\w+\.ros\b", p.read_text(), re.M)
-    ]
-    assert reach == []
+    assert not [str(d) for pkg in CORES for d in (SRC / pkg / pkg).rglob("ros") if d.is_dir()]
+    for pkg in CORES:
+        xml = (SRC / pkg / "package.xml").read_text()
+        declared = set(re.findall(r"<(?:exec_)?depend>\s*([\w\-]+)\s*</", xml))
+        assert not declared & ROS_IMPORTS, (pkg, declared & ROS_IMPORTS)
+    assert len(list(NODES.glob("*_node.py"))) == 4                      # the nodes exist
 
 
 def test_rclpy_only_in_node_modules():
-    """Inside the adapters, only the node modules and the node helpers import rclpy; the topic
+    """In the nodes package only the node modules and the node helpers import rclpy; the topic
     contract and the fault-injection parser stay plain Python (plus message types)."""
-    ros_modules = [p for pkg in CORES for p in sources(pkg, ros=True)]
+    ros_modules = sorted(NODES.glob("*.py"))
     with_rclpy = {p.name for p in ros_modules if "rclpy" in imports(p)}
     assert with_rclpy <= {
         "plant_node.py",
@@ -68,21 +67,19 @@ def test_rclpy_only_in_node_modules():
 THIN_NODE_LINES = 150   # the requirement (issue 13 / the issue that split the nodes: "about 150")
 
 
-@pytest.mark.parametrize("path", [
-    "f16_plant/f16_plant/ros/plant_node.py",
-    "f16_fcs/f16_fcs/ros/controller_node.py",
-    "f16_estimator/f16_estimator/ros/estimator_node.py",
-    "f16_sim/f16_sim/ros/scenario_node.py",
-])
-def test_ros_nodes_stay_thin(path):
+@pytest.mark.parametrize("name", ["plant_node", "controller_node", "estimator_node", "scenario_node"])
+def test_ros_nodes_stay_thin(name):
     """Node adapters stay thin: at most 150 code lines after the imports (measured: plant 150,
     controller 138, estimator 71, scenario 63); the logic lives in the cores (the sensor link,
     the command ledger, the mode logic) and the shared node base (``FrameNode``)."""
-    text = (SRC / path).read_text()
-    last_import = text.rindex("\nfrom ", 0, text.index("\nclass "))
-    body = text[text.index("\n", last_import) :]  # after the imports
-    code = [ln for ln in body.splitlines() if ln.strip() and not ln.strip().startswith("#")]
-    assert len(code) <= THIN_NODE_LINES, (path, len(code))
+    import ast
+
+    text = (NODES / f"{name}.py").read_text()
+    tree = ast.parse(text)
+    end = max(n.end_lineno for n in tree.body if isinstance(n, (ast.Import, ast.ImportFrom)))
+    body = text.splitlines()[end:]                      # after the imports
+    code = [ln for ln in body if ln.strip() and not ln.strip().startswith("#")]
+    assert len(code) <= THIN_NODE_LINES, (name, len(code))
 
 
 def test_dependencies_point_one_way():
@@ -97,7 +94,7 @@ def test_dependencies_point_one_way():
         "f16_sim": {"f16_sim", "f16_plant", "f16_fcs", "f16_estimator"},
     }
     for pkg in CORES:
-        for p in sources(pkg) + sources(pkg, ros=True):
+        for p in sources(pkg):
             ours = {m for m in imports(p) if m.startswith("f16_")}
             assert ours <= allowed[pkg], (p, ours - allowed[pkg])
 
@@ -117,7 +114,7 @@ def test_readme_topic_table_is_the_topic_contract():
     import pytest
 
     pytest.importorskip("rclpy")
-    from f16_plant.ros.topics import topic_table_markdown
+    from f16_nodes.topics import topic_table_markdown
 
     assert topic_table_markdown() in (SRC.parent / "README.md").read_text()
 
@@ -134,8 +131,7 @@ def test_every_package_declares_what_its_code_imports():
     """Each package's package.xml has an exec_depend for every third-party or ROS module its
     (non-test) code imports (issue 12: std_msgs, tqdm, sensor_msgs, numpy, rosbags were missing),
     so ``rosdep install`` and ``colcon build`` on a normal ROS 2 machine get everything."""
-    root = SRC.parent
-    pkgs = [SRC / p for p in CORES] + [root / "ros_ws" / "src" / "f16_bringup"]
+    pkgs = [SRC / p for p in CORES] + [ROS_WS / "f16_bringup", ROS_WS / "f16_nodes"]
     missing = {}
     for pkg in pkgs:
         xml = (pkg / "package.xml").read_text()

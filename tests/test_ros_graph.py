@@ -17,8 +17,8 @@ pytest.importorskip("rclpy")
 
 from f16_bringup.bag import bag_counts, flight_signals, read_bag, sensor_latency  # noqa: E402
 from f16_bringup.graph import InProcessGraph  # noqa: E402
-from f16_plant.ros.node_util import STREAM_QOS
-from f16_plant.ros.topics import INJECT, SENSOR_TOPICS, named  # noqa: E402
+from f16_nodes.node_util import STREAM_QOS
+from f16_nodes.topics import INJECT, SENSOR_TOPICS, named  # noqa: E402
 from f16_sim.runner import run  # noqa: E402
 from f16_sim.scenario import SCENARIO_DIR, load_scenario  # noqa: E402
 from std_msgs.msg import String  # noqa: E402
@@ -244,7 +244,7 @@ def test_added_latency_shows_in_the_bag(tmp_path, domain_id):
 
 
 def test_topic_channels_share_rate_and_latency():
-    from f16_plant.ros.topics import check_topic_grouping
+    from f16_nodes.topics import check_topic_grouping
     from f16_plant.sensors import DEFAULT_CHANNELS, channels_with
 
     check_topic_grouping(DEFAULT_CHANNELS)
@@ -256,7 +256,7 @@ def test_bad_gain_schedule_refuses_to_start(tmp_path, ros_env):
     bad = tmp_path / "bad_schedule.yaml"
     bad.write_text("schema_version: 1\nunits: {}\n")
     p = subprocess.run(
-        [sys.executable, "-m", "f16_fcs.ros.controller_node", "--ros-args", "-p", f"schedule_file:={bad}"],
+        [sys.executable, "-m", "f16_nodes.controller_node", "--ros-args", "-p", f"schedule_file:={bad}"],
         env=ros_env,
         capture_output=True,
         text=True,
@@ -270,10 +270,10 @@ def test_bad_gain_schedule_refuses_to_start(tmp_path, ros_env):
 @pytest.mark.parametrize(
     "module",
     [
-        "f16_plant.ros.plant_node",
-        "f16_estimator.ros.estimator_node",
-        "f16_fcs.ros.controller_node",
-        "f16_sim.ros.scenario_node",
+        "f16_nodes.plant_node",
+        "f16_nodes.estimator_node",
+        "f16_nodes.controller_node",
+        "f16_nodes.scenario_node",
         "f16_bringup.recorder_node",
         "f16_bringup.launcher",
     ],
@@ -333,7 +333,7 @@ def test_a_bad_params_file_is_refused_by_name(tmp_path, ros_env, body, named):
     range and a malformed file each give one 'refusing to start' line naming it, and exit 2."""
     f = tmp_path / "controller.yaml"
     f.write_text("/**/controller:\n  ros__parameters:\n" + body)
-    p = subprocess.run([sys.executable, "-m", "f16_fcs.ros.controller_node", "--ros-args", "--params-file",
+    p = subprocess.run([sys.executable, "-m", "f16_nodes.controller_node", "--ros-args", "--params-file",
                         str(f)], env=ros_env, capture_output=True, text=True, timeout=120)
     assert p.returncode == 2, p.stderr
     refusals = [line for line in p.stderr.splitlines() if "refusing to start" in line]

@@ -190,7 +190,7 @@ def test_two_namespaced_flights_share_a_domain_without_mixing(tmp_path, domain_i
     topics and equals the offline runner bit for bit."""
     import threading
 
-    from f16_plant.ros.node_util import GLOBAL_TOPICS
+    from f16_nodes.node_util import GLOBAL_TOPICS
 
     launches = {ns: SilLaunch("sil_default", tmp_path / ns, domain_id=domain_id, namespace=ns)
                 for ns in ("f16a", "f16b")}

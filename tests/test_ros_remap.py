@@ -16,7 +16,7 @@ pytest.importorskip("rclpy")
 def test_a_remapped_plant_node_publishes_under_the_new_name(ros_env, domain_id):
     import rclpy
 
-    cmd = [sys.executable, "-m", "f16_plant.ros.plant_node", "--ros-args",
+    cmd = [sys.executable, "-m", "f16_nodes.plant_node", "--ros-args",
            "-r", "__ns:=/ac7", "-r", "sensors/imu:=imu_remapped"]
     p = subprocess.Popen(cmd, env=ros_env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     ctx = rclpy.Context()

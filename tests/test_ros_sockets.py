@@ -22,7 +22,7 @@ pytest.importorskip("rclpy")
 
 NODE = textwrap.dedent("""
     import sys, time
-    from f16_plant.ros.node_util import network_safe_env
+    from f16_nodes.node_util import network_safe_env
     network_safe_env()
     import rclpy
     from rclpy.node import Node

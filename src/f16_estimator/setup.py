@@ -20,5 +20,4 @@ setup(
     description="F-16 AoA estimation: complementary filter and vane monitor",
     license="Apache-2.0",
     tests_require=["pytest"],
-    entry_points={"console_scripts": ["estimator_node = f16_estimator.ros.estimator_node:run"]},
 )

@@ -20,5 +20,4 @@ setup(
     description="F-16 longitudinal FCS: gain-schedule contract and scheduled EMF control law",
     license="Apache-2.0",
     tests_require=["pytest"],
-    entry_points={"console_scripts": ["controller_node = f16_fcs.ros.controller_node:run"]},
 )

@@ -14,14 +14,8 @@
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-numba</exec_depend>
 
-  <exec_depend>rclpy</exec_depend>
-  <exec_depend>rosgraph_msgs</exec_depend>
-  <exec_depend>sensor_msgs</exec_depend>
-  <exec_depend>builtin_interfaces</exec_depend>
-  <exec_depend>rcl_interfaces</exec_depend>
 
   <exec_depend>python3-control</exec_depend>
-  <exec_depend>std_msgs</exec_depend>
   <exec_depend>python3-threadpoolctl</exec_depend>
   <test_depend>python3-pytest</test_depend>
 

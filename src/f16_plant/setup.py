@@ -10,7 +10,7 @@ setup(
     name=PACKAGE,
     version="0.1.0",
     packages=find_packages(exclude=["test"]),
-    package_data={PACKAGE: ["data/*.yaml", "data/f16_hifi_aero/*", "ros/*.xml"]},
+    package_data={PACKAGE: ["data/*.yaml", "data/f16_hifi_aero/*"]},
     data_files=[
         ("share/ament_index/resource_index/packages", [f"resource/{PACKAGE}"]),
         (f"share/{PACKAGE}", ["package.xml"]),
@@ -28,7 +28,6 @@ setup(
             "f16-trim = f16_plant.cli.trim_cli:main",
             "f16-linearize = f16_plant.cli.linearize_cli:main",
             "f16-open-loop = f16_plant.cli.open_loop:main",
-            "plant_node = f16_plant.ros.plant_node:run",
         ],
     },
 )

@@ -22,6 +22,5 @@ setup(
     tests_require=["pytest"],
     entry_points={"console_scripts": ["f16-scenario = f16_sim.cli.scenario_cli:main",
                                       "f16-aoa-eval = f16_sim.cli.aoa_eval_cli:main",
-                                      "f16-sweep = f16_sim.cli.sweep_cli:main",
-                                      "scenario_node = f16_sim.ros.scenario_node:run"]},
+                                      "f16-sweep = f16_sim.cli.sweep_cli:main"]},
 )

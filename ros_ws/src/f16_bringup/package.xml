@@ -13,6 +13,7 @@
   <exec_depend>f16_fcs</exec_depend>
   <exec_depend>f16_estimator</exec_depend>
   <exec_depend>f16_sim</exec_depend>
+  <exec_depend>f16_nodes</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-tqdm</exec_depend>
 

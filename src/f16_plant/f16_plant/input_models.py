@@ -69,7 +69,7 @@ class FaultSpec(Strict):
 
 
 class _Window(Strict):
-    """Sensor topics (their names are the ROS contract's, checked by ``f16_plant.ros.injection``)
+    """Sensor topics (their names are the ROS contract's, checked by ``f16_nodes.injection``)
     and a flight-time window [start_s, end_s)."""
 
     topics: list[str] = Field(default_factory=list)

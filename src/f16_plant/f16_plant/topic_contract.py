@@ -1,6 +1,6 @@
 """The sensor topics of the SIL graph as data, without ROS: names, channels, rates, units,
 frames and QoS (the ROS message types by name), and the grouping check. The plant node and the
-bag reader take them from ``f16_plant.ros.topics``; the offline runner's transport model
+bag reader take them from ``f16_nodes.topics``; the offline runner's transport model
 (``f16_plant.transport``) from here, so both fly one contract."""
 
 from __future__ import annotations

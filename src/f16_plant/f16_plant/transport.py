@@ -2,12 +2,12 @@
 latency on chosen sensor topics, in flight-time windows), each topic first in first out, and
 the flight computer's zero-order hold of the latest message of each topic. The plant node
 publishes what ``TransportLink`` releases and the FCS nodes read through ``SampleHold``
-(``f16_plant.ros.topics.SampleAssembler``); the offline runner flies the same two, so a loss
+(``f16_nodes.topics.SampleAssembler``); the offline runner flies the same two, so a loss
 window flies the same offline and in the graph (issue 12).
 
 Times are integer nanoseconds of ROS time (``now_ns``) next to the flight time ``t_s`` (s) the
 fault windows use. Transport settings: the flat ``TRANSPORT_FAULTS`` keys of
-``f16_plant.ros.injection`` (``loss_topics``, ``loss_probability``, ``loss_start_s``, ...).
+``f16_nodes.injection`` (``loss_topics``, ``loss_probability``, ``loss_start_s``, ...).
 """
 
 from __future__ import annotations

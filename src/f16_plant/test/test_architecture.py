@@ -1,4 +1,4 @@
-"""Architecture rules: the core never imports rclpy (only the adapters in f16_plant/ros/ do);
+"""Architecture rules: the core never imports rclpy (the ROS nodes live in ros_ws/src/f16_nodes);
 unit factors live only in units.py."""
 
 import re
@@ -8,8 +8,8 @@ PKG = Path(__file__).resolve().parents[1] / "f16_plant"
 
 
 def sources():
-    """The core modules (not the ROS adapters in ros/)."""
-    return sorted(p for p in PKG.rglob("*.py") if "ros" not in p.relative_to(PKG).parts[:-1])
+    """The core modules."""
+    return sorted(PKG.rglob("*.py"))
 
 
 def test_core_does_not_import_rclpy():

@@ -136,17 +136,3 @@ def test_no_shipped_scenario_leaves_the_aero_database_or_the_schedule_mach_range
             assert float(r["mach"].max()) <= 0.6 + 1e-9, name
     finally:
         logging.disable(logging.NOTSET)
-
-
-def test_scenario_faults_survive_the_injection_message():
-    """The scenario node sends a scenario's faults to the plant as /plant/inject YAML; the plant's
-    strict parser gives back exactly the scenario's faults (every shipped scenario)."""
-    from f16_plant.ros.injection import TRANSPORT_FAULTS, parse_injection
-    from f16_sim.ros.scenario_node import fault_injection
-
-    defaults = {k: v for k, (v, _) in TRANSPORT_FAULTS.items()}
-    flown = [n for n in shipped() if load_scenario(n).faults]
-    assert flown
-    for n in flown:
-        sc = load_scenario(n)
-        assert parse_injection(fault_injection(sc), (), defaults)[0] == sc.faults, n

@@ -7,11 +7,11 @@ schema_version: 1
 nodes:
   recorder:   {package: f16_bringup, executable: recorder_node, module: f16_bringup.recorder_node,
                params: params/recorder.yaml}
-  plant:      {package: f16_plant, executable: plant_node, module: f16_plant.ros.plant_node,
+  plant:      {package: f16_nodes, executable: plant_node, module: f16_nodes.plant_node,
                params: params/plant.yaml}
-  estimator:  {package: f16_estimator, executable: estimator_node, module: f16_estimator.ros.estimator_node,
+  estimator:  {package: f16_nodes, executable: estimator_node, module: f16_nodes.estimator_node,
                params: params/estimator.yaml}
-  controller: {package: f16_fcs, executable: controller_node, module: f16_fcs.ros.controller_node,
+  controller: {package: f16_nodes, executable: controller_node, module: f16_nodes.controller_node,
                params: params/controller.yaml}
-  scenario:   {package: f16_sim, executable: scenario_node, module: f16_sim.ros.scenario_node,
+  scenario:   {package: f16_nodes, executable: scenario_node, module: f16_nodes.scenario_node,
                params: params/scenario.yaml}

@@ -15,8 +15,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from f16_plant.ros.node_util import flight_topic
-from f16_plant.ros.topics import AOA, COMMAND, FCS_STATUS, FRAME, SENSOR, SENSOR_TOPICS, TRIM, TRUTH, decode
+from f16_nodes.node_util import flight_topic
+from f16_nodes.topics import AOA, COMMAND, FCS_STATUS, FRAME, SENSOR, SENSOR_TOPICS, TRIM, TRUTH, decode
 from f16_plant.sensors import CHANNEL_NAMES, IS_CH, SAMPLE_NAMES, assemble_sample
 from rosbags.highlevel import AnyReader
 

@@ -4,7 +4,7 @@ in-process graph (``InProcessGraph``) and ``sil.launch.py`` all build their node
 so the three fly the same graph. No rclpy here.
 
 Per-flight parameters, on top of each node's parameter file (``ros_ws/params``):
-- from the scenario (``f16_sim.ros.scenario_node.graph_settings``): the plant's initial
+- from the scenario (``f16_nodes.scenario_node.graph_settings``): the plant's initial
   condition, duration, step, sensor seed and noise; the controller's AoA source and gain scale;
   the estimator's settings; the scenario node's scenario;
 - from the flight: the plant's mode, the recorder's bag directory, the count and timing files
@@ -98,7 +98,7 @@ def plan(scenario: str | Path, out_dir: str | Path | None = None, *, mode: str =
     """The nodes of one flight in start order, with their per-flight parameters (module
     docstring). ``out_dir`` None: no count, timing or bag files (the recorder then needs its
     ``bag_dir`` in ``params``)."""
-    from f16_sim.ros.scenario_node import graph_settings
+    from f16_nodes.scenario_node import graph_settings
     from f16_sim.scenario import load_scenario
 
     specs = load_bringup(bringup or default_bringup())

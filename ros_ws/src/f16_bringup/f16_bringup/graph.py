@@ -9,11 +9,11 @@ import time
 from pathlib import Path
 
 import rclpy
-from f16_estimator.ros.estimator_node import EstimatorNode
-from f16_fcs.ros.controller_node import ControllerNode
-from f16_plant.ros.node_util import check_overrides, make_executor, network_safe_env
-from f16_plant.ros.plant_node import PlantNode
-from f16_sim.ros.scenario_node import ScenarioNode
+from f16_nodes.controller_node import ControllerNode
+from f16_nodes.estimator_node import EstimatorNode
+from f16_nodes.node_util import check_overrides, make_executor, network_safe_env
+from f16_nodes.plant_node import PlantNode
+from f16_nodes.scenario_node import ScenarioNode
 from rclpy.parameter import Parameter
 
 from f16_bringup.bringup import plan

@@ -74,7 +74,7 @@ class SilLaunch:
         self.specs = plan(scenario, self.out, mode=mode, record=record, bringup=bringup, params=params)
         self.bag = self.out / "bag"
         self.params = {n: dict(spec.overrides) for n, spec in self.specs.items()}
-        from f16_plant.ros.node_util import network_safe_env
+        from f16_nodes.node_util import network_safe_env
         from f16_plant.threads import THREAD_ENV
 
         self.env = network_safe_env(
@@ -177,8 +177,8 @@ class FlightMonitor:
 
     def __init__(self, domain_id: int, namespace: str = ""):
         import rclpy
-        from f16_plant.ros.node_util import STREAM_QOS, network_safe_env, relative
-        from f16_plant.ros.topics import FRAME, TRIM, ns_of, values_of
+        from f16_nodes.node_util import STREAM_QOS, network_safe_env, relative
+        from f16_nodes.topics import FRAME, TRIM, ns_of, values_of
         from sensor_msgs.msg import JointState
 
         os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
@@ -210,8 +210,8 @@ class FlightMonitor:
     def flight_in_progress(self, discovery_s: float = DISCOVERY_S) -> str:
         """After ``discovery_s`` of discovery: '' or who already flies in this domain and
         namespace (a node publishing its /plant/frame or /clock)."""
-        from f16_plant.ros.node_util import relative
-        from f16_plant.ros.topics import CLOCK, FRAME
+        from f16_nodes.node_util import relative
+        from f16_nodes.topics import CLOCK, FRAME
 
         end = time.monotonic() + discovery_s
         while time.monotonic() < end:

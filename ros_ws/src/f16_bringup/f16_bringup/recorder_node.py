@@ -20,7 +20,7 @@ import json
 from collections import Counter
 from pathlib import Path
 
-from f16_plant.ros.node_util import NodeStartError, declare, flight_topic, main
+from f16_nodes.node_util import NodeStartError, declare, flight_topic, main
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import deserialize_message

@@ -52,7 +52,7 @@ def counts_match(published: dict[str, int], in_bag: dict[str, int]) -> bool:
 
 
 def timing_lines(plant_stats: dict) -> list[str]:
-    """The wall-clock timing the plant measured (``f16_plant.ros.node_util.timing_stats``): frame
+    """The wall-clock timing the plant measured (``f16_nodes.node_util.timing_stats``): frame
     period and frame-tick-to-command latency, median / p99 / max in ms. In real-time mode these
     are the control loop's jitter and latency; in lockstep, how fast the graph ran."""
     rows = [("frame period (tick to tick)", "frame_interval"), ("frame tick to command", "command_latency")]

@@ -16,8 +16,6 @@ import math
 
 import numpy as np
 from builtin_interfaces.msg import Time
-from sensor_msgs.msg import FluidPressure, Imu, JointState
-
 from f16_plant.plant import OUTPUT_NAMES
 from f16_plant.sensors import DEFAULT_CHANNELS
 from f16_plant.state import STATE_NAMES
@@ -33,6 +31,7 @@ from f16_plant.topic_contract import (  # noqa: F401  (re-exported: the topic co
     check_topic_grouping,
 )
 from f16_plant.transport import SampleHold
+from sensor_msgs.msg import FluidPressure, Imu, JointState
 
 CLOCK = "/clock"
 FRAME = "/plant/frame"

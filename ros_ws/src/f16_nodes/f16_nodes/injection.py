@@ -31,7 +31,7 @@ def parse_faults(text: str, source: str = "parameter faults") -> tuple[Fault, ..
 
 
 def _known_topics(spec, source: str) -> None:
-    from f16_plant.ros.topics import SENSOR
+    from f16_nodes.topics import SENSOR
 
     bad = [t for t in spec.topics if t not in SENSOR]
     if bad:

@@ -5,8 +5,10 @@ import math
 import re
 
 import pytest
+
+pytest.importorskip("rclpy")
+from f16_nodes.injection import TRANSPORT_FAULTS, parse_faults, parse_injection, transport_settings
 from f16_plant.loading import InputError
-from f16_plant.ros.injection import TRANSPORT_FAULTS, parse_faults, parse_injection, transport_settings
 
 DEFAULTS = {k: v for k, (v, _) in TRANSPORT_FAULTS.items()}
 
@@ -55,3 +57,17 @@ def test_plant_parameters_are_checked_by_the_same_models():
         transport_settings(DEFAULTS | {"delay_topics": "/imu"})
     with pytest.raises(InputError, match=re.escape("parameter faults[0]: 'duration_s' = -1.0")):
         parse_faults("[{channel: q_rps, kind: dropout, start_s: 1.0, duration_s: -1.0}]")
+
+
+def test_scenario_faults_survive_the_injection_message():
+    """The scenario node sends a scenario's faults to the plant as /plant/inject YAML; the plant's
+    strict parser gives back exactly the scenario's faults (every shipped scenario)."""
+    from f16_nodes.scenario_node import fault_injection
+    from f16_sim.scenario import load_scenario, shipped
+
+    defaults = {k: v for k, (v, _) in TRANSPORT_FAULTS.items()}
+    flown = [n for n in shipped() if load_scenario(n).faults]
+    assert flown
+    for n in flown:
+        sc = load_scenario(n)
+        assert parse_injection(fault_injection(sc), (), defaults)[0] == sc.faults, n

@@ -22,8 +22,16 @@ import math
 import time
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from f16_plant.ros.node_util import LOG_QOS, STREAM_QOS, FrameNode, NodeStartError, declare, main
-from f16_plant.ros.topics import (
+from f16_fcs.fcs import DEFAULT_FCS, FlightControlSystem, PilotInput, load_fcs_config
+from f16_fcs.longitudinal import GAIN_SCALE_RANGE
+from f16_fcs.schedule import DEFAULT_SCHEDULE, load_schedule
+from f16_fcs.supervisor import Supervisor
+from f16_plant.transport import MAX_INPUT_AGE_S
+from rclpy.clock import Clock, ClockType
+from sensor_msgs.msg import JointState
+
+from f16_nodes.node_util import LOG_QOS, STREAM_QOS, FrameNode, NodeStartError, declare, main
+from f16_nodes.topics import (
     AOA,
     BODY_FRAME,
     COMMAND,
@@ -40,14 +48,6 @@ from f16_plant.ros.topics import (
     stamp,
     values_of,
 )
-from f16_plant.transport import MAX_INPUT_AGE_S
-from rclpy.clock import Clock, ClockType
-from sensor_msgs.msg import JointState
-
-from f16_fcs.fcs import DEFAULT_FCS, FlightControlSystem, PilotInput, load_fcs_config
-from f16_fcs.longitudinal import GAIN_SCALE_RANGE
-from f16_fcs.schedule import DEFAULT_SCHEDULE, load_schedule
-from f16_fcs.supervisor import Supervisor
 
 VANES = "/sensors/vanes"
 

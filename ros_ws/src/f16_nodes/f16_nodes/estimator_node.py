@@ -15,9 +15,13 @@ import math
 
 import yaml
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from f16_estimator.estimator import DEFAULT_ESTIMATOR, AoaEstimator, load_estimator_settings
 from f16_plant.params import nominal
-from f16_plant.ros.node_util import LOG_QOS, STREAM_QOS, FrameNode, NodeStartError, declare, main
-from f16_plant.ros.topics import (
+from f16_plant.transport import MAX_INPUT_AGE_S
+from sensor_msgs.msg import JointState
+
+from f16_nodes.node_util import LOG_QOS, STREAM_QOS, FrameNode, NodeStartError, declare, main
+from f16_nodes.topics import (
     AOA,
     AOA_NAMES,
     DIAGNOSTICS,
@@ -28,10 +32,6 @@ from f16_plant.ros.topics import (
     named,
     stamp,
 )
-from f16_plant.transport import MAX_INPUT_AGE_S
-from sensor_msgs.msg import JointState
-
-from f16_estimator.estimator import DEFAULT_ESTIMATOR, AoaEstimator, load_estimator_settings
 
 
 class EstimatorNode(FrameNode):

@@ -17,19 +17,22 @@ import math
 import time
 from pathlib import Path
 
+from f16_plant.command_ledger import CommandLedger
+from f16_plant.input_models import IC_RANGES, MAX_FLIGHT_S
+from f16_plant.sensors import DEFAULT_CHANNELS
+from f16_plant.simulation import WARMUP_S, PlantSimulation
+from f16_plant.transport import TransportLink
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 from std_msgs.msg import String
 
-from f16_plant.command_ledger import CommandLedger
-from f16_plant.input_models import IC_RANGES, MAX_FLIGHT_S
-from f16_plant.ros.injection import (
+from f16_nodes.injection import (
     TRANSPORT_FAULTS,
     parse_faults,
     parse_injection,
     transport_settings,
 )
-from f16_plant.ros.node_util import (
+from f16_nodes.node_util import (
     CLOCK_QOS,
     LOG_QOS,
     STREAM_QOS,
@@ -40,7 +43,7 @@ from f16_plant.ros.node_util import (
     declare,
     main,
 )
-from f16_plant.ros.topics import (
+from f16_nodes.topics import (
     CLOCK,
     COMMAND,
     COMMAND_NAMES,
@@ -61,9 +64,6 @@ from f16_plant.ros.topics import (
     stamp,
     values_of,
 )
-from f16_plant.sensors import DEFAULT_CHANNELS
-from f16_plant.simulation import WARMUP_S, PlantSimulation
-from f16_plant.transport import TransportLink
 
 LOCKSTEP_WAIT_LOG_S = 2.0   # a lockstep wait this long (wall s) is logged, once per second
 

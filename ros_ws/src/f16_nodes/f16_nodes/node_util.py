@@ -12,6 +12,7 @@ from collections import Counter
 from pathlib import Path
 
 import rclpy
+from f16_plant.threads import limit_math_threads
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy._rclpy_pybind11 import RCLError
 from rclpy.exceptions import InvalidParameterTypeException, InvalidParameterValueException
@@ -20,8 +21,7 @@ from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 
-from f16_plant.ros.topics import FRAME, TRIM, ns_of, values_of
-from f16_plant.threads import limit_math_threads
+from f16_nodes.topics import FRAME, TRIM, ns_of, values_of
 
 
 def _reliable(durability: DurabilityPolicy) -> QoSProfile:

@@ -14,13 +14,13 @@ from __future__ import annotations
 import numpy as np
 import yaml
 from f16_plant.input_models import FaultSpec
-from f16_plant.ros.node_util import STREAM_QOS, FrameNode, NodeStartError, declare, main
-from f16_plant.ros.topics import INJECT, PILOT, named
+from f16_sim.runner import pilot_inputs
+from f16_sim.scenario import ScenarioError, load_scenario
 from sensor_msgs.msg import JointState
 from std_msgs.msg import String
 
-from f16_sim.runner import pilot_inputs
-from f16_sim.scenario import ScenarioError, load_scenario
+from f16_nodes.node_util import STREAM_QOS, FrameNode, NodeStartError, declare, main
+from f16_nodes.topics import INJECT, PILOT, named
 
 
 def graph_settings(sc) -> dict[str, dict]:
