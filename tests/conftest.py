@@ -3,8 +3,11 @@ loopback-only network settings before any rclpy.init, subprocesses included."""
 
 from __future__ import annotations
 
+import fcntl
 import itertools
 import os
+import tempfile
+from pathlib import Path
 
 import pytest
 
@@ -16,14 +19,33 @@ try:
 except ImportError:  # the ROS wheels are not installed: the ROS tests skip themselves
     pass
 
-_BASE = (os.getpid() % 5) * 20  # a different block per pytest process, 20 IDs each
+_BASE = (os.getpid() % 5) * 20  # where this pytest process starts looking
 _IDS = itertools.count()
+LOCK_DIR = Path(tempfile.gettempdir()) / "f16_sil_domains"
 
 
 @pytest.fixture
-def domain_id() -> int:
-    """A fresh domain ID in 1..101 for this test."""
-    return 1 + (_BASE + next(_IDS) % 20) % 100
+def domain_id():
+    """A domain ID in 1..101 that no other test holds on this machine: each ID is claimed with an
+    exclusive lock on ``LOCK_DIR/<id>.lock`` for the test's duration, so two test sessions at once
+    (a shared machine, CI beside a developer's run) never fly in one domain."""
+    LOCK_DIR.mkdir(exist_ok=True)
+    start = next(_IDS)
+    for k in range(100):
+        did = 1 + (_BASE + start + k) % 100
+        f = open(LOCK_DIR / f"{did}.lock", "w")
+        try:
+            fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            f.close()
+            continue
+        try:
+            yield did
+        finally:
+            fcntl.flock(f, fcntl.LOCK_UN)
+            f.close()
+        return
+    raise RuntimeError(f"every ROS domain ID 1..100 is held by another test ({LOCK_DIR})")
 
 
 @pytest.fixture

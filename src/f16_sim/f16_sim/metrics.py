@@ -75,6 +75,7 @@ def run_metrics(r: RunResult, rate_limit_rad_s: float) -> dict:
         "elevator_saturated_fraction": float(np.mean(r["elevator_saturated"])),
         "nz_oscillation_growth": oscillation_growth(r["nz_g"], dt),
         "input_faults_frames": int(np.count_nonzero(r["input_faults"])),
+        "failsafe_frames": int(np.nansum(r.signals["failsafe"])) if "failsafe" in r.signals else 0,
         "wall_time_s": r.wall_time_s,
         "real_time_factor": float((t[-1] + dt) / r.wall_time_s) if r.wall_time_s > 0 else math.nan,
     }

@@ -143,3 +143,18 @@ def test_climb_through_cells_on_the_autothrottle(gs):
         assert alt.max() > node, node
         tc = t[np.argmax(alt >= node)]
         assert np.max(np.abs(hp[(t > tc - 1.5) & (t < tc + 1.5)])) < 0.05, node
+
+
+def test_a_scenario_transport_loss_holds_the_law_offline(gs):
+    """A scenario's transport fault flies offline (issue 12: the same link as the graph): the IMU
+    lost from 1.0 to 1.5 s; its newest sample (measured 0.975 s) is older than the 60 ms input age
+    from the 1.04 s frame, so the law holds its command on the 46 frames 1.04-1.49 s and re-engages."""
+    sc = scenario(4572.0, 152.4, [{"channel": "nz_cmd_g", "kind": "step", "start_s": 0.5, "amplitude": 0.3}],
+                  duration_s=3.0, transport={"loss": {"topics": ["/sensors/imu"], "probability": 1.0,
+                                                      "start_s": 1.0, "end_s": 1.5}})
+    r = run(sc, gs)
+    t, fs = r["t_s"], r["failsafe"] > 0
+    assert run_metrics(r, RATE)["failsafe_frames"] == 46
+    assert t[fs][0] == pytest.approx(1.04, abs=1e-9) and t[fs][-1] == pytest.approx(1.49, abs=1e-9)
+    assert np.ptp(r["elevator_cmd_rad"][fs]) == 0.0                 # held
+    assert not fs[t > 1.5].any()                                      # re-engaged

@@ -60,7 +60,7 @@ def main(argv: list[str] | None = None) -> int:
         table[sc.name] = run_metrics(r, rate)
     (args.out / "metrics.json").write_text(json.dumps(table, indent=1, default=float))
     cols = ["nz_min_g", "nz_max_g", "alpha_max_deg", "vt_min_mps", "vt_max_mps",
-            "elevator_rate_limited_longest_s", "nz_oscillation_growth", "real_time_factor"]
+            "elevator_rate_limited_longest_s", "nz_oscillation_growth", "failsafe_frames", "real_time_factor"]
     lines = ["| scenario | " + " | ".join(cols) + " | step metrics | aborted |",
              "|" + "---|" * (len(cols) + 3)]
     for name, m in table.items():
