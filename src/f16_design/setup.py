@@ -19,7 +19,7 @@ setup(
     maintainer_email="f16-sil@example.org",
     description="Offline F-16 longitudinal design: EMF synthesis model, LQRy, margins, schedule",
     license="Apache-2.0",
-    tests_require=["pytest"],
+    extras_require={"test": ["pytest"]},      # colcon test runs pytest when it is declared here
     entry_points={"console_scripts": ["f16-design = f16_design.cli.design_cli:main",
                                     "f16-clear = f16_design.cli.clear_cli:main"]},
 )

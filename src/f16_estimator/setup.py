@@ -19,5 +19,5 @@ setup(
     maintainer_email="f16-sil@example.org",
     description="F-16 AoA estimation: complementary filter and vane monitor",
     license="Apache-2.0",
-    tests_require=["pytest"],
+    extras_require={"test": ["pytest"]},      # colcon test runs pytest when it is declared here
 )

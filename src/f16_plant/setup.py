@@ -22,7 +22,7 @@ setup(
     maintainer_email="f16-sil@example.org",
     description="Nonlinear 6-DOF F-16 plant core: aero, engine, atmosphere, trim, linearisation",
     license="Apache-2.0",
-    tests_require=["pytest"],
+    extras_require={"test": ["pytest"]},      # colcon test runs pytest when it is declared here
     entry_points={
         "console_scripts": [
             "f16-trim = f16_plant.cli.trim_cli:main",

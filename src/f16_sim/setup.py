@@ -19,7 +19,7 @@ setup(
     maintainer_email="f16-sil@example.org",
     description="F-16 SIL offline closed-loop scenario runner",
     license="Apache-2.0",
-    tests_require=["pytest"],
+    extras_require={"test": ["pytest"]},      # colcon test runs pytest when it is declared here
     entry_points={"console_scripts": ["f16-scenario = f16_sim.cli.scenario_cli:main",
                                       "f16-aoa-eval = f16_sim.cli.aoa_eval_cli:main",
                                       "f16-sweep = f16_sim.cli.sweep_cli:main"]},

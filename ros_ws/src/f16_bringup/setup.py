@@ -23,7 +23,7 @@ setup(
     maintainer_email="f16-sil@example.org",
     description="F-16 SIL bring-up: recorder node (rosbag2 MCAP), multi-process launcher, bag reader, report",
     license="Apache-2.0",
-    tests_require=["pytest"],
+    extras_require={"test": ["pytest"]},      # colcon test runs pytest when it is declared here
     entry_points={"console_scripts": ["recorder_node = f16_bringup.recorder_node:run",
                                       "f16-sil = f16_bringup.launcher:main"]},
 )

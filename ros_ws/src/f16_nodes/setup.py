@@ -19,7 +19,7 @@ setup(
     maintainer_email="f16-sil@example.org",
     description="F-16 SIL nodes: plant, AoA estimator, controller and scenario on one frame-synced base",
     license="Apache-2.0",
-    tests_require=["pytest"],
+    extras_require={"test": ["pytest"]},      # colcon test runs pytest when it is declared here
     entry_points={"console_scripts": ["plant_node = f16_nodes.plant_node:run",
                                       "estimator_node = f16_nodes.estimator_node:run",
                                       "controller_node = f16_nodes.controller_node:run",

@@ -6,11 +6,14 @@ import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import pytest
 
+CLEARANCE = Path(__file__).resolve().parents[3] / "docs/clearance/clearance.csv"   # from any cwd
 JOBS = {
-    "f16-sweep": ["f16_sim.cli.sweep_cli", "--jobs", "1", "--quiet", "--out", "{tmp}/sweep"],
+    "f16-sweep": ["f16_sim.cli.sweep_cli", "--jobs", "1", "--quiet", "--out", "{tmp}/sweep", "--clearance",
+                  str(CLEARANCE)],
     "f16-design": ["f16_design.cli.design_cli", "--jobs", "1", "--quiet", "--no-report", "--schedule",
                    "{tmp}/gs.yaml"],
 }
