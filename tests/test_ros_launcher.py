@@ -61,6 +61,25 @@ def test_launcher_flies_the_default_scenario(tmp_path, ros_env, domain_id):
         np.testing.assert_allclose(sig[k], r[k], rtol=1e-9, atol=0, err_msg=k)  # lockstep: deterministic
 
 
+def _kill_and_restart(tmp_path, domain_id, node: str):
+    """Fly sil_default, SIGKILL ``node`` at 2.5 s of flight and restart it 3.5 s (wall) later;
+    the flight must finish (the plant exits 0). Returns the launch and the kill time (s)."""
+    launch = SilLaunch("sil_default", tmp_path / "sil", domain_id=domain_id)
+    state = {"killed": None}
+
+    def hook(lc, mon):
+        if state["killed"] is None and mon.t_s >= 2.5:
+            lc.kill(node, signal.SIGKILL)
+            state["killed"] = mon.t_s
+            time.sleep(3.5)
+            lc.restart(node)
+
+    res = fly(launch, timeout_s=900, progress=False, hook=hook)
+    assert res["error"] == "" and state["killed"] is not None
+    assert res["exit"]["plant"] == 0
+    return launch, state
+
+
 @pytest.mark.slow
 def test_controller_killed_and_restarted_mid_flight(tmp_path, domain_id):
     """SIGKILL the controller at 2.5 s (steady 1.5 g), restart it 3.5 s (wall) later (the plant
@@ -73,19 +92,7 @@ def test_controller_killed_and_restarted_mid_flight(tmp_path, domain_id):
     0.28-0.38 g off the uninterrupted flight at most (the re-captured references). Bounds: Nz
     within 0.5 g of the uninterrupted flight over the second after the restart and within 1 g
     over 3 s (the step itself is printed, not bounded: the law's rate limit caps it at 0.6 deg)."""
-    launch = SilLaunch("sil_default", tmp_path / "sil", domain_id=domain_id)
-    state = {"killed": None}
-
-    def hook(lc, mon):
-        if state["killed"] is None and mon.t_s >= 2.5:
-            lc.kill("controller", signal.SIGKILL)
-            state["killed"] = mon.t_s
-            time.sleep(3.5)
-            lc.restart("controller")
-
-    res = fly(launch, timeout_s=900, progress=False, hook=hook)
-    assert res["error"] == "" and state["killed"] is not None
-    assert res["exit"]["plant"] == 0
+    launch, state = _kill_and_restart(tmp_path, domain_id, "controller")
     s, r = flight_signals(read_bag(launch.bag)), run(load_scenario("sil_default"))
     t = s["t_s"]
     k = int(np.argmax(t >= state["killed"]))
@@ -116,19 +123,7 @@ def test_estimator_killed_and_restarted_mid_flight(tmp_path, domain_id):
     of Nz difference); after the vane fails, the restarted filter (6 s old instead of 8.8 s) takes
     over and meets the AoA requirement (measured 0.0124 deg from the uninterrupted AoA, 0.0014 g
     of Nz)."""
-    launch = SilLaunch("sil_default", tmp_path / "sil", domain_id=domain_id)
-    state = {"killed": None}
-
-    def hook(lc, mon):
-        if state["killed"] is None and mon.t_s >= 2.5:
-            lc.kill("estimator", signal.SIGKILL)
-            state["killed"] = mon.t_s
-            time.sleep(3.5)
-            lc.restart("estimator")
-
-    res = fly(launch, timeout_s=900, progress=False, hook=hook)
-    assert res["error"] == "" and state["killed"] is not None
-    assert res["exit"]["plant"] == 0
+    launch, state = _kill_and_restart(tmp_path, domain_id, "estimator")
     s, r = flight_signals(read_bag(launch.bag)), run(load_scenario("sil_default"))
     t = s["t_s"]
     assert len(t) == 1600 and np.all(np.isfinite(s["nz_g"]))

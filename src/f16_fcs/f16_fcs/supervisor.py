@@ -41,6 +41,15 @@ class FrameOut:
     reengaged: bool
 
 
+VANES = "/sensors/vanes"   # the AoA / sideslip vane topic (f16_plant.topic_contract)
+
+
+def lost_inputs(stale_topics: list[str], *, use_estimator: bool) -> list[str]:
+    """The inputs the law has lost, from the sensor topics whose newest sample is too old: all of
+    them, except the vanes when the law flies the estimator's AoA (it does not need them)."""
+    return [t for t in stale_topics if not (use_estimator and t == VANES)]
+
+
 class Supervisor:
     def __init__(self, fcs: FlightControlSystem, *, trim_elevator_rad: float, trim_throttle: float,
                  use_estimator: bool):

@@ -100,3 +100,13 @@ def test_pilot_input_from_message_values():
         PilotInput.from_values({"nz_cmd_g": 0.5, "throttle": math.nan})
     with pytest.raises(ValueError, match="no nz_cmd_g"):
         PilotInput.from_values({"throttle": 0.3})
+
+
+def test_with_the_estimator_only_the_vanes_are_not_a_lost_input():
+    from f16_fcs.supervisor import VANES, lost_inputs
+    from f16_plant.topic_contract import SENSOR
+
+    assert VANES in SENSOR                                   # the contract's name
+    stale = ["/sensors/vanes", "/sensors/imu"]
+    assert lost_inputs(stale, use_estimator=True) == ["/sensors/imu"]
+    assert lost_inputs(stale, use_estimator=False) == stale

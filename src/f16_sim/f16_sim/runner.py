@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from f16_fcs.fcs import FlightControlSystem, PilotInput
 from f16_fcs.schedule import GainSchedule
-from f16_fcs.supervisor import Supervisor
+from f16_fcs.supervisor import Supervisor, lost_inputs
 from f16_plant.plant import OUTPUT_NAMES
 from f16_plant.sensors import SAMPLE_NAMES
 from f16_plant.simulation import TRANSPORT_S, WARMUP_S, PlantSimulation
@@ -26,7 +26,6 @@ from f16_plant.transport import MAX_INPUT_AGE_S, SampleHold, TransportLink
 
 from f16_sim.scenario import Scenario
 
-VANES = "/sensors/vanes"   # with the estimator the law does not need the vanes (it flies its AoA)
 __all__ = ["RECORD_EXTRA", "TRANSPORT_S", "RunResult", "run", "pilot_inputs"]
 RECORD_EXTRA = ("t_s", "nz_cmd_g", "nz_target_g", "throttle_cmd", "elevator_cmd_rad", "aileron_cmd_rad",
                 "rudder_cmd_rad", "input_faults", "elevator_saturated", "autothrottle_on", "nz_cmd_limited_g",
@@ -97,7 +96,7 @@ def run(sc: Scenario, schedule: GainSchedule | None = None, *, progress=None) ->
             sample = hold.sample(stale)
             eo = est.step(sample) if est is not None else None
             pilot = pilots(j)
-            lost = [n for n in stale if not (est is not None and n == VANES)]
+            lost = lost_inputs(stale, use_estimator=est is not None)
             out = sup.frame(t, sample, lost, pilot, eo.alpha_used_rad if eo is not None else math.nan)
             sim.command(t, out.command)
             rec_y[j], rec_x[j], rec_s[j] = sim.y, sim.x, sim.sensors.sample()   # meas_*: as measured

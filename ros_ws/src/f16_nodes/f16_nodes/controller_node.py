@@ -25,7 +25,7 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from f16_fcs.fcs import DEFAULT_FCS, FlightControlSystem, PilotInput, load_fcs_config
 from f16_fcs.longitudinal import GAIN_SCALE_RANGE
 from f16_fcs.schedule import DEFAULT_SCHEDULE, load_schedule
-from f16_fcs.supervisor import Supervisor
+from f16_fcs.supervisor import Supervisor, lost_inputs
 from f16_plant.transport import MAX_INPUT_AGE_S
 from rclpy.clock import Clock, ClockType
 from sensor_msgs.msg import JointState
@@ -48,8 +48,6 @@ from f16_nodes.topics import (
     stamp,
     values_of,
 )
-
-VANES = "/sensors/vanes"
 
 
 class ControllerNode(FrameNode):
@@ -165,7 +163,7 @@ class ControllerNode(FrameNode):
 
     def on_frame(self, now: int) -> None:
         stale = self.asm.stale(now, self.max_age_s)
-        lost = [t for t in stale if not (self.use_est and t == VANES)]
+        lost = lost_inputs(stale, use_estimator=self.use_est)
         if self.use_est and self.aoa[0] < now - round(self.max_age_s * 1e9):
             lost.append(AOA)
         pilot = self.pilot[1] or PilotInput(throttle=self.trim["throttle"])
