@@ -119,6 +119,25 @@ def test_readme_topic_table_is_the_topic_contract():
     assert topic_table_markdown() in (SRC.parent / "README.md").read_text()
 
 
+def test_the_topic_table_names_the_qos_the_nodes_use():
+    """Issue 12 (item 7): the QoS the table documents is the nodes' profile (reliability,
+    durability, depth), for the streams, the latched trim and the best-effort sensor option."""
+    import pytest
+
+    pytest.importorskip("rclpy")
+    from f16_nodes import node_util as nu
+    from f16_plant.topic_contract import LATCHED_QOS_TEXT, SENSOR_QOS_TEXT, STREAM_QOS_TEXT
+
+    def text(q) -> str:
+        words = [x.name.lower().replace("_", " ") for x in (q.reliability, q.durability)]
+        return f"{words[0]}, {words[1]}, depth {q.depth}"
+
+    assert STREAM_QOS_TEXT == text(nu.STREAM_QOS)
+    assert LATCHED_QOS_TEXT == text(nu.LATCHED_QOS) + " (latched)"
+    assert SENSOR_QOS_TEXT.endswith("best_effort: " + text(nu.SENSOR_BEST_EFFORT_QOS))
+    assert nu.SENSOR_QOS_CHOICES["reliable"] is nu.STREAM_QOS
+
+
 ROSDEP_KEYS = {  # import name -> the rosdep key a package.xml declares for it
     "numpy": "python3-numpy", "scipy": "python3-scipy", "yaml": "python3-yaml",
     "matplotlib": "python3-matplotlib", "numba": "python3-numba", "tqdm": "python3-tqdm",

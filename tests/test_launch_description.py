@@ -65,8 +65,10 @@ def test_the_launch_file_builds_the_graph_f16_sil_flies(described, tmp_path):
     from f16_bringup.launcher import SilLaunch
 
     args, build = described
-    assert args == {"scenario": "sil_default", "out": "out/sil/launch", "mode": "lockstep"}
-    actions = build({"scenario": "nz_step_aft_cg", "out": str(tmp_path), "mode": "lockstep"})
+    assert args == {"scenario": "sil_default", "out": "out/sil/launch", "mode": "lockstep",
+                    "sensor_qos": "reliable"}
+    actions = build({"scenario": "nz_step_aft_cg", "out": str(tmp_path), "mode": "lockstep",
+                     "sensor_qos": "reliable"})
     nodes = [a for a in actions if type(a).__name__ == "Node"]
     sil = SilLaunch("nz_step_aft_cg", tmp_path, domain_id=7)
     assert [n.kwargs["name"] for n in nodes] == list(sil.specs)
@@ -99,3 +101,20 @@ def test_the_in_process_graph_has_the_parameters_of_f16_sil(tmp_path):
         want = {k: v for k, v in (s.file_parameters() | s.overrides).items()
                 if k not in ("counts_file", "stats_file")}
         assert mem[name].file_parameters() | mem[name].overrides == want, name
+
+
+def test_best_effort_sensor_streams_are_for_real_time_mode_only(tmp_path):
+    """Issue 12 (item 7): the sensor-data (best-effort) profile on /sensors/* can be asked for in
+    real-time mode, where the plant, the estimator and the controller all get it; lockstep,
+    which needs every sample, refuses it by name, as does an unknown profile."""
+    from f16_bringup.bringup import plan
+    from f16_plant.loading import InputError
+
+    rt = plan("sil_default", tmp_path, mode="realtime", sensor_qos="best_effort")
+    assert {n for n, s in rt.items() if s.overrides.get("sensor_qos") == "best_effort"} == {
+        "plant", "estimator", "controller"}
+    assert plan("sil_default", tmp_path)["plant"].overrides["sensor_qos"] == "reliable"
+    with pytest.raises(InputError, match="best_effort is for real-time mode, not lockstep"):
+        plan("sil_default", tmp_path, sensor_qos="best_effort")
+    with pytest.raises(InputError, match="'fast'"):
+        plan("sil_default", tmp_path, mode="realtime", sensor_qos="fast")

@@ -318,6 +318,8 @@ def test_the_bag_carries_qos_and_type_hashes(sil_default):
     assert trim.durability == QosDurability.TRANSIENT_LOCAL and trim.reliability == QosReliability.RELIABLE
     imu = conns["/sensors/imu"].ext.offered_qos_profiles[0]   # history / depth: not in DDS discovery
     assert imu.reliability == QosReliability.RELIABLE
+    for topic in ("/truth/state", "/diagnostics", "/clock"):             # logs: volatile
+        assert conns[topic].ext.offered_qos_profiles[0].durability == QosDurability.VOLATILE, topic
 
 
 @pytest.mark.slow

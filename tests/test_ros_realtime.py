@@ -1,7 +1,8 @@
 """Real-time mode end to end (issue 13, item 7): the plant paces on the wall clock, and the
 summary tells the truth about the flight whatever the machine's load (no wall-clock deadline
 is asserted): every command the controller sent is accounted for, the timing statistics are
-reported, and a flight that did not fly the law exits 1 naming why."""
+reported, and a flight that did not fly the law exits 1 naming why. The sensor streams fly the
+best-effort sensor-data profile (issue 12, item 7)."""
 
 from __future__ import annotations
 
@@ -29,10 +30,17 @@ def test_a_real_time_flight_accounts_for_every_command(tmp_path, ros_env, domain
     sc.write_text(yaml.safe_dump(d))
     out = tmp_path / "out"
     p = subprocess.run([sys.executable, "-m", "f16_bringup.launcher", str(sc), "--mode", "realtime",
-                        "--quiet", "--domain-id", str(domain_id), "--out", str(out)],
+                        "--sensor-qos", "best_effort", "--quiet", "--domain-id", str(domain_id),
+                        "--out", str(out)],
                        env=ros_env, capture_output=True, text=True, timeout=600)
     assert p.returncode in (0, 1), p.stdout[-3000:] + p.stderr[-3000:]
     assert "Traceback" not in p.stderr
+    from rosbags.highlevel import AnyReader
+    from rosbags.interfaces import QosDurability, QosReliability
+
+    with AnyReader([out / "bag"]) as r:             # the sensor-data profile, as asked for
+        imu = next(c for c in r.connections if c.topic == "/sensors/imu").ext.offered_qos_profiles[0]
+    assert (imu.reliability, imu.durability) == (QosReliability.BEST_EFFORT, QosDurability.VOLATILE)
     plant = json.loads((out / "counts" / "plant_timing.json").read_text())
     sent = json.loads((out / "counts" / "controller.json").read_text())["/fcs/actuator_cmd"]
     assert plant["frames"] == 400                                   # 4 s of 10 ms frames

@@ -28,7 +28,9 @@ class Topic:
     channels: tuple[str, ...] = ()  # sensor-sample channels carried (sensor topics)
 
 
-STREAM_QOS_TEXT = "reliable, transient local, depth 100"   # node_util.STREAM_QOS, as the table says
+STREAM_QOS_TEXT = "reliable, transient local, depth 10"   # node_util.STREAM_QOS, as the table says
+SENSOR_QOS_TEXT = STREAM_QOS_TEXT + "; realtime with sensor_qos best_effort: best effort, volatile, depth 10"
+LATCHED_QOS_TEXT = "reliable, transient local, depth 1 (latched)"   # node_util.LATCHED_QOS
 SENSOR_TOPICS: tuple[Topic, ...] = (
     Topic(
         "/sensors/imu",
@@ -36,7 +38,7 @@ SENSOR_TOPICS: tuple[Topic, ...] = (
         "200 Hz",
         "rad/s; m/s^2 (specific force at the IMU)",
         BODY_FRAME,
-        STREAM_QOS_TEXT,
+        SENSOR_QOS_TEXT,
         "gyros p, q, r and accelerometers fx, fy, fz; no orientation (covariance[0] = -1)",
         ("p_rps", "q_rps", "r_rps", "fx_mps2", "fy_mps2", "fz_mps2"),
     ),
@@ -46,7 +48,7 @@ SENSOR_TOPICS: tuple[Topic, ...] = (
         "100 Hz",
         "rad",
         BODY_FRAME,
-        STREAM_QOS_TEXT,
+        SENSOR_QOS_TEXT,
         "INS Euler angles of the FRD body frame from NED (3-2-1): phi_rad, theta_rad, psi_rad",
         ("phi_rad", "theta_rad", "psi_rad"),
     ),
@@ -56,7 +58,7 @@ SENSOR_TOPICS: tuple[Topic, ...] = (
         "100 Hz",
         "Pa",
         BODY_FRAME,
-        STREAM_QOS_TEXT,
+        SENSOR_QOS_TEXT,
         "static pressure ps",
         ("ps_pa",),
     ),
@@ -66,7 +68,7 @@ SENSOR_TOPICS: tuple[Topic, ...] = (
         "100 Hz",
         "Pa",
         BODY_FRAME,
-        STREAM_QOS_TEXT,
+        SENSOR_QOS_TEXT,
         "dynamic pressure qbar",
         ("qbar_pa",),
     ),
@@ -76,7 +78,7 @@ SENSOR_TOPICS: tuple[Topic, ...] = (
         "100 Hz",
         "m/s, 1, m",
         WIND_FRAME,
-        STREAM_QOS_TEXT,
+        SENSOR_QOS_TEXT,
         "air-data computer: vt_mps, mach, alt_m (pressure altitude)",
         ("vt_mps", "mach", "alt_m"),
     ),
@@ -86,7 +88,7 @@ SENSOR_TOPICS: tuple[Topic, ...] = (
         "100 Hz",
         "rad",
         WIND_FRAME,
-        STREAM_QOS_TEXT,
+        SENSOR_QOS_TEXT,
         "AoA and sideslip vanes: alpha_rad, beta_rad",
         ("alpha_rad", "beta_rad"),
     ),
@@ -96,7 +98,7 @@ SENSOR_TOPICS: tuple[Topic, ...] = (
         "100 Hz",
         "rad",
         BODY_FRAME,
-        STREAM_QOS_TEXT,
+        SENSOR_QOS_TEXT,
         "surface position transducers: elevator_rad, lef_rad",
         ("elevator_rad", "lef_rad"),
     ),

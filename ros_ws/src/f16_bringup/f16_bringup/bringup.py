@@ -22,9 +22,11 @@ from typing import Literal
 
 import yaml
 from f16_plant.loading import InputError, Strict, load
+from f16_plant.topic_contract import SENSOR_TOPICS
 from pydantic import Field
 
-UNRECORDED_READY = "/plant/frame:estimator+controller+scenario"
+UNRECORDED_READY = ",".join(["/plant/frame:estimator+controller+scenario"]
+                            + [f"{t.name}:estimator+controller" for t in SENSOR_TOPICS])
 
 
 def default_bringup() -> Path:
@@ -93,11 +95,12 @@ def load_bringup(path: str | Path) -> dict[str, NodeSpec]:
 
 
 def plan(scenario: str | Path, out_dir: str | Path | None = None, *, mode: str = "lockstep",
-         record: bool = True, bringup: str | Path | None = None, params: dict | None = None
-         ) -> dict[str, NodeSpec]:
+         record: bool = True, bringup: str | Path | None = None, params: dict | None = None,
+         sensor_qos: str = "reliable") -> dict[str, NodeSpec]:
     """The nodes of one flight in start order, with their per-flight parameters (module
     docstring). ``out_dir`` None: no count, timing or bag files (the recorder then needs its
-    ``bag_dir`` in ``params``)."""
+    ``bag_dir`` in ``params``). ``sensor_qos`` best_effort (the sensor-data profile on the
+    /sensors/* streams) is for real-time mode only: lockstep needs every sample."""
     from f16_nodes.scenario_node import graph_settings
     from f16_sim.scenario import load_scenario
 
@@ -113,6 +116,13 @@ def plan(scenario: str | Path, out_dir: str | Path | None = None, *, mode: str =
         if record:
             over["recorder"]["bag_dir"] = str(out / "bag")
     over["plant"]["mode"] = mode
+    if sensor_qos not in ("reliable", "best_effort"):
+        raise InputError(f"sensor QoS {sensor_qos!r}: expected reliable or best_effort")
+    if sensor_qos == "best_effort" and mode != "realtime":
+        raise InputError(f"sensor QoS best_effort is for real-time mode, not {mode}: lockstep needs "
+                         "every sample")
+    for n in ("plant", "estimator", "controller"):
+        over[n]["sensor_qos"] = sensor_qos
     over["scenario"]["scenario"] = str(scenario)
     if not record:
         over["plant"]["ready_subscriptions"] = UNRECORDED_READY

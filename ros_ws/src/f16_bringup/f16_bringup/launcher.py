@@ -65,13 +65,15 @@ class SilLaunch:
         bringup: str | Path | None = None,
         params: dict | None = None,
         namespace: str = "",
+        sensor_qos: str = "reliable",
     ):
         self.scenario, self.out = scenario, Path(out_dir)
         self.namespace = check_namespace(namespace)
         self.domain_id = random.randint(1, 101) if domain_id is None else domain_id
         if not 1 <= self.domain_id <= 101:
             raise ValueError(f"domain ID must be in 1..101, got {self.domain_id}")
-        self.specs = plan(scenario, self.out, mode=mode, record=record, bringup=bringup, params=params)
+        self.specs = plan(scenario, self.out, mode=mode, record=record, bringup=bringup, params=params,
+                          sensor_qos=sensor_qos)
         self.bag = self.out / "bag"
         self.params = {n: dict(spec.overrides) for n, spec in self.specs.items()}
         from f16_nodes.node_util import network_safe_env
@@ -177,7 +179,7 @@ class FlightMonitor:
 
     def __init__(self, domain_id: int, namespace: str = ""):
         import rclpy
-        from f16_nodes.node_util import STREAM_QOS, network_safe_env, relative
+        from f16_nodes.node_util import LATCHED_QOS, network_safe_env, relative
         from f16_nodes.topics import FRAME, TRIM, ns_of, values_of
         from sensor_msgs.msg import JointState
 
@@ -192,7 +194,7 @@ class FlightMonitor:
             d = values_of(m)
             self.duration_s, self.warm = d["duration_s"], d["warmup_s"]
 
-        self.node.create_subscription(JointState, relative(TRIM), on_trim, STREAM_QOS)
+        self.node.create_subscription(JointState, relative(TRIM), on_trim, LATCHED_QOS)
         self.node.create_subscription(
             JointState,
             relative(FRAME),
@@ -303,6 +305,13 @@ def parser() -> argparse.ArgumentParser:
         default="lockstep",
         help="plant timing (default: %(default)s)",
     )
+    ap.add_argument(
+        "--sensor-qos",
+        choices=("reliable", "best_effort"),
+        default="reliable",
+        help="QoS of the /sensors/* streams; best_effort (the sensor-data profile) in realtime mode only "
+        "(default: %(default)s)",
+    )
     ap.add_argument("--domain-id", type=int, default=None, help="ROS_DOMAIN_ID 1..101 (default: random)")
     ap.add_argument(
         "--namespace",
@@ -355,6 +364,7 @@ def main(argv: list[str] | None = None) -> int:
             bringup=args.bringup,
             params=params,
             namespace=args.namespace,
+            sensor_qos=args.sensor_qos,
         )
     except (ScenarioError, ValueError) as e:
         print(f"f16-sil: {e}", file=sys.stderr)

@@ -22,8 +22,9 @@ def nodes(context, *args, **kwargs):
     scenario = LaunchConfiguration("scenario").perform(context)
     out = LaunchConfiguration("out").perform(context)
     mode = LaunchConfiguration("mode").perform(context)
+    sensor_qos = LaunchConfiguration("sensor_qos").perform(context)
     actions = []
-    for name, spec in plan(scenario, out, mode=mode).items():
+    for name, spec in plan(scenario, out, mode=mode, sensor_qos=sensor_qos).items():
         node = Node(package=spec.package, executable=spec.executable, name=name,
                     parameters=[str(spec.params), spec.overrides], additional_env=NETWORK)
         actions.append(node)
@@ -38,5 +39,7 @@ def generate_launch_description() -> LaunchDescription:
         DeclareLaunchArgument("scenario", default_value="sil_default", description="scenario name or file"),
         DeclareLaunchArgument("out", default_value="out/sil/launch", description="output directory"),
         DeclareLaunchArgument("mode", default_value="lockstep", description="lockstep | realtime"),
+        DeclareLaunchArgument("sensor_qos", default_value="reliable",
+                              description="/sensors/* QoS: reliable | best_effort (realtime only)"),
         OpaqueFunction(function=nodes),
     ])

@@ -71,10 +71,10 @@ class ControllerNode(FrameNode):
             self.schedule, self.cfg = load_schedule(sched), load_fcs_config(conf)
         except (ValueError, OSError) as e:
             raise NodeStartError(f"{e}") from None
-        self.asm = SampleAssembler()
+        self.asm, sensor_qos = SampleAssembler(), self.sensor_qos()
         for t in SENSOR_TOPICS:
             self.create_subscription(
-                MSG_TYPES[t.type], t.name, lambda m, n=t.name: self._on_sensor(n, m), STREAM_QOS
+                MSG_TYPES[t.type], t.name, lambda m, n=t.name: self._on_sensor(n, m), sensor_qos
             )
         self.create_subscription(JointState, PILOT, self._on_pilot, STREAM_QOS)
         self.create_subscription(JointState, AOA, self._on_aoa, STREAM_QOS)

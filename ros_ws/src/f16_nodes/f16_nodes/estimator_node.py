@@ -45,10 +45,10 @@ class EstimatorNode(FrameNode):
             self, "max_age_s", MAX_INPUT_AGE_S, "older sensor topics count as dropped out (s)", lo=0.0,
             hi=10.0
         )
-        self.asm = SampleAssembler()
+        self.asm, sensor_qos = SampleAssembler(), self.sensor_qos()
         for t in SENSOR_TOPICS:
             self.create_subscription(
-                MSG_TYPES[t.type], t.name, lambda m, n=t.name: self._on_sensor(n, m), STREAM_QOS
+                MSG_TYPES[t.type], t.name, lambda m, n=t.name: self._on_sensor(n, m), sensor_qos
             )
         self.start_frames()
         self.publisher(JointState, AOA, STREAM_QOS)

@@ -24,24 +24,30 @@ from sensor_msgs.msg import JointState
 from f16_nodes.topics import FRAME, TRIM, ns_of, values_of
 
 
-def _reliable(durability: DurabilityPolicy) -> QoSProfile:
-    return QoSProfile(
-        history=HistoryPolicy.KEEP_LAST,
-        depth=100,
-        reliability=ReliabilityPolicy.RELIABLE,
-        durability=durability,
-    )
+def _profile(reliability: ReliabilityPolicy, durability: DurabilityPolicy, depth: int) -> QoSProfile:
+    return QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=depth, reliability=reliability,
+                      durability=durability)
 
 
-# Streams: reliable + transient-local (a late or restarted node gets the recent history; tools
-# subscribing best-effort / volatile, like SensorDataQoS, are compatible); depth 100 rides out
-# stalls of a slow subscriber such as the recorder.
-STREAM_QOS = _reliable(DurabilityPolicy.TRANSIENT_LOCAL)
+# Streams: reliable, transient local, depth 10 (issue 12, item 7; was depth 100). Lockstep needs
+# every message, so the streams are reliable. The short transient-local history (at most 50 ms
+# of a 200 Hz stream) is the frame's inputs for a node that restarts while the plant waits for
+# that frame's command: with volatile streams a restarted controller never saw the pending
+# frame's samples and the lockstep flight hung (measured, test_controller_killed_and_restarted).
+# The plant starts the flight once the recorder and the flight computer have subscribed to each
+# stream (ready_subscriptions); the subscribers keep deeper histories (the recorder 1000).
+STREAM_QOS = _profile(ReliabilityPolicy.RELIABLE, DurabilityPolicy.TRANSIENT_LOCAL, 10)
+# The sensor streams in real-time mode with ``sensor_qos: best_effort``: the sensor-data profile
+# (a late sample is dropped, not retransmitted; the law's age check then says so).
+SENSOR_BEST_EFFORT_QOS = _profile(ReliabilityPolicy.BEST_EFFORT, DurabilityPolicy.VOLATILE, 10)
+SENSOR_QOS_CHOICES = {"reliable": STREAM_QOS, "best_effort": SENSOR_BEST_EFFORT_QOS}
+# Latched: the trim the flight starts from (published once; a late or restarted node gets it).
+LATCHED_QOS = _profile(ReliabilityPolicy.RELIABLE, DurabilityPolicy.TRANSIENT_LOCAL, 1)
 # Frame ticks are taken volatile: a node that (re)starts acts on the ticks from then on only.
-TICK_QOS = _reliable(DurabilityPolicy.VOLATILE)
-LOG_QOS = _reliable(DurabilityPolicy.VOLATILE)
+TICK_QOS = _profile(ReliabilityPolicy.RELIABLE, DurabilityPolicy.VOLATILE, 10)
+LOG_QOS = _profile(ReliabilityPolicy.RELIABLE, DurabilityPolicy.VOLATILE, 100)
 # /clock: reliable so the recorder logs every tick; rclpy's time source subscribes best-effort.
-CLOCK_QOS = _reliable(DurabilityPolicy.VOLATILE)
+CLOCK_QOS = _profile(ReliabilityPolicy.RELIABLE, DurabilityPolicy.VOLATILE, 100)
 
 
 class NodeStartError(RuntimeError):
@@ -179,6 +185,19 @@ class CountingNode(Node):
             self, "counts_file", "", "JSON file for the per-topic publish counts at exit"
         )
 
+    def sensor_qos(self, lockstep: bool = False) -> QoSProfile:
+        """The QoS of the /sensors/* streams, from the ``sensor_qos`` parameter (reliable |
+        best_effort; best_effort in real-time mode only: the plant passes ``lockstep``, and
+        ``f16_bringup.bringup.plan`` checks before any node starts)."""
+        name = declare(self, "sensor_qos", "reliable", "QoS of the /sensors/* streams: reliable | "
+                       "best_effort (real-time mode only)")
+        if name not in SENSOR_QOS_CHOICES:
+            raise NodeStartError(f"parameter sensor_qos must be one of {list(SENSOR_QOS_CHOICES)}, "
+                                 f"got {name!r}")
+        if lockstep and name != "reliable":
+            raise NodeStartError("sensor_qos best_effort is for real-time mode: lockstep needs every sample")
+        return SENSOR_QOS_CHOICES[name]
+
     def publisher(self, msg_type, topic: str, qos):
         self._pubs[topic] = self.create_publisher(msg_type, topic, qos)
         return self._pubs[topic]
@@ -209,7 +228,7 @@ class FrameNode(CountingNode):
 
     def start_frames(self) -> None:
         self.trim, self.ticks, self.last_tick = None, [], -1
-        self.create_subscription(JointState, TRIM, self._trim_cb, STREAM_QOS)
+        self.create_subscription(JointState, TRIM, self._trim_cb, LATCHED_QOS)
         self.create_subscription(JointState, FRAME, self._frame_cb, TICK_QOS)
 
     def _trim_cb(self, msg) -> None:

@@ -34,6 +34,7 @@ from f16_nodes.injection import (
 )
 from f16_nodes.node_util import (
     CLOCK_QOS,
+    LATCHED_QOS,
     LOG_QOS,
     STREAM_QOS,
     CountingNode,
@@ -93,10 +94,11 @@ class PlantNode(CountingNode):
                                 hi=1.0)
         self.exit_when_done = declare(self, "exit_when_done", False, "exit the process when the flight ends")
         self.stats_file = declare(self, "stats_file", "", "JSON file for the timing statistics at exit")
+        sensor_qos = self.sensor_qos(lockstep=self.mode == "lockstep")
         for t in SENSOR_TOPICS:
-            self.publisher(MSG_TYPES[t.type], t.name, STREAM_QOS)
+            self.publisher(MSG_TYPES[t.type], t.name, sensor_qos)
         self.publisher(Clock, CLOCK, CLOCK_QOS)
-        for name, qos in ((FRAME, STREAM_QOS), (TRIM, STREAM_QOS), (TRUTH, LOG_QOS)):
+        for name, qos in ((FRAME, STREAM_QOS), (TRIM, LATCHED_QOS), (TRUTH, LOG_QOS)):
             self.publisher(JointState, name, qos)
         self.create_subscription(JointState, COMMAND, self._on_command, STREAM_QOS)
         self.create_subscription(String, INJECT, self._on_inject, STREAM_QOS)

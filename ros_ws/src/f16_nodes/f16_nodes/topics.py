@@ -23,6 +23,7 @@ from f16_plant.topic_contract import (  # noqa: F401  (re-exported: the topic co
     BODY_FRAME,
     CHANNEL_INDEX,
     EARTH_FRAME,
+    LATCHED_QOS_TEXT,
     SENSOR,
     SENSOR_TOPICS,
     STREAM_QOS_TEXT,
@@ -103,7 +104,7 @@ OTHER_TOPICS: tuple[Topic, ...] = (
         "once",
         "SI (names)",
         "-",
-        STREAM_QOS_TEXT,
+        LATCHED_QOS_TEXT,
         "the trim the flight starts from and the timing: " + ", ".join(TRIM_NAMES),
     ),
     Topic(
