@@ -363,3 +363,23 @@ def test_a_loss_window_flies_the_same_in_the_graph_and_offline(tmp_path, domain_
     assert len(s["t_s"]) == len(r["t_s"]) == 300
     for k in ("nz_g", "alpha_rad", "elevator_cmd_rad", "failsafe", "state_elevator_rad"):
         np.testing.assert_allclose(s[k], r[k], rtol=1e-9, atol=0, err_msg=k)
+
+
+@pytest.mark.slow
+def test_a_dispersed_aircraft_flies_the_same_in_the_graph_and_offline(tmp_path, domain_id):
+    """Issue 14 (item 1): a model dispersion in the scenario (less pitch damping, the neutral point
+    0.01 c-bar aft, a slower elevator, 20 ms more delay) reaches the graph's plant as it reaches the
+    offline runner's: the same dispersed trim and the whole flight equal bit for bit, and unlike
+    the nominal flight."""
+    disp = {"cm_q": 0.6, "cm_ref_shift_mac": 0.01, "elevator_rate": 0.8, "delay_s": 0.02}
+    sc = _scenario_file(tmp_path, "nz_step_15kft_500fps", duration_s=3.0, name="dispersed", uncertainty=disp)
+    bag = tmp_path / "bag"
+    with InProcessGraph(sc, domain_id, bag_dir=bag) as g:
+        g.run(timeout_s=300)
+    s, r = flight_signals(read_bag(bag)), run(load_scenario(sc))
+    nominal = run(replace(load_scenario(sc), uncertainty={}))
+    assert len(s["t_s"]) == len(r["t_s"]) == 300
+    for k in ("nz_g", "alpha_rad", "elevator_cmd_rad", "state_elevator_rad"):
+        np.testing.assert_allclose(s[k], r[k], rtol=1e-9, atol=0, err_msg=k)
+    assert np.max(np.abs(r["nz_g"] - nominal["nz_g"])) > 0.01
+    assert abs(r.trim["elevator_rad"] - nominal.trim["elevator_rad"]) > 1e-3

@@ -72,7 +72,28 @@ from f16_plant.aero_tables import (
     T_DH1,
     T_DH2,
 )
-from f16_plant.params import P_CBAR_M, P_DA_NORM_DEG, P_DR_NORM_DEG, P_SPAN_M, P_XCG, P_XCG_REF
+from f16_plant.params import (
+    P_CBAR_M,
+    P_CM_REF_SHIFT,
+    P_DA_NORM_DEG,
+    P_DR_NORM_DEG,
+    P_K_CLB,
+    P_K_CLDA,
+    P_K_CLDR,
+    P_K_CLP,
+    P_K_CMDE,
+    P_K_CMQ,
+    P_K_CNB,
+    P_K_CNDA,
+    P_K_CNDR,
+    P_K_CNR,
+    P_K_CX,
+    P_K_CYB,
+    P_K_CZ,
+    P_SPAN_M,
+    P_XCG,
+    P_XCG_REF,
+)
 
 ALPHA_MIN_DEG, ALPHA_MAX_DEG = ALPHA1_DEG[0], ALPHA1_DEG[-1]
 ALPHA_LEF_MAX_DEG = ALPHA2_DEG[-1]
@@ -147,7 +168,7 @@ def coefficients(alpha_deg, beta_deg, de_deg, da_deg, dr_deg, dlef_deg, p_rps, q
 
     cbar = prm[P_CBAR_M]
     span = prm[P_SPAN_M]
-    dxcg = prm[P_XCG_REF] - prm[P_XCG]
+    dxcg = prm[P_XCG_REF] + prm[P_CM_REF_SHIFT] - prm[P_XCG]
     da_n = da_deg / prm[P_DA_NORM_DEG]
     dr_n = dr_deg / prm[P_DR_NORM_DEG]
     w = lef_weight(dlef_deg)
@@ -207,16 +228,24 @@ def coefficients(alpha_deg, beta_deg, de_deg, da_deg, dr_deg, dlef_deg, p_rps, q
     dclbeta = _lin1(T_A1, I_DCLBETA, ia, ta)
     dcm = _lin1(T_A1, I_DCM, ia, ta)
 
-    cx_tot = cx + w * dcx_lef + kc * cxq * q_rps
-    cz_tot = cz + w * dcz_lef + kc * czq * q_rps
-    cm_tot = cm * eta + cz_tot * dxcg + w * dcm_lef + kc * cmq * q_rps + dcm
-    cy_tot = (cy + w * dcy_lef + (dcy_a20 + w * dcy_a20_lef) * da_n + dcy_r30 * dr_n
+    # the dispersion (f16_plant.uncertainty): scales (nominal 1) as trailing factors and the
+    # reference shift (nominal 0) as an added term, in the undispersed order of operations, so
+    # the nominal build-up is bit for bit the undispersed one
+    k_cmde = prm[P_K_CMDE]
+    if k_cmde != 1.0:
+        cm0 = _lin2(T_DH1[I_CM], 2, jb, tb, ia, ta)      # de = 0
+        cm = cm0 + k_cmde * (cm - cm0)
+    cx_tot = (cx + w * dcx_lef + kc * cxq * q_rps) * prm[P_K_CX]
+    cz_tot = (cz + w * dcz_lef + kc * czq * q_rps) * prm[P_K_CZ]
+    cm_tot = cm * eta + cz_tot * dxcg + w * dcm_lef + kc * cmq * q_rps * prm[P_K_CMQ] + dcm
+    cy_tot = (cy * prm[P_K_CYB] + w * dcy_lef + (dcy_a20 + w * dcy_a20_lef) * da_n + dcy_r30 * dr_n
               + kb * (cyr * r_rps + cyp * p_rps))
-    cn_tot = (cn + w * dcn_lef - cy_tot * dxcg * (cbar / span)
-              + (dcn_a20 + w * dcn_a20_lef) * da_n + dcn_r30 * dr_n
-              + kb * (cnr * r_rps + cnp * p_rps) + dcnbeta * beta_deg)
-    cl_tot = (cl + w * dcl_lef + (dcl_a20 + w * dcl_a20_lef) * da_n + dcl_r30 * dr_n
-              + kb * (clr * r_rps + clp * p_rps) + dclbeta * beta_deg)
+    cn_tot = (cn * prm[P_K_CNB] + w * dcn_lef - cy_tot * dxcg * (cbar / span)
+              + (dcn_a20 + w * dcn_a20_lef) * da_n * prm[P_K_CNDA] + dcn_r30 * dr_n * prm[P_K_CNDR]
+              + kb * (cnr * r_rps * prm[P_K_CNR] + cnp * p_rps) + dcnbeta * beta_deg * prm[P_K_CNB])
+    cl_tot = (cl * prm[P_K_CLB] + w * dcl_lef + (dcl_a20 + w * dcl_a20_lef) * da_n * prm[P_K_CLDA]
+              + dcl_r30 * dr_n * prm[P_K_CLDR]
+              + kb * (clr * r_rps + clp * p_rps * prm[P_K_CLP]) + dclbeta * beta_deg * prm[P_K_CLB])
     return cx_tot, cy_tot, cz_tot, cl_tot, cm_tot, cn_tot, flags
 
 

@@ -2,10 +2,11 @@
 
 ``AircraftParams`` is the one parameter object of the plant: mass properties, CG, geometry,
 engine angular momentum, accelerometer position, actuator and LEF data, and the environment
-models (atmosphere, gravity). It is frozen; derive variants with :meth:`AircraftParams.replace`,
-:meth:`AircraftParams.with_weight_factor` or :meth:`AircraftParams.with_xcg` so weight and CG
-sweeps are one line. ``packed`` is the flat float64 vector the compiled kernels read; the
-``P_*`` indices below are its only layout definition.
+models (atmosphere, gravity), and the aerodynamic dispersion of an uncertainty study
+(``f16_plant.uncertainty``; nominal: all scales 1). It is frozen; derive variants with
+:meth:`AircraftParams.replace`, :meth:`AircraftParams.with_weight_factor` or
+:meth:`AircraftParams.with_xcg` so weight and CG sweeps are one line. ``packed`` is the flat
+float64 vector the compiled kernels read; the ``P_*`` indices below are its only layout definition.
 """
 
 from __future__ import annotations
@@ -33,7 +34,13 @@ GRAVITY_MODELS = ("inverse_square", "constant")
  P_LEF_MIN, P_LEF_MAX, P_LEF_RATE, P_LEF_K,
  P_LEF_ALPHA_GAIN, P_LEF_QBAR_PS_GAIN_RAD, P_LEF_BIAS_RAD, P_LEF_BREAK,
  P_ATMOS, P_GRAVITY, P_G_CONST) = range(39)
-N_PACKED = 39
+# then the aero dispersion (f16_plant.uncertainty): 13 scales of the build-up's terms (cx, cz,
+# cm_de, cm_q, cy_beta, cl_beta, cn_beta, cl_da, cl_dr, cn_da, cn_dr, cl_p, cn_r), the moment
+# reference shift (c-bar)
+(P_K_CX, P_K_CZ, P_K_CMDE, P_K_CMQ, P_K_CYB, P_K_CLB, P_K_CNB, P_K_CLDA, P_K_CLDR, P_K_CNDA, P_K_CNDR,
+ P_K_CLP, P_K_CNR, P_CM_REF_SHIFT) = range(39, 53)
+N_PACKED = 53
+NOMINAL_AERO_DISPERSION = (1.0,) * 13 + (0.0,)
 
 
 @dataclass(frozen=True)
@@ -96,6 +103,7 @@ class AircraftParams:
     atmosphere: str = "isa1976"
     gravity: str = "inverse_square"
     gravity_mps2: float = G0_MPS2
+    aero_dispersion: tuple[float, ...] = NOMINAL_AERO_DISPERSION   # f16_plant.uncertainty.aero_vector
     packed: np.ndarray = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
@@ -110,6 +118,9 @@ class AircraftParams:
             raise ValueError("inertia tensor not positive definite (Ixx*Izz <= Ixz^2)")
         if self.atmosphere not in ATMOSPHERE_MODELS:
             raise ValueError(f"atmosphere={self.atmosphere!r}; valid options: {ATMOSPHERE_MODELS}")
+        if len(self.aero_dispersion) != len(NOMINAL_AERO_DISPERSION) or not all(
+                math.isfinite(v) for v in self.aero_dispersion):
+            raise ValueError(f"aero_dispersion must be {len(NOMINAL_AERO_DISPERSION)} finite numbers")
         if self.gravity not in GRAVITY_MODELS:
             raise ValueError(f"gravity={self.gravity!r}; valid options: {GRAVITY_MODELS}")
         object.__setattr__(self, "packed", self._pack())
@@ -132,6 +143,7 @@ class AircraftParams:
         p[P_ATMOS] = ATMOSPHERE_MODELS.index(self.atmosphere)
         p[P_GRAVITY] = GRAVITY_MODELS.index(self.gravity)
         p[P_G_CONST] = self.gravity_mps2
+        p[P_K_CX:P_CM_REF_SHIFT + 1] = self.aero_dispersion
         p.flags.writeable = False
         return p
 

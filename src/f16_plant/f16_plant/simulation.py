@@ -16,7 +16,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from f16_plant import status
+from f16_plant import status, uncertainty
 from f16_plant.params import nominal
 from f16_plant.plant import evaluate, rk4_step
 from f16_plant.sensors import DEFAULT_CHANNELS, ChannelSpec, Fault, SensorSuite
@@ -35,12 +35,14 @@ class PlantSimulation:
     def __init__(self, *, altitude_m: float, airspeed_mps: float, gamma_rad: float = 0.0, xcg: float = 0.30,
                  weight_factor: float = 1.0, dt_s: float = 0.005, frame_s: float = 0.01, seed: int = 0,
                  faults: tuple[Fault, ...] = (), noise: bool = True, extra_elevator_delay_s: float = 0.0,
-                 channels: tuple[ChannelSpec, ...] = DEFAULT_CHANNELS,
+                 channels: tuple[ChannelSpec, ...] = DEFAULT_CHANNELS, dispersion: dict | None = None,
                  on_update: Callable[[float, SensorSuite], None] | None = None):
         self.ratio = int(round(frame_s / dt_s))
         if self.ratio < 1 or abs(self.ratio * dt_s - frame_s) > 1e-12:
             raise ValueError(f"plant step {dt_s} s must divide the controller frame {frame_s} s")
-        self.params = nominal().with_weight_factor(weight_factor).with_xcg(xcg)
+        self.dispersion = uncertainty.check_dispersion(dispersion)
+        self.params = uncertainty.apply(nominal().with_weight_factor(weight_factor).with_xcg(xcg),
+                                        self.dispersion)
         self._prm = self.params.packed
         self.trim = trim(self.params, altitude_m=altitude_m, airspeed_mps=airspeed_mps, gamma_rad=gamma_rad)
         self.dt_s, self.frame_s = float(dt_s), float(frame_s)
@@ -57,7 +59,7 @@ class PlantSimulation:
         self._queue: deque = deque()
         self._elev_queue: deque = deque()            # the elevator's own extra delay (margin tests)
         self._delay = frame_s + TRANSPORT_S
-        self._extra = float(extra_elevator_delay_s)
+        self._extra = float(extra_elevator_delay_s) + uncertainty.extra_delay_s(self.dispersion)
         self.aborted = ""
         self.flags_seen = 0          # every soft status bit (f16_plant.status) set during the flight
 

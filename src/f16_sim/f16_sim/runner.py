@@ -71,7 +71,7 @@ def run(sc: Scenario, schedule: GainSchedule | None = None, *, progress=None) ->
     sim = PlantSimulation(altitude_m=sc.altitude_m, airspeed_mps=sc.airspeed_mps, gamma_rad=sc.gamma_rad,
                           xcg=sc.xcg, weight_factor=sc.weight_factor, dt_s=dt, frame_s=frame, seed=sc.seed,
                           faults=sc.faults, noise=sc.noise, extra_elevator_delay_s=sc.extra_delay_s,
-                          on_update=deliver)
+                          dispersion=sc.uncertainty, on_update=deliver)
     tr, ratio = sim.trim, sim.ratio
     n_steps = int(round(sc.duration_s / dt))
     est = None

@@ -16,6 +16,8 @@ ROS scenario node.
     transport: {loss: {topics, probability, start_s, end_s}, delay: {topics, extra_s, start_s, end_s}}
                message loss / added latency on sensor topics (the SIL link; offline the same)
     estimator: true | {cz_scale, tau_s, order, ...}  fly the AoA estimator's output instead of the vane
+    uncertainty: {term: value}  a model dispersion (f16_plant.uncertainty.TERMS: aero scales, moment
+               reference shift, inertia, elevator bandwidth / rate, delay_s), flown offline and in the graph
     plant_dt_s (0.005)
     test: {gain_scale (1), extra_delay_s (0)}   hooks for the margin checks on the nonlinear loop
 Loading validates every field with the strict models below (``f16_plant.loading``: unknown keys,
@@ -92,6 +94,7 @@ class Scenario:
     tags: tuple[str, ...] = field(default=())
     estimator: dict | None = None          # None: the law flies the vane; else AoaEstimator overrides
     transport: dict = field(default_factory=lambda: dict(NO_TRANSPORT_FAULTS))   # flat link settings
+    uncertainty: dict = field(default_factory=dict)    # f16_plant.uncertainty: term -> value
 
     def channel(self, name: str, t) -> np.ndarray:
         out = np.zeros_like(np.asarray(t, dtype=float))
@@ -199,6 +202,17 @@ class ScenarioModel(Strict):
     sensors: SensorsModel = SensorsModel()
     transport: TransportModel = TransportModel()
     estimator: EstimatorOverrides | None = None
+    uncertainty: dict[str, float] = Field(default_factory=dict)
+
+    @field_validator("uncertainty")
+    @classmethod
+    def _dispersion(cls, v):
+        from f16_plant.uncertainty import check_dispersion
+
+        try:
+            return check_dispersion(v, "uncertainty")
+        except InputError as e:
+            raise ValueError(str(e).removeprefix("uncertainty: ")) from None
 
     @field_validator("estimator", mode="before")
     @classmethod
@@ -235,7 +249,7 @@ def parse(d, source: str = "") -> Scenario:
                     math.inf if at.on_s is None else at.on_s, at.speed_ref_mps,
                     tuple(f.to_fault() for f in m.faults), m.sensors.seed, m.sensors.noise, m.plant_dt_s,
                     m.test.gain_scale, m.test.extra_delay_s, source, tuple(m.tags), est,
-                    m.transport.settings())
+                    m.transport.settings(), dict(m.uncertainty))
 
 
 def load_scenario(path: str | Path) -> Scenario:

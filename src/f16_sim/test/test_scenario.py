@@ -79,6 +79,8 @@ def _pulse(**kw):
     ({"sensors": {"seed": 1.5}}, "'sensors.seed' = 1.5: Input should be a valid integer"),
     ({"test": {"gain_scale": 1000.0}},
      "'test.gain_scale' = 1000.0: Input should be less than or equal to 100"),
+    ({"uncertainty": {"cmq": 1.1}}, "'uncertainty': unknown uncertainty term 'cmq'"),
+    ({"uncertainty": {"cm_q": 9.0}}, "'uncertainty': 'cm_q' = 9.0 outside its range [0.0, 3.0]"),
 ])
 def test_bad_scenarios_name_the_field(edit, message):
     with pytest.raises(ScenarioError, match=re.escape(message)):
@@ -136,3 +138,19 @@ def test_no_shipped_scenario_leaves_the_aero_database_or_the_schedule_mach_range
             assert float(r["mach"].max()) <= 0.6 + 1e-9, name
     finally:
         logging.disable(logging.NOTSET)
+
+
+def test_a_dispersed_scenario_flies_the_dispersed_aircraft():
+    """Issue 14 (item 1): the scenario's uncertainty block reaches the plant: the aircraft is
+    trimmed with the dispersed model (a 0.02 c-bar aft shift of the moment reference needs a
+    different trim elevator), the nominal scenario is unchanged, and half the pitch damping
+    leaves less damping in the response to the same pulse."""
+    from f16_sim.runner import run
+
+    pulse = {"inputs": [_pulse(amplitude=1.0, duration_s=0.5)], "sensors": {"noise": False}}
+    nom = run(parse(BASE | pulse))
+    shifted = run(parse(BASE | pulse | {"uncertainty": {"cm_ref_shift_mac": 0.02}}))
+    assert abs(shifted.trim["elevator_rad"] - nom.trim["elevator_rad"]) > np.radians(0.2)
+    low_cmq = run(parse(BASE | pulse | {"uncertainty": {"cm_q": 0.5}}))
+    assert low_cmq.trim == nom.trim                     # Cm_q is zero at trim (q = 0)
+    assert np.max(np.abs(low_cmq["q_rps"] - nom["q_rps"])) > 1e-3

@@ -30,6 +30,14 @@ def parse_faults(text: str, source: str = "parameter faults") -> tuple[Fault, ..
     return tuple(check(FaultSpec, f, f"{source}[{i}]").to_fault() for i, f in enumerate(d))
 
 
+def parse_dispersion(text: str, source: str = "parameter uncertainty") -> dict[str, float]:
+    """A model dispersion from a YAML mapping in the scenario format (``f16_plant.uncertainty``);
+    InputError naming the bad term."""
+    from f16_plant.uncertainty import check_dispersion
+
+    return check_dispersion(parse_yaml(text, source) if text.strip() else {}, source)
+
+
 def _known_topics(spec, source: str) -> None:
     from f16_nodes.topics import SENSOR
 

@@ -28,6 +28,7 @@ from std_msgs.msg import String
 
 from f16_nodes.injection import (
     TRANSPORT_FAULTS,
+    parse_dispersion,
     parse_faults,
     parse_injection,
     transport_settings,
@@ -86,6 +87,7 @@ class PlantNode(CountingNode):
         try:
             self.rf = transport_settings({k: declare(self, k, *vd) for k, vd in TRANSPORT_FAULTS.items()})
             self.faults = parse_faults(declare(self, "faults", "[]", "sensor faults: YAML list (scenario)"))
+            self.disp = parse_dispersion(declare(self, "uncertainty", "{}", "model dispersion (scenario)"))
         except ValueError as e:
             raise NodeStartError(str(e)) from None
         ready = declare(self, "ready_subscriptions", "", "comma-separated topic:count subscribed to start")
@@ -139,7 +141,8 @@ class PlantNode(CountingNode):
         try:
             check_topic_grouping(DEFAULT_CHANNELS)
             self.sim = PlantSimulation(**self.ic, dt_s=self.dt_s, frame_s=self.frame_s, seed=g["sensor_seed"],
-                                       faults=self.faults, noise=g["sensor_noise"], on_update=self._deliver)
+                                       faults=self.faults, noise=g["sensor_noise"], dispersion=self.disp,
+                                       on_update=self._deliver)
         except ValueError as e:  # infeasible trim, bad timing
             raise NodeStartError(str(e)) from None
         tr = self.sim.trim
@@ -156,8 +159,7 @@ class PlantNode(CountingNode):
         sim = self.sim
         if sim.i >= self.n_steps or sim.aborted:
             self.done = True
-            self.get_logger().info(f"flight done at t = {sim.t_s:.2f} s {sim.aborted}; "
-                                   f"commands {self.cmds.stats()}")
+            self.get_logger().info(f"done at t = {sim.t_s:.2f} s {sim.aborted}; commands {self.cmds.stats()}")
             if self.exit_when_done:
                 self.finished = True     # main() exits after this callback, nothing raised through rclpy
             return

@@ -36,6 +36,7 @@ def graph_settings(sc) -> dict[str, dict]:
             "plant_dt_s": sc.plant_dt_s,
             "sensor_seed": sc.seed,
             "sensor_noise": sc.noise,
+            "uncertainty": yaml.safe_dump(sc.uncertainty, default_flow_style=True).strip(),
         },
         "controller": {"use_estimator": sc.estimator is not None, "gain_scale": sc.gain_scale},
         "estimator": {"settings": yaml.safe_dump(sc.estimator or {}, default_flow_style=True).strip()},
