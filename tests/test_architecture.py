@@ -142,7 +142,8 @@ ROSDEP_KEYS = {  # import name -> the rosdep key a package.xml declares for it
     "numpy": "python3-numpy", "scipy": "python3-scipy", "yaml": "python3-yaml",
     "matplotlib": "python3-matplotlib", "numba": "python3-numba", "tqdm": "python3-tqdm",
     "control": "python3-control", "rosbags": "python3-rosbags-pip", "threadpoolctl": "python3-threadpoolctl",
-    "pydantic": "python3-pydantic",
+    "pydantic": "python3-pydantic", "dask": "python3-dask", "distributed": "python3-distributed",
+    "pyarrow": "python3-pyarrow-pip",
 }
 
 

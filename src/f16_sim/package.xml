@@ -18,6 +18,9 @@
 
 
   <exec_depend>python3-tqdm</exec_depend>
+  <exec_depend>python3-dask</exec_depend>
+  <exec_depend>python3-distributed</exec_depend>
+  <exec_depend>python3-pyarrow-pip</exec_depend>
   <test_depend>python3-pytest</test_depend>
 
   <export>

@@ -8,7 +8,7 @@ setup(
     name=PACKAGE,
     version="0.1.0",
     packages=find_packages(exclude=["test"]),
-    package_data={PACKAGE: ["scenarios/*.yaml"]},
+    package_data={PACKAGE: ["scenarios/*.yaml", "campaigns/*.yaml"]},
     data_files=[
         ("share/ament_index/resource_index/packages", [f"resource/{PACKAGE}"]),
         (f"share/{PACKAGE}", ["package.xml"]),
@@ -22,5 +22,6 @@ setup(
     extras_require={"test": ["pytest"]},      # colcon test runs pytest when it is declared here
     entry_points={"console_scripts": ["f16-scenario = f16_sim.cli.scenario_cli:main",
                                       "f16-aoa-eval = f16_sim.cli.aoa_eval_cli:main",
-                                      "f16-sweep = f16_sim.cli.sweep_cli:main"]},
+                                      "f16-sweep = f16_sim.cli.sweep_cli:main",
+                                      "f16-campaign = f16_sim.cli.campaign_cli:main"]},
 )

@@ -79,9 +79,10 @@ def _allowed_keys(model: type[BaseModel], loc: tuple) -> list[str]:
 
 
 def error_text(e: ValidationError, model: type[BaseModel], source: str) -> str:
-    """One line from the first error of ``e`` (and how many more there are)."""
+    """One line from the first error of ``e`` (and how many more there are); an unknown key comes
+    first, since a misspelt key is also why the key it meant is missing."""
     errs = e.errors(include_url=False)
-    err = errs[0]
+    err = next((x for x in errs if x["type"] == "extra_forbidden"), errs[0])
     loc = tuple(err["loc"])
     where = _field_path(loc) or "(top level)"
     if err["type"] == "extra_forbidden":

@@ -1,0 +1,215 @@
+"""Campaigns on Dask (issue 14): the campaign file is strict, a row is a pure function of its
+run, the worst-case search finds a known maximum, a killed worker loses and duplicates no row,
+an interrupted campaign resumes without redoing rows, an external scheduler runs it unchanged."""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+import yaml
+from f16_plant.loading import InputError
+from f16_sim.campaign import (
+    CRITERIA,
+    RunTable,
+    fly_run,
+    load_campaign,
+    local_cluster,
+    run_campaign,
+    worst_case_search,
+)
+
+SMALL = {"schema_version": 1, "name": "small", "seed": 5, "samples": 6, "sampling": "lhs", "duration_s": 4.0,
+         "scenarios": ["campaign_step_pull"],
+         "flight": {"altitude_m": {"dist": "uniform", "low": 3000.0, "high": 6000.0},
+                    "mach": {"dist": "uniform", "low": 0.4, "high": 0.6}},
+         "dispersions": {"cm_q": {"dist": "uniform", "low": 0.8, "high": 1.2},
+                         "cz": {"dist": "normal", "mean": 1.0, "sd": 0.05}}}
+
+
+def campaign_file(tmp_path: Path, **changes) -> Path:
+    p = tmp_path / "c.yaml"
+    p.write_text(yaml.safe_dump(SMALL | changes))
+    return p
+
+
+def rows_of(out: Path, c) -> list[dict]:
+    t = RunTable(out, c).read()
+    return [] if t is None else t.to_pylist()
+
+
+def same_row(a: dict, b: dict) -> bool:
+    keep = [k for k in a if k != "wall_s"]
+    return all((a[k] == b[k]) or (isinstance(a[k], float) and math.isnan(a[k]) and math.isnan(b[k]))
+               for k in keep)
+
+
+@pytest.mark.parametrize("change, says", [
+    ({"sampels": 3}, "unknown key 'sampels'"),
+    ({"flight": {"altitude": {"dist": "uniform", "low": 1.0, "high": 2.0}}},
+     "unknown flight dispersion 'altitude'"),
+    ({"dispersions": {"cmq": {"dist": "uniform", "low": 0.9, "high": 1.1}}},
+     "unknown dispersion 'cmq'"),
+    ({"dispersions": {"cm_q": {"dist": "uniform", "low": 0.9, "hgh": 1.1}}},
+     "unknown key 'dispersions.cm_q.uniform.hgh'"),
+    ({"scenarios": ["no_such_scenario"]}, "scenario 'no_such_scenario' is neither"),
+    ({"sampling": "sobol"}, "'sampling' = 'sobol'"),
+    ({"worst_case": {"criterion": "speed", "scenario": "campaign_step_pull"}},
+     "worst_case.criterion 'speed'"),
+])
+def test_a_bad_campaign_file_is_refused_by_name(tmp_path, change, says):
+    p = campaign_file(tmp_path, **change)
+    with pytest.raises(InputError, match=f"^{re.escape(str(p))}: .*{re.escape(says)}"):
+        load_campaign(p)
+
+
+def test_a_row_is_a_pure_function_of_its_run(tmp_path):
+    c = load_campaign(campaign_file(tmp_path))
+    run = c.runs()[3]
+    a, b = fly_run(run, c.duration_s), fly_run(run, c.duration_s)
+    assert a["status"] == "ok" and same_row(a, b)
+    assert c.runs() == load_campaign(campaign_file(tmp_path)).runs()          # the draws, by seed
+    assert c.runs() != load_campaign(campaign_file(tmp_path, seed=6)).runs()
+    for k in CRITERIA:
+        assert a[f"pass_{k}"] in (None, a[k] <= CRITERIA[k][0])
+
+
+def test_the_worst_case_search_finds_a_known_maximum():
+    """Differential evolution through a map (the Dask client's in a campaign): the maximum of a
+    smooth function with one peak at (0.3, -0.2) in the box [-1, 1]^2, value 1."""
+    def f(x):
+        return 1.0 - (x[0] - 0.3) ** 2 - (x[1] + 0.2) ** 2
+
+    calls = []
+
+    def mapper(fn, xs):
+        calls.append(len(xs))
+        return map(fn, xs)
+
+    x, v, nfev = worst_case_search(f, [(-1.0, 1.0), (-1.0, 1.0)], maxiter=60, popsize=20, seed=3,
+                                   mapper=mapper)
+    assert v == pytest.approx(1.0, abs=1e-4)
+    assert x == pytest.approx([0.3, -0.2], abs=1e-2)
+    assert sum(calls) == nfev and max(calls) == 20          # a whole generation per map call
+
+
+@pytest.fixture(scope="module")
+def cluster():
+    from dask.distributed import Client
+
+    with local_cluster(2) as cl, Client(cl) as client:
+        yield cl, client
+
+
+@pytest.mark.slow
+def test_a_killed_worker_loses_and_duplicates_no_row(tmp_path, cluster):
+    """Issue 14 (item 3): a 2-worker LocalCluster; one worker process is killed (SIGKILL) after the
+    third row; its tasks are retried on the other worker (or on the nanny's restart) and the
+    table has every run exactly once, each equal to the run flown alone."""
+    cl, client = cluster
+    c = load_campaign(campaign_file(tmp_path, samples=8))
+    pids = client.run(os.getpid)
+    killed = []
+
+    def kill_one(n):
+        if n == 3 and not killed:
+            addr, pid = sorted(pids.items())[0]
+            os.kill(pid, signal.SIGKILL)
+            killed.append(addr)
+
+    counts = run_campaign(c, tmp_path / "out", client, progress=False, on_result=kill_one)
+    assert killed and counts["flown"] == 8
+    rows = rows_of(tmp_path / "out", c)
+    assert sorted(r["run_id"] for r in rows) == list(range(8))
+    alone = {r["run_id"]: fly_run(r, c.duration_s) for r in c.runs()[:3]}
+    for r in rows[:3]:
+        assert same_row(r, alone[r["run_id"]])
+    client.wait_for_workers(2, timeout=60)
+
+
+@pytest.mark.slow
+def test_an_interrupted_campaign_resumes_where_it_stopped(tmp_path, cluster):
+    _, client = cluster
+    c = load_campaign(campaign_file(tmp_path, samples=6))
+    out = tmp_path / "out"
+
+    def stop(n):
+        if n == 2:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        run_campaign(c, out, client, progress=False, on_result=stop)
+    first = rows_of(out, c)
+    assert len(first) == 2                             # what finished before the stop is kept
+    counts = run_campaign(c, out, client, progress=False)
+    assert counts == {"total": 6, "flown": 4, "resumed": 2}
+    rows = rows_of(out, c)
+    assert sorted(r["run_id"] for r in rows) == list(range(6))
+    again = run_campaign(c, out, client, progress=False)
+    assert again["flown"] == 0 and len(rows_of(out, c)) == 6
+
+
+def _dask_cli(*args, **kw):
+    exe = Path(sys.executable).with_name("dask")
+    return subprocess.Popen([str(exe), *args], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, **kw)
+
+
+@pytest.mark.slow
+def test_the_cli_runs_on_an_external_scheduler_with_two_workers(tmp_path):
+    """Issue 14 (done-when): ``f16-campaign --scheduler`` on a scheduler and two workers started as
+    separate processes (loopback only), the worst-case search and the report included; the
+    worst case is a scenario file the runner flies unchanged."""
+    from f16_plant.threads import THREAD_ENV
+
+    env = os.environ | THREAD_ENV
+    sched_file = tmp_path / "scheduler.json"
+    procs = [_dask_cli("scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard",
+                       "--scheduler-file", str(sched_file), env=env)]
+    try:
+        t0 = time.monotonic()
+        while not sched_file.exists() and time.monotonic() - t0 < 60:
+            time.sleep(0.2)
+        procs += [_dask_cli("worker", "--scheduler-file", str(sched_file), "--nthreads", "1",
+                            "--host", "127.0.0.1", "--no-dashboard", env=env) for _ in range(2)]
+        address = json.loads(sched_file.read_text())["address"]
+        p = campaign_file(tmp_path, duration_s=14.0, samples=4, worst_case={
+            "criterion": "release_error_g", "scenario": "campaign_step_pull", "maxiter": 1, "popsize": 6,
+            "seed": 1})
+        out = tmp_path / "out"
+        r = subprocess.run([sys.executable, "-m", "f16_sim.cli.campaign_cli", str(p), "--scheduler",
+                            address, "--out", str(out), "--quiet"], capture_output=True, text=True,
+                           timeout=600, env=env)
+        assert r.returncode in (0, 1), r.stderr[-3000:]
+        assert "runs on 2 Dask workers" in r.stdout, r.stdout
+        assert len(rows_of(out, load_campaign(p))) == 4
+        html = (out / "report.html").read_text()
+        assert html.count("data:image/png;base64,") >= 3 and "Worst-case search" in html
+        from f16_sim.runner import run
+        from f16_sim.scenario import load_scenario
+
+        worst = load_scenario(out / "worst_case.yaml")
+        assert worst.uncertainty and run(worst).trim
+    finally:
+        for pr in procs:
+            pr.terminate()
+        for pr in procs:
+            pr.wait(timeout=30)
+
+
+def test_the_cli_refuses_bad_input_in_one_line(tmp_path):
+    p = campaign_file(tmp_path, sampels=3)
+    r = subprocess.run([sys.executable, "-m", "f16_sim.cli.campaign_cli", str(p)], capture_output=True,
+                       text=True, timeout=120)
+    assert r.returncode == 2 and "Traceback" not in r.stderr
+    assert r.stderr.strip().count("\n") == 0 and "unknown key 'sampels'" in r.stderr
+    h = subprocess.run([sys.executable, "-m", "f16_sim.cli.campaign_cli", "--help"], capture_output=True,
+                       text=True)
+    assert h.returncode == 0 and "--scheduler" in h.stdout
