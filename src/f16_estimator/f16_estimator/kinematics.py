@@ -17,10 +17,16 @@ import math
 import numpy as np
 
 
+def _cross(a, b) -> np.ndarray:
+    """a x b of two 3-vectors, in numpy.cross's order of operations (bit for bit the same),
+    without its general-case overhead (about 40 us a call here, 3 calls a frame)."""
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+
+
 def cg_specific_force(f_acc: np.ndarray, omega: np.ndarray, omega_dot: np.ndarray,
                       r_acc_m: np.ndarray) -> np.ndarray:
     """Specific force at the CG (m/s^2, body axes) from the accelerometer's at ``r_acc_m``."""
-    return f_acc - (np.cross(omega_dot, r_acc_m) + np.cross(omega, np.cross(omega, r_acc_m)))
+    return f_acc - (_cross(omega_dot, r_acc_m) + _cross(omega, _cross(omega, r_acc_m)))
 
 
 def alpha_rate(alpha: float, beta: float, p: float, q: float, r: float, ax: float, az: float,

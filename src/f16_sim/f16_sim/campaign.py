@@ -29,6 +29,7 @@ does not apply to a run is empty (null), not passed.
 
 from __future__ import annotations
 
+import functools
 import math
 import time
 from dataclasses import dataclass, replace
@@ -199,6 +200,14 @@ def criteria_of(r, alpha_limit_deg: float, nz_limit_g: float) -> dict[str, float
     return out
 
 
+@functools.cache
+def _shipped_schedule():
+    """The shipped gain schedule, read once per worker process (0.6 s a read)."""
+    from f16_fcs.schedule import load_schedule
+
+    return load_schedule()
+
+
 def fly_run(run: dict, duration_s: float | None = None, trim_alpha_max_deg: float = 15.0) -> dict:
     """Fly one run (``Campaign.runs``): its row of inputs, criteria, pass / fail and status
     ("ok", "outside: ..." when the draw does not trim inside the envelope). Pure: the same run
@@ -218,7 +227,7 @@ def fly_run(run: dict, duration_s: float | None = None, trim_alpha_max_deg: floa
     t0 = time.perf_counter()
     sc = dispersed_scenario(run["scenario"], run["params"], run["sensor_seed"], duration_s)
     try:
-        r = fly(sc)
+        r = fly(sc, _shipped_schedule())
     except (TrimError, ValueError) as e:
         return row | {"status": f"outside: {str(e).splitlines()[0]}", "wall_s": time.perf_counter() - t0}
     alpha_trim = math.degrees(r.trim["alpha_rad"])

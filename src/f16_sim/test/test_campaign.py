@@ -213,3 +213,26 @@ def test_the_cli_refuses_bad_input_in_one_line(tmp_path):
     h = subprocess.run([sys.executable, "-m", "f16_sim.cli.campaign_cli", "--help"], capture_output=True,
                        text=True)
     assert h.returncode == 0 and "--scheduler" in h.stdout
+
+
+def test_the_report_counts_pass_rates_over_the_runs_a_criterion_applies_to(tmp_path):
+    """``campaign_report.summary`` on a table of known rows: a criterion that does not apply to a
+    run (null) is neither a pass nor a fail; runs outside the envelope count for no criterion;
+    the worst run is the one with the largest value."""
+    from f16_sim.campaign_report import summary
+
+    c = load_campaign(campaign_file(tmp_path))
+    table = RunTable(tmp_path / "out", c, flush_every=100)
+    base = {"scenario": "campaign_step_pull", "draw": 0, "sensor_seed": 1, "p_altitude_m": 3000.0,
+            "p_mach": 0.5, "p_cm_q": 1.0, "p_cz": 1.0, "status": "ok"}
+    values = [0.01, 0.08, None, 0.03]
+    for i, v in enumerate(values):
+        table.add(base | {"run_id": i, "release_error_g": v,
+                          "pass_release_error_g": None if v is None else v <= 0.05})
+    table.add(base | {"run_id": 4, "status": "outside: no trim", "release_error_g": 9.0})
+    table.flush()
+    s = summary(table.read())
+    rel = s["criteria"]["release_error_g"]
+    assert (s["runs"], s["inside"], s["outside"]) == (5, 4, 1)
+    assert (rel["applies"], rel["pass"]) == (3, 2)
+    assert rel["worst"]["run_id"] == 1 and rel["worst"]["value"] == 0.08
