@@ -167,7 +167,9 @@ def test_lockstep_never_goes_without_an_input_on_wall_time(tmp_path, domain_id):
 @pytest.mark.parametrize(("args", "says"), [(["--domain-id", "0"], "domain ID must be in 1..101, got 0"),
                                             (["--domain-id", "102"], "got 102"),
                                             (["--timeout-s", "nan"], "--timeout-s must be a positive"),
-                                            (["--timeout-s", "-1"], "got -1.0")])
+                                            (["--timeout-s", "-1"], "got -1.0"),
+                                            (["--sensor-qos", "best_effort"],
+                                             "best_effort is for real-time mode, not lockstep")])
 def test_f16_sil_refuses_a_bad_option_by_name(args, says, capsys):
     """Issue 13: domain 0 no longer becomes a random domain, a NaN timeout no longer removes the
     limit: one line naming the value, exit status 2, nothing started."""
