@@ -85,13 +85,14 @@ def test_ros_nodes_stay_thin(name):
 def test_dependencies_point_one_way():
     """f16_design -> f16_fcs (the law and the schedule contract) and f16_plant; f16_fcs ->
     f16_plant only for the sensor-sample contract; f16_estimator -> f16_plant (aero database,
-    sensor sample); f16_sim -> the flight cores; f16_plant -> nothing of ours."""
+    sensor sample); f16_sim -> the flight cores, and f16_design for the campaigns' linear
+    criteria (the flown schedule on the dispersed aircraft); f16_plant -> nothing of ours."""
     allowed = {
         "f16_plant": {"f16_plant"},
         "f16_fcs": {"f16_fcs", "f16_plant"},
         "f16_design": {"f16_design", "f16_fcs", "f16_plant"},
         "f16_estimator": {"f16_estimator", "f16_plant"},
-        "f16_sim": {"f16_sim", "f16_plant", "f16_fcs", "f16_estimator"},
+        "f16_sim": {"f16_sim", "f16_plant", "f16_fcs", "f16_estimator", "f16_design"},
     }
     for pkg in CORES:
         for p in sources(pkg):

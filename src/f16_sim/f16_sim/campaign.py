@@ -17,14 +17,16 @@ A campaign file (YAML, ``CampaignFile``)::
     worst_case: {criterion, scenario, maxiter, popsize, seed}   # optional
     DIST: {dist: uniform, low, high} | {dist: normal, mean, sd} | {dist: truncnorm, mean, sd, low, high}
 
-Each run is a pure function of (scenario, draw, seed) (``fly_run``): re-running one row gives it
-bit for bit. Criteria (``CRITERIA``, each "value <= limit"): alpha at most 2 deg over the AoA
-limit; Nz at most the g limit; |beta| <= 5 deg (no departure); no aborted flight (envelope
-limit); overshoot <= 15 % and |error| <= 0.02 g 5 s after each Nz step held 5 s or more; |Nz -
-command| <= 0.05 g from 3 to 5 s after each release (when no new command comes in those 5 s);
-the estimated AoA within 2 deg of the truth after a vane fault (when the scenario flies the
-estimator); no failsafe frame. A criterion that
-does not apply to a run is empty (null), not passed.
+The pseudo-scenario ``linear`` in ``scenarios`` adds, per draw, the linear criteria of the flown
+schedule on the dispersed aircraft (``f16_design.dispersed``: exact-delay margins at every
+break, disk margin, closed-loop eigenvalues, short-period damping and CAP). Each run is a pure
+function of (scenario, draw, seed) (``fly_run``): re-running one row gives it bit for bit.
+Criteria (``CRITERIA``, each "value <= limit"): alpha at most 2 deg over the AoA limit; Nz at
+most the g limit; |beta| <= 5 deg (no departure); no aborted flight (envelope limit); overshoot
+<= 15 % and |error| <= 0.02 g 5 s after each Nz step held 5 s or more; |Nz - command| <= 0.05 g
+from 3 to 5 s after each release (when no new command comes in those 5 s); the estimated AoA
+within 2 deg of the truth after a vane fault (when the scenario flies the estimator); no
+failsafe frame. A criterion that does not apply to a run is empty (null), not passed.
 """
 
 from __future__ import annotations
@@ -37,9 +39,10 @@ from pathlib import Path
 from typing import Literal
 
 import numpy as np
+from f16_design.dispersed import LINEAR_CRITERIA
 from f16_plant.loading import InputError, Strict, check, read_yaml
 from f16_plant.uncertainty import TERMS, Distribution, Space, space
-from pydantic import Field
+from pydantic import Field, field_validator
 
 CAMPAIGN_DIR = Path(__file__).resolve().parent / "campaigns"
 FLIGHT_BOUNDS = {"altitude_m": (0.0, 15240.0), "mach": (0.1, 0.6), "xcg": (0.2, 0.45),
@@ -54,7 +57,12 @@ CRITERIA: dict[str, tuple[float, str, str]] = {   # name -> (limit, unit, what)
     "release_error_g": (0.05, "g", "largest |Nz - command| 3-5 s after a release"),
     "aoa_error_deg": (2.0, "deg", "largest |estimated AoA - true AoA| after a vane fault"),
     "failsafe_frames": (0.0, "frames", "frames in failsafe hold"),
+    # the linear criteria of the flown schedule on the dispersed aircraft (the pseudo-scenario
+    # ``linear``, f16_design.dispersed): each group's worst deficit against its requirement
+    **{k: (0.0, unit, f"deficit: {what}") for k, (unit, what) in LINEAR_CRITERIA.items()},
 }
+LINEAR = "linear"              # the pseudo-scenario of the linear criteria (no flight)
+FLIGHT_CRITERIA = tuple(k for k in CRITERIA if k not in LINEAR_CRITERIA)
 
 
 class WorstCaseModel(Strict):
@@ -77,7 +85,13 @@ class CampaignFile(Strict):
     flight: dict[str, Distribution] = Field(default_factory=dict)
     dispersions: dict[str, Distribution] = Field(default_factory=dict)
     trim_alpha_max_deg: float = Field(default=15.0, gt=0.0, le=30.0)
-    worst_case: WorstCaseModel | None = None
+    worst_case: list[WorstCaseModel] = Field(default_factory=list)
+
+    @field_validator("worst_case", mode="before")
+    @classmethod
+    def _one_or_more(cls, v):
+        """One search (a mapping) or a list of them."""
+        return [v] if isinstance(v, dict) else v
 
 
 @dataclass(frozen=True)
@@ -91,7 +105,7 @@ class Campaign:
     duration_s: float | None
     space: Space
     trim_alpha_max_deg: float
-    worst_case: WorstCaseModel | None
+    worst_case: tuple[WorstCaseModel, ...]
     source: str
 
     @property
@@ -122,6 +136,12 @@ def load_campaign(path: str | Path) -> Campaign:
     m = check(CampaignFile, read_yaml(p, "campaign file"), str(p))
     scen = []
     for s in m.scenarios:
+        if s == LINEAR:
+            if not {"altitude_m", "mach"} <= set(m.flight):
+                raise InputError(f"{p}: the '{LINEAR}' scenario needs flight dispersions of altitude_m "
+                                 "and mach")
+            scen.append(LINEAR)
+            continue
         cand = [p.parent / s, SCENARIO_DIR / f"{s}.yaml", Path(s)]
         hit = next((c for c in cand if c.is_file()), None)
         if hit is None:
@@ -134,15 +154,16 @@ def load_campaign(path: str | Path) -> Campaign:
         if k not in TERMS:
             raise InputError(f"{p}: unknown dispersion {k!r}; known: {', '.join(TERMS)}")
     sp = space({**m.flight, **m.dispersions}, FLIGHT_BOUNDS, source=str(p))
-    if m.worst_case is not None:
-        if m.worst_case.criterion not in CRITERIA:
-            raise InputError(f"{p}: worst_case.criterion {m.worst_case.criterion!r}; known: "
-                             f"{', '.join(CRITERIA)}")
-        if not any(Path(s).stem == m.worst_case.scenario for s in scen):
-            raise InputError(f"{p}: worst_case.scenario {m.worst_case.scenario!r} is not one of the "
-                             "scenarios")
+    for i, w in enumerate(m.worst_case):
+        if w.criterion not in CRITERIA:
+            raise InputError(f"{p}: worst_case[{i}].criterion {w.criterion!r}; known: {', '.join(CRITERIA)}")
+        if not any(Path(s).stem == w.scenario for s in scen):
+            raise InputError(f"{p}: worst_case[{i}].scenario {w.scenario!r} is not one of the scenarios")
+        if w.criterion.startswith("lin_") != (w.scenario == LINEAR):
+            raise InputError(f"{p}: worst_case[{i}]: a linear criterion (lin_*) is searched on the "
+                             f"'{LINEAR}' scenario, a nonlinear one on a flight")
     return Campaign(m.name, m.description, m.seed, m.samples, m.sampling, tuple(scen), m.duration_s, sp,
-                    m.trim_alpha_max_deg, m.worst_case, str(p))
+                    m.trim_alpha_max_deg, tuple(m.worst_case), str(p))
 
 
 # -- one run ----------------------------------------------------------------------------------
@@ -164,11 +185,12 @@ def dispersed_scenario(scenario_path: str, params: dict[str, float], sensor_seed
 
 
 def criteria_of(r, alpha_limit_deg: float, nz_limit_g: float) -> dict[str, float]:
-    """The criteria's values of one flight (``CRITERIA``; NaN where one does not apply)."""
+    """The flight criteria's values of one flight (``FLIGHT_CRITERIA``; NaN where one does not
+    apply)."""
     from f16_sim.metrics import step_metrics
 
     t, nz, cmd = r["t_s"], r["nz_g"], 1.0 + r["nz_cmd_limited_g"]
-    out = dict.fromkeys(CRITERIA, math.nan)
+    out = dict.fromkeys(FLIGHT_CRITERIA, math.nan)
     out["aborted"] = float(bool(r.aborted))
     if len(t) < 2:
         return out
@@ -225,6 +247,8 @@ def fly_run(run: dict, duration_s: float | None = None, trim_alpha_max_deg: floa
     row = {"run_id": run["run_id"], "scenario": Path(run["scenario"]).stem, "draw": run["draw"],
            "sensor_seed": run["sensor_seed"], **{f"p_{k}": v for k, v in run["params"].items()}}
     t0 = time.perf_counter()
+    if run["scenario"] == LINEAR:
+        return row | _linear_row(run["params"], trim_alpha_max_deg) | {"wall_s": time.perf_counter() - t0}
     sc = dispersed_scenario(run["scenario"], run["params"], run["sensor_seed"], duration_s)
     try:
         r = fly(sc, _shipped_schedule())
@@ -237,11 +261,40 @@ def fly_run(run: dict, duration_s: float | None = None, trim_alpha_max_deg: floa
     prot = load_fcs_config().protection
     vals = criteria_of(r, math.degrees(prot.alpha_limit_rad), prot.nz_max_g)
     row |= {"status": "ok", "wall_s": time.perf_counter() - t0, "trim_alpha_deg": alpha_trim}
+    return row | judged(vals)
+
+
+def judged(vals: dict[str, float]) -> dict:
+    """Criterion values with their pass flags and the run's overall pass: a criterion that does
+    not apply (NaN) is null, neither passed nor failed."""
+    out = {}
     for k, v in vals.items():
-        row[k] = v
-        row[f"pass_{k}"] = None if math.isnan(v) else bool(v <= CRITERIA[k][0])
-    row["pass"] = all(row[f"pass_{k}"] is not False for k in CRITERIA)
-    return row
+        ok = not math.isnan(v)
+        out[k], out[f"pass_{k}"] = (float(v), bool(v <= CRITERIA[k][0])) if ok else (None, None)
+    out["pass"] = all(out[f"pass_{k}"] is not False for k in vals)
+    return out
+
+
+def _linear_row(params: dict[str, float], trim_alpha_max_deg: float) -> dict:
+    """The linear criteria at the draw (``f16_design.dispersed``); "outside" when the dispersed
+    aircraft does not trim there or trims above ``trim_alpha_max_deg``."""
+    from f16_design.dispersed import linear_criteria
+    from f16_plant.atmosphere import isa1976
+
+    from f16_plant import nominal, trim, uncertainty
+
+    h, m = params["altitude_m"], params["mach"]
+    xcg, w = params.get("xcg", 0.30), params.get("weight_factor", 1.0)
+    disp = {k: v for k, v in params.items() if k in TERMS}
+    try:
+        p = uncertainty.apply(nominal().with_weight_factor(w).with_xcg(xcg), disp)
+        alpha = math.degrees(trim(p, altitude_m=h, airspeed_mps=m * float(isa1976(h)[3])).alpha_rad)
+        if alpha > trim_alpha_max_deg:
+            return {"status": f"outside: 1-g trim alpha {alpha:.1f} deg", "trim_alpha_deg": alpha}
+        vals = linear_criteria(h, m, xcg, w, disp, None)
+    except ValueError as e:
+        return {"status": f"outside: {str(e).splitlines()[0]}"}
+    return {"status": "ok", "trim_alpha_deg": alpha} | judged(vals)
 
 
 def columns(c: Campaign) -> list[tuple[str, str]]:
@@ -392,16 +445,19 @@ def _violation(x, c_params, scenario, criterion, duration_s, trim_alpha_max_deg)
     return v - CRITERIA[criterion][0] if ok else OUTSIDE_SCORE
 
 
-def run_worst_case(c: Campaign, client, out: Path) -> dict | None:
-    """The campaign's worst-case search on ``client``; writes the worst case as a scenario file
-    (``out``/worst_case.yaml) that ``f16-scenario`` and ``f16-sil`` fly unchanged."""
+def run_worst_cases(c: Campaign, client, out: Path) -> list[dict]:
+    """Every worst-case search of the campaign, in its order (``run_worst_case``)."""
+    return [run_worst_case(c, w, client, out) for w in c.worst_case]
+
+
+def run_worst_case(c: Campaign, w: WorstCaseModel, client, out: Path) -> dict:
+    """One worst-case search on ``client``; writes the worst case as a scenario file
+    (``out``/worst_case_<criterion>.yaml) that ``f16-scenario`` and ``f16-sil`` fly unchanged
+    (a linear criterion's worst point with the campaign's first flight)."""
     import functools
 
     import yaml
 
-    w = c.worst_case
-    if w is None:
-        return None
     scenario = next(s for s in c.scenarios if Path(s).stem == w.scenario)
     f = functools.partial(_violation, c_params=c.params, scenario=scenario, criterion=w.criterion,
                           duration_s=c.duration_s, trim_alpha_max_deg=c.trim_alpha_max_deg)
@@ -414,6 +470,11 @@ def run_worst_case(c: Campaign, client, out: Path) -> dict | None:
     params = dict(zip(c.params, map(float, x)))
     if v <= OUTSIDE_SCORE:
         v = math.nan                                   # the criterion applied at no searched draw
+    if scenario == LINEAR:          # the file flies the worst point with the campaign's first flight
+        from f16_sim.scenario import SCENARIO_DIR
+
+        scenario = next((s for s in c.scenarios if s != LINEAR),
+                        str(SCENARIO_DIR / "nz_step_15kft_500fps.yaml"))
     sc = dispersed_scenario(scenario, params, 0, c.duration_s)
     d = yaml.safe_load(Path(scenario).read_text())
     d["name"] = f"worst_{c.name}_{w.criterion}"
@@ -428,7 +489,7 @@ def run_worst_case(c: Campaign, client, out: Path) -> dict | None:
     d["sensors"] = d.get("sensors", {}) | {"seed": 0}
     if sc.uncertainty:
         d["uncertainty"] = dict(sc.uncertainty)
-    path = Path(out) / "worst_case.yaml"
+    path = Path(out) / f"worst_case_{w.criterion}.yaml"
     path.write_text(yaml.safe_dump(d, sort_keys=False))
     return {"criterion": w.criterion, "violation": v, "params": params, "evaluations": nfev,
             "scenario": str(path)}

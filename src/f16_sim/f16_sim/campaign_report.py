@@ -74,7 +74,7 @@ def _png(fig, path: Path) -> str:
     return base64.b64encode(path.read_bytes()).decode()
 
 
-def write_report(c: Campaign, table, out: Path, worst_case: dict | None = None) -> Path:
+def write_report(c: Campaign, table, out: Path, worst_cases: list[dict] = ()) -> Path:
     """``out``/report.html and its PNGs; returns the HTML path."""
     import matplotlib
 
@@ -153,14 +153,13 @@ def write_report(c: Campaign, table, out: Path, worst_case: dict | None = None) 
         return "<tr>" + "".join(f"<td>{x}</td>" for x in cells) + "</tr>"
 
     rows = "".join(row(k, v) for k, v in s["criteria"].items())
-    wc = ""
-    if worst_case:
-        wc = (f"<h2>Worst-case search</h2><p>differential evolution over the campaign's space, maximising "
-              f"{worst_case['criterion']} - limit: {worst_case['violation']:+.4g} "
-              f"{CRITERIA[worst_case['criterion']][1]} "
-              f"after {worst_case['evaluations']} flights; parameters "
-              f"{html.escape(', '.join(f'{k} {v:.4g}' for k, v in worst_case['params'].items()))}; "
-              f"scenario file <code>{html.escape(Path(worst_case['scenario']).name)}</code>.</p>")
+    wc = "<h2>Worst-case search</h2>" if worst_cases else ""
+    for w in worst_cases:
+        params = ", ".join(f"{k} {v:.4g}" for k, v in w["params"].items())
+        wc += (f"<p>differential evolution over the campaign's space, maximising {w['criterion']} - "
+               f"limit: {w['violation']:+.4g} {CRITERIA[w['criterion']][1]} after {w['evaluations']} "
+               f"evaluations; parameters {html.escape(params)}; scenario file "
+               f"<code>{html.escape(Path(w['scenario']).name)}</code>.</p>")
     figs = "".join(f'<h2>{k.replace("_", " ")}</h2><img src="data:image/png;base64,{b}" alt="{k}">'
                    for k, b in imgs.items())
     page = (f"<!doctype html><html><head><meta charset='utf-8'><title>campaign {html.escape(c.name)}</title>"

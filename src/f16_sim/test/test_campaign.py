@@ -19,6 +19,7 @@ import yaml
 from f16_plant.loading import InputError
 from f16_sim.campaign import (
     CRITERIA,
+    FLIGHT_CRITERIA,
     RunTable,
     fly_run,
     load_campaign,
@@ -47,9 +48,9 @@ def rows_of(out: Path, c) -> list[dict]:
 
 
 def same_row(a: dict, b: dict) -> bool:
-    keep = [k for k in a if k != "wall_s"]
-    return all((a[k] == b[k]) or (isinstance(a[k], float) and math.isnan(a[k]) and math.isnan(b[k]))
-               for k in keep)
+    """Equal rows (wall time aside); a column a row does not have is null in the table."""
+    keys = (set(a) | set(b)) - {"wall_s"}
+    return all(a.get(k) == b.get(k) for k in keys)
 
 
 @pytest.mark.parametrize("change, says", [
@@ -63,7 +64,11 @@ def same_row(a: dict, b: dict) -> bool:
     ({"scenarios": ["no_such_scenario"]}, "scenario 'no_such_scenario' is neither"),
     ({"sampling": "sobol"}, "'sampling' = 'sobol'"),
     ({"worst_case": {"criterion": "speed", "scenario": "campaign_step_pull"}},
-     "worst_case.criterion 'speed'"),
+     "worst_case[0].criterion 'speed'"),
+    ({"worst_case": {"criterion": "lin_cap", "scenario": "campaign_step_pull"}},
+     "a linear criterion (lin_*) is searched on the 'linear' scenario"),
+    ({"scenarios": ["linear"], "flight": {"xcg": {"dist": "uniform", "low": 0.25, "high": 0.3}}},
+     "the 'linear' scenario needs flight dispersions of altitude_m and mach"),
 ])
 def test_a_bad_campaign_file_is_refused_by_name(tmp_path, change, says):
     p = campaign_file(tmp_path, **change)
@@ -78,8 +83,8 @@ def test_a_row_is_a_pure_function_of_its_run(tmp_path):
     assert a["status"] == "ok" and same_row(a, b)
     assert c.runs() == load_campaign(campaign_file(tmp_path)).runs()          # the draws, by seed
     assert c.runs() != load_campaign(campaign_file(tmp_path, seed=6)).runs()
-    for k in CRITERIA:
-        assert a[f"pass_{k}"] in (None, a[k] <= CRITERIA[k][0])
+    for k in FLIGHT_CRITERIA:
+        assert a[f"pass_{k}"] is (None if a[k] is None else a[k] <= CRITERIA[k][0])
 
 
 def test_the_worst_case_search_finds_a_known_maximum():
@@ -195,7 +200,7 @@ def test_the_cli_runs_on_an_external_scheduler_with_two_workers(tmp_path):
         from f16_sim.runner import run
         from f16_sim.scenario import load_scenario
 
-        worst = load_scenario(out / "worst_case.yaml")
+        worst = load_scenario(out / "worst_case_release_error_g.yaml")
         assert worst.uncertainty and run(worst).trim
     finally:
         for pr in procs:
@@ -236,3 +241,35 @@ def test_the_report_counts_pass_rates_over_the_runs_a_criterion_applies_to(tmp_p
     assert (s["runs"], s["inside"], s["outside"]) == (5, 4, 1)
     assert (rel["applies"], rel["pass"]) == (3, 2)
     assert rel["worst"]["run_id"] == 1 and rel["worst"]["value"] == 0.08
+
+
+@pytest.mark.slow
+def test_the_linear_scenario_adds_the_linear_criteria_and_their_worst_case(tmp_path, cluster):
+    """The pseudo-scenario ``linear``: per draw one row of the flown schedule's linear criteria
+    on the dispersed aircraft (none of the flight criteria), the flights none of the linear
+    ones; a worst-case search of a linear criterion writes a scenario file at its worst point
+    (with the campaign's flight) that the runner flies."""
+    from f16_sim.campaign import run_worst_cases
+    from f16_sim.runner import run
+    from f16_sim.scenario import load_scenario
+
+    _, client = cluster
+    c = load_campaign(campaign_file(tmp_path, scenarios=["linear", "campaign_step_pull"], samples=3,
+                                    worst_case=[{"criterion": "lin_phase_margin", "scenario": "linear",
+                                                 "maxiter": 1, "popsize": 5, "seed": 2}]))
+    run_campaign(c, tmp_path / "out", client, progress=False)
+    rows = rows_of(tmp_path / "out", c)
+    lin = [r for r in rows if r["scenario"] == "linear" and r["status"] == "ok"]
+    flights = [r for r in rows if r["scenario"] == "campaign_step_pull" and r["status"] == "ok"]
+    assert len(lin) == 3 and len(flights) == 3
+    for r in lin:
+        assert all(r[k] is not None for k in CRITERIA if k.startswith("lin_"))
+        assert r["alpha_excess_deg"] is None and r["pass_alpha_excess_deg"] is None
+    for r in flights:
+        assert all(r[k] is None for k in CRITERIA if k.startswith("lin_"))
+    (w,) = run_worst_cases(c, client, tmp_path / "out")
+    assert w["criterion"] == "lin_phase_margin" and math.isfinite(w["violation"])
+    assert w["violation"] >= max(r["lin_phase_margin"] for r in lin) - 1e-9 or w["evaluations"] >= 5
+    sc = load_scenario(w["scenario"])
+    assert sc.uncertainty == {k: v for k, v in w["params"].items() if k in ("cm_q", "cz")}
+    assert run(sc).trim

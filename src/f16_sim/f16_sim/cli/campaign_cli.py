@@ -70,7 +70,7 @@ def fly(c, out: Path, args) -> int:
 
     from dask.distributed import Client
 
-    from f16_sim.campaign import RunTable, local_cluster, run_campaign, run_worst_case
+    from f16_sim.campaign import RunTable, local_cluster, run_campaign, run_worst_cases
     from f16_sim.campaign_report import summary, write_report
 
     t0 = time.perf_counter()
@@ -89,7 +89,7 @@ def fly(c, out: Path, args) -> int:
               f"output {out}/")
         counts = run_campaign(c, out, client, progress=not args.quiet)
         t_runs = time.perf_counter() - t0
-        wc = None if args.no_search else run_worst_case(c, client, out)
+        wcs = [] if args.no_search else run_worst_cases(c, client, out)
     table = RunTable(out, c).read()
     s = summary(table)
     print(f"f16-campaign: {counts['flown']} flown, {counts['resumed']} resumed, in {t_runs:.1f} s wall; "
@@ -99,11 +99,11 @@ def fly(c, out: Path, args) -> int:
             w = v["worst"]
             print(f"  {k:18s} {v['pass']:5d}/{v['applies']:<5d} pass; worst {w['value']:.4g} {v['unit']} "
                   f"(run {w['run_id']}, {w['scenario']})")
-    if wc:
+    for wc in wcs:
         print(f"  worst-case search: {wc['criterion']} - limit = {wc['violation']:+.4g} after "
-              f"{wc['evaluations']} flights; scenario {wc['scenario']}")
+              f"{wc['evaluations']} evaluations; scenario {wc['scenario']}")
     if not args.no_report:
-        print(f"f16-campaign: report {write_report(c, table, out, wc)}")
+        print(f"f16-campaign: report {write_report(c, table, out, wcs)}")
     return 0 if s["passed"] == s["inside"] else 1
 
 
