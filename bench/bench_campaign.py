@@ -11,6 +11,7 @@ of the default campaign's 1 000 flights, all measured in the same run; with ``js
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import os
 import statistics
 import sys
@@ -24,7 +25,7 @@ os.environ.update({"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM
 def serial(c, n: int) -> list[float]:
     from f16_sim.campaign import fly_run
 
-    runs = c.runs()                                        # both scenarios, alternating
+    runs = c.runs()                                        # the flights, alternating
     fly_run(runs[0], c.duration_s)                         # numba caches, the schedule
     out = []
     for r in runs[1:n + 1]:
@@ -63,16 +64,15 @@ def main() -> int:
                     help="flights timed in this process (default: %(default)s)")
     a = ap.parse_args()
     from dask.distributed import Client
-    from f16_sim.campaign import load_campaign, local_cluster, run_campaign
+    from f16_sim.campaign import LINEAR, load_campaign, local_cluster, run_campaign
 
     c = load_campaign("default")
+    c = dataclasses.replace(c, scenarios=tuple(s for s in c.scenarios if s != LINEAR))   # flights only
     dur = c.duration_s or 30.0
     times = serial(c, a.serial)
     med = statistics.median(times)
     print(f"one campaign flight in this process: {med:.2f} s median of {len(times)} "
           f"(30 s flown: real-time factor {dur / med:.0f} per core, trim and set-up included)")
-    import dataclasses
-
     small = dataclasses.replace(c, samples=max(1, a.flights // len(c.scenarios)))
     with tempfile.TemporaryDirectory() as d, local_cluster(a.workers) as cl, Client(cl) as client:
         n_w = len(client.scheduler_info(n_workers=-1)["workers"])
@@ -83,7 +83,8 @@ def main() -> int:
     rate = counts["flown"] / wall
     print(f"{counts['flown']} flights (both scenarios) on {n_w} Dask workers: {wall:.1f} s wall, "
           f"{rate:.2f} flights/s; speed-up over one process {rate * med:.2f}x (of {n_w})")
-    print(f"projected for the default campaign's {c.samples * len(c.scenarios)} flights: "
+    print(f"projected for the default campaign's {c.samples * len(c.scenarios)} flights (the linear "
+          "criteria aside): "
           f"{c.samples * len(c.scenarios) / rate:.0f} s wall (target <= 120 s)")
     js = jsbsim_f16(dur)
     if js is None:
@@ -91,6 +92,8 @@ def main() -> int:
     else:
         print(f"JSBSim F-16 (its own FCS), 30 s at 120 Hz: {js:.3f} s, real-time factor {dur / js:.0f}; "
               f"this project's closed loop per flight is {med / js:.1f}x JSBSim's time")
+        print(f"campaign throughput: {rate:.2f} flights/s here against {n_w / js:.0f} flights/s for "
+              f"JSBSim on {n_w} cores at its single-flight speed: {n_w / js / rate:.0f}x")
     return 0
 
 
