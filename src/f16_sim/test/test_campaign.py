@@ -185,6 +185,10 @@ def test_the_cli_runs_on_an_external_scheduler_with_two_workers(tmp_path):
         procs += [_dask_cli("worker", "--scheduler-file", str(sched_file), "--nthreads", "1",
                             "--host", "127.0.0.1", "--no-dashboard", env=env) for _ in range(2)]
         address = json.loads(sched_file.read_text())["address"]
+        from dask.distributed import Client
+
+        with Client(address, timeout="60s") as c:         # both workers in before the CLI counts them
+            c.wait_for_workers(2, timeout=120)
         p = campaign_file(tmp_path, duration_s=14.0, samples=4, worst_case={
             "criterion": "release_error_g", "scenario": "campaign_step_pull", "maxiter": 1, "popsize": 6,
             "seed": 1})
@@ -273,3 +277,14 @@ def test_the_linear_scenario_adds_the_linear_criteria_and_their_worst_case(tmp_p
     sc = load_scenario(w["scenario"])
     assert sc.uncertainty == {k: v for k, v in w["params"].items() if k in ("cm_q", "cz")}
     assert run(sc).trim
+
+
+@pytest.mark.slow
+def test_no_scheduler_at_the_address_is_one_line_and_exit_2(tmp_path):
+    p = campaign_file(tmp_path)
+    r = subprocess.run([sys.executable, "-m", "f16_sim.cli.campaign_cli", str(p), "--scheduler",
+                        "tcp://127.0.0.1:1", "--out", str(tmp_path / "out"), "--quiet"],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 2 and "Traceback" not in r.stderr
+    assert "no Dask scheduler with a worker at tcp://127.0.0.1:1" in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1

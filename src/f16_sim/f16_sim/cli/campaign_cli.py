@@ -78,8 +78,10 @@ def fly(c, out: Path, args) -> int:
         if args.scheduler:
             try:
                 client = stack.enter_context(Client(args.scheduler, timeout="20s"))
-            except OSError as e:
-                print(f"f16-campaign: no Dask scheduler at {args.scheduler}: {e}", file=sys.stderr)
+                client.wait_for_workers(1, timeout=60)
+            except OSError as e:                       # TimeoutError included: no scheduler, no worker
+                print(f"f16-campaign: no Dask scheduler with a worker at {args.scheduler}: {e}",
+                      file=sys.stderr)
                 return 2
         else:
             cluster = stack.enter_context(local_cluster(args.workers))
