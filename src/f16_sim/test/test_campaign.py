@@ -197,7 +197,7 @@ def test_the_cli_runs_on_an_external_scheduler_with_two_workers(tmp_path):
                             address, "--out", str(out), "--quiet"], capture_output=True, text=True,
                            timeout=600, env=env)
         assert r.returncode in (0, 1), r.stderr[-3000:]
-        assert "runs on 2 Dask workers" in r.stdout, r.stdout
+        assert "4 runs (4 flights, 0 linear evaluations) on 2 Dask workers" in r.stdout, r.stdout
         assert len(rows_of(out, load_campaign(p))) == 4
         html = (out / "report.html").read_text()
         assert html.count("data:image/png;base64,") >= 3 and "Worst-case search" in html

@@ -70,7 +70,7 @@ def fly(c, out: Path, args) -> int:
 
     from dask.distributed import Client
 
-    from f16_sim.campaign import RunTable, local_cluster, run_campaign, run_worst_cases
+    from f16_sim.campaign import LINEAR, RunTable, local_cluster, run_campaign, run_worst_cases
     from f16_sim.campaign_report import summary, write_report
 
     t0 = time.perf_counter()
@@ -87,14 +87,17 @@ def fly(c, out: Path, args) -> int:
             cluster = stack.enter_context(local_cluster(args.workers))
             client = stack.enter_context(Client(cluster))
         n = len(client.scheduler_info(n_workers=-1)["workers"])
-        print(f"f16-campaign: {c.name}: {c.samples * len(c.scenarios)} runs on {n} Dask workers; "
+        n_all = c.samples * len(c.scenarios)
+        n_lin = c.samples if LINEAR in c.scenarios else 0
+        print(f"f16-campaign: {c.name}: {n_all} runs ({n_all - n_lin} flights, {n_lin} linear evaluations) "
+              f"on {n} Dask workers; "
               f"output {out}/")
         counts = run_campaign(c, out, client, progress=not args.quiet)
         t_runs = time.perf_counter() - t0
         wcs = [] if args.no_search else run_worst_cases(c, client, out)
     table = RunTable(out, c).read()
     s = summary(table)
-    print(f"f16-campaign: {counts['flown']} flown, {counts['resumed']} resumed, in {t_runs:.1f} s wall; "
+    print(f"f16-campaign: {counts['flown']} runs done, {counts['resumed']} resumed, in {t_runs:.1f} s wall; "
           f"{s['inside']} inside the envelope, {s['passed']} meet every criterion")
     for k, v in s["criteria"].items():
         if v["applies"]:
