@@ -124,8 +124,9 @@ def extra_delay_s(d: dict[str, float]) -> float:
 
 
 # -- distributions and sampling (campaigns) ---------------------------------------------------
-class Uniform(Strict):
-    dist: Literal["uniform"]
+class _Bounded(Strict):
+    """A distribution on [low, high]; low must be below high."""
+
     low: float
     high: float
 
@@ -134,6 +135,10 @@ class Uniform(Strict):
         if not self.low < self.high:
             raise ValueError(f"low {self.low} must be below high {self.high}")
         return self
+
+
+class Uniform(_Bounded):
+    dist: Literal["uniform"]
 
     def ppf(self, u: np.ndarray) -> np.ndarray:
         return self.low + (self.high - self.low) * u
@@ -150,18 +155,10 @@ class Normal(Strict):
         return norm.ppf(u, self.mean, self.sd)
 
 
-class TruncNormal(Strict):
+class TruncNormal(_Bounded):
     dist: Literal["truncnorm"]
     mean: float
     sd: float = Field(gt=0.0)
-    low: float
-    high: float
-
-    @model_validator(mode="after")
-    def _order(self):
-        if not self.low < self.high:
-            raise ValueError(f"low {self.low} must be below high {self.high}")
-        return self
 
     def ppf(self, u: np.ndarray) -> np.ndarray:
         from scipy.stats import truncnorm

@@ -44,17 +44,20 @@ from f16_plant.loading import InputError, Strict, check, read_yaml
 from f16_plant.uncertainty import TERMS, Distribution, Space, space
 from pydantic import Field, field_validator
 
+from f16_sim.sweep import CRITERIA as SWEEP_CRITERIA
+
 CAMPAIGN_DIR = Path(__file__).resolve().parent / "campaigns"
 FLIGHT_BOUNDS = {"altitude_m": (0.0, 15240.0), "mach": (0.1, 0.6), "xcg": (0.2, 0.45),
                  "weight_factor": (0.8, 1.3)}
+ISSUE_11 = {k: lim for k, (lim, _, _) in SWEEP_CRITERIA.items()}   # the law's requirements, one place
 CRITERIA: dict[str, tuple[float, str, str]] = {   # name -> (limit, unit, what)
-    "alpha_excess_deg": (2.0, "deg", "alpha above the AoA limit"),
+    "alpha_excess_deg": (ISSUE_11["alpha_excess_deg"], "deg", "alpha above the AoA limit"),
     "nz_excess_g": (0.0, "g", "Nz above the g limit"),
-    "beta_max_deg": (5.0, "deg", "largest |sideslip| (departure)"),
+    "beta_max_deg": (ISSUE_11["beta_max_deg"], "deg", "largest |sideslip| (departure)"),
     "aborted": (0.0, "1", "flight stopped at an envelope limit"),
-    "overshoot_pct": (15.0, "%", "largest overshoot of an Nz step"),
-    "error_5s_g": (0.02, "g", "largest |error| 5 s after an Nz step"),
-    "release_error_g": (0.05, "g", "largest |Nz - command| 3-5 s after a release"),
+    "overshoot_pct": (ISSUE_11["overshoot_pct"], "%", "largest overshoot of an Nz step"),
+    "error_5s_g": (ISSUE_11["error_5s_g"], "g", "largest |error| 5 s after an Nz step"),
+    "release_error_g": (ISSUE_11["release_error_g"], "g", "largest |Nz - command| 3-5 s after a release"),
     "aoa_error_deg": (2.0, "deg", "largest |estimated AoA - true AoA| after a vane fault"),
     "failsafe_frames": (0.0, "frames", "frames in failsafe hold"),
     # the linear criteria of the flown schedule on the dispersed aircraft (the pseudo-scenario
@@ -381,7 +384,8 @@ def run_campaign(c: Campaign, out: Path, client, *, progress: bool = True, on_re
     from tqdm import tqdm
 
     table = RunTable(out, c)
-    todo = [r for r in c.runs() if r["run_id"] not in table.done()]
+    done = table.done()                          # read the finished parts once
+    todo = [r for r in c.runs() if r["run_id"] not in done]
     total = c.samples * len(c.scenarios)
     futures = [client.submit(fly_run, r, c.duration_s, c.trim_alpha_max_deg, retries=retries, pure=False,
                              key=f"{c.name}-run-{r['run_id']}") for r in todo]
