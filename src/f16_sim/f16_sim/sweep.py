@@ -9,7 +9,9 @@ flown by the offline runner with sensor noise off:
   bleeds, roll back out.
 
 Criteria (``CRITERIA``): overshoot <= 15 % and |error| <= 0.02 g 5 s after a feasible step
-(the step's alpha stays below 20 deg); |Nz - command| <= 0.05 g 3 s after a release; alpha <=
+(the step's alpha stays below 20 deg; only the step is held 5 s, the 2 g pull is released at
+3 s); sustained-g tracking |error| <= 0.05 g over the last 0.1 s of a feasible held command
+(item 5); |Nz - command| <= 0.05 g 3 s after a release; alpha <=
 limit + 2 deg; no departure: |beta| <= 5 deg, bank within 5 deg of wings level from 6 s after the
 roll-out to the end (18.2-22 s). Each run is a pure function of (point, manoeuvre).
 """
@@ -32,6 +34,7 @@ FEASIBLE_ALPHA_DEG = 20.0
 CRITERIA = {                                   # name -> (limit, sense, unit)
     "overshoot_pct": (15.0, "<=", "%"),
     "error_5s_g": (0.02, "<=", "g"),
+    "sustained_error_g": (0.05, "<=", "g"),
     "release_error_g": (0.05, "<=", "g"),
     "alpha_excess_deg": (2.0, "<=", "deg"),
     "beta_max_deg": (5.0, "<=", "deg"),
@@ -139,9 +142,11 @@ def fly_point(args: tuple[SweepPoint, str, str | None]) -> dict:
         row["feasible"] = bool(feasible)
         if feasible:
             row["overshoot_pct"] = float(100.0 * (nz[held].max() - 1.0 - amp) / amp)
-            t5 = min(6.0, t_rel - 0.05)
-            k = (t >= t5 - 0.05) & (t < t5 + 0.05)
-            row["error_5s_g"] = float(abs(np.mean(nz[k] - cmd[k])))
+            if t_rel - 1.0 >= 5.0:                    # held at least 5 s
+                k = (t >= 5.95) & (t < 6.05)
+                row["error_5s_g"] = float(abs(np.mean(nz[k] - cmd[k])))
+            k = (t >= t_rel - 0.1) & (t < t_rel)
+            row["sustained_error_g"] = float(abs(np.mean(nz[k] - cmd[k])))
         after = t >= t_rel + 3.0
         if np.any(after):
             row["release_error_g"] = float(np.max(np.abs(nz[after] - cmd[after])))

@@ -27,6 +27,28 @@ def test_the_published_point_step_meets_its_criteria():
     assert ("release_error_g" in row["failed"]) == (row["release_error_g"] > 0.05)
 
 
+def test_the_2g_pull_has_no_5_s_error_and_its_sustained_error_is_measured_at_the_end_of_the_hold():
+    """The 2 g pull is released 3 s after its step: its tracking is judged by the sustained-g
+    criterion over the last 0.1 s of the hold (2.9-3.0 s after the step), not as a 5-s error."""
+    from f16_plant.atmosphere import isa1976
+    from f16_sim.runner import run
+    from f16_sim.scenario import parse
+
+    from f16_fcs import load_schedule
+
+    row = fly_point((PUBLISHED, "pull2g", None))
+    assert "error_5s_g" not in row and row["feasible"]
+    v = PUBLISHED.mach * float(isa1976(PUBLISHED.altitude_m)[3])
+    r = run(parse({"schema_version": 1, "name": "p", "duration_s": 10.0,
+                   "initial": {"altitude_m": PUBLISHED.altitude_m, "airspeed_mps": v},
+                   "inputs": [{"channel": "nz_cmd_g", "kind": "pulse", "start_s": 1.0, "duration_s": 3.0,
+                               "amplitude": 1.0}], "sensors": {"noise": False}}), load_schedule())
+    k = (r["t_s"] >= 3.9) & (r["t_s"] < 4.0)
+    expected = abs((r["nz_g"][k] - 1.0 - r["nz_cmd_limited_g"][k]).mean())
+    assert row["sustained_error_g"] == pytest.approx(expected, abs=1e-9)
+    assert ("sustained_error_g" in row["failed"]) == (row["sustained_error_g"] > 0.05)
+
+
 def test_full_aft_stick_at_the_published_point_reports_the_aoa_excess():
     row = fly_point((PUBLISHED, "full_aft", None))
     assert row["alpha_excess_deg"] == pytest.approx(row["alpha_max_deg"] - 25.0, abs=0.01)
