@@ -12,6 +12,7 @@ CORES = ("f16_plant", "f16_design", "f16_fcs", "f16_estimator", "f16_sim")
 
 ROS_IMPORTS = {
     "rclpy",
+    "f16_interfaces",
     "sensor_msgs",
     "std_msgs",
     "rosgraph_msgs",

@@ -18,7 +18,7 @@ pytest.importorskip("rclpy")
 from f16_bringup.bag import bag_counts, flight_signals, read_bag, sensor_latency  # noqa: E402
 from f16_bringup.graph import InProcessGraph  # noqa: E402
 from f16_nodes.node_util import STREAM_QOS
-from f16_nodes.topics import INJECT, SENSOR_TOPICS, named  # noqa: E402
+from f16_nodes.topics import COMMAND, INJECT, SENSOR_TOPICS, msg_class, typed  # noqa: E402
 from f16_sim.runner import run  # noqa: E402
 from f16_sim.scenario import SCENARIO_DIR, load_scenario  # noqa: E402
 from std_msgs.msg import String  # noqa: E402
@@ -141,15 +141,15 @@ def test_nan_and_out_of_range_messages_are_rejected(tmp_path, domain_id):
                     )
                 )
             )
-            cmd = node.create_publisher(type(named(0, [], [])), "/fcs/actuator_cmd", STREAM_QOS)
+            cmd = node.create_publisher(msg_class(COMMAND), "/fcs/actuator_cmd", STREAM_QOS)
             tick = g.plant.tick_ns
             cmd.publish(
-                named(
-                    tick, ("throttle", "elevator_rad", "aileron_rad", "rudder_rad"), (0.3, math.nan, 0.0, 0.0)
-                )
+                typed(msg_class(COMMAND), tick, ("throttle", "elevator_rad", "aileron_rad", "rudder_rad"),
+                      (0.3, math.nan, 0.0, 0.0))
             )
             cmd.publish(
-                named(tick, ("throttle", "elevator_rad", "aileron_rad", "rudder_rad"), (0.3, 1.0, 0.0, 0.0))
+                typed(msg_class(COMMAND), tick, ("throttle", "elevator_rad", "aileron_rad", "rudder_rad"),
+                      (0.3, 1.0, 0.0, 0.0))
             )
             state["sent"] = True
 

@@ -44,7 +44,7 @@ SENSOR_TOPICS: tuple[Topic, ...] = (
     ),
     Topic(
         "/sensors/attitude",
-        "sensor_msgs/msg/JointState",
+        "f16_interfaces/msg/Attitude",
         "100 Hz",
         "rad",
         BODY_FRAME,
@@ -74,7 +74,7 @@ SENSOR_TOPICS: tuple[Topic, ...] = (
     ),
     Topic(
         "/sensors/air_data",
-        "sensor_msgs/msg/JointState",
+        "f16_interfaces/msg/AirData",
         "100 Hz",
         "m/s, 1, m",
         WIND_FRAME,
@@ -84,7 +84,7 @@ SENSOR_TOPICS: tuple[Topic, ...] = (
     ),
     Topic(
         "/sensors/vanes",
-        "sensor_msgs/msg/JointState",
+        "f16_interfaces/msg/Vanes",
         "100 Hz",
         "rad",
         WIND_FRAME,
@@ -94,7 +94,7 @@ SENSOR_TOPICS: tuple[Topic, ...] = (
     ),
     Topic(
         "/sensors/surfaces",
-        "sensor_msgs/msg/JointState",
+        "f16_interfaces/msg/Surfaces",
         "100 Hz",
         "rad",
         BODY_FRAME,

@@ -10,6 +10,7 @@ status at the tick.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -84,13 +85,18 @@ def sensor_latency(msgs: dict[str, list[Msg]]) -> dict[str, np.ndarray]:
 
 
 def _warm_ns(msgs) -> int:
-    tr = msgs[TRIM][0].msg
-    return round(dict(zip(tr.name, tr.position))["warmup_s"] * 1e9)
+    return round(msgs[TRIM][0].msg.warmup_s * 1e9)
+
+
+def fields(m) -> dict[str, float]:
+    """field name -> value (float) of a decoded f16_interfaces message, the header left out."""
+    return {f.name: float(getattr(m, f.name)) for f in dataclasses.fields(m)
+            if f.name != "header" and not f.name.startswith("__")}
 
 
 def _named(msgs: list[Msg]) -> dict[int, dict[str, float]]:
-    """stamp ns -> {name: value} of a JointState topic used as a named vector."""
-    return {m.stamp_ns: dict(zip(m.msg.name, m.msg.position)) for m in msgs}
+    """stamp ns -> {field: value} of a typed topic."""
+    return {m.stamp_ns: fields(m.msg) for m in msgs}
 
 
 def flight_signals(msgs: dict[str, list[Msg]]) -> dict[str, np.ndarray]:
@@ -108,7 +114,7 @@ def flight_signals(msgs: dict[str, list[Msg]]) -> dict[str, np.ndarray]:
     for m in ticks:
         if m.stamp_ns not in truth:
             continue
-        for name, last_s in zip(m.msg.name, m.msg.position):
+        for name, last_s in zip(m.msg.topics, m.msg.last_stamp_s):
             msg = by_stamp[name].get(round(last_s * 1e9)) if last_s >= 0 else None
             if msg is not None:
                 vals[[IS_CH[c] for c in SENSOR[name].channels]] = decode(SENSOR[name], msg)

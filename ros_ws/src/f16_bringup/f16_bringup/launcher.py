@@ -180,8 +180,7 @@ class FlightMonitor:
     def __init__(self, domain_id: int, namespace: str = ""):
         import rclpy
         from f16_nodes.node_util import LATCHED_QOS, network_safe_env, relative
-        from f16_nodes.topics import FRAME, TRIM, ns_of, values_of
-        from sensor_msgs.msg import JointState
+        from f16_nodes.topics import FRAME, TRIM, msg_class, ns_of, values_of
 
         os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
         network_safe_env()
@@ -194,9 +193,9 @@ class FlightMonitor:
             d = values_of(m)
             self.duration_s, self.warm = d["duration_s"], d["warmup_s"]
 
-        self.node.create_subscription(JointState, relative(TRIM), on_trim, LATCHED_QOS)
+        self.node.create_subscription(msg_class(TRIM), relative(TRIM), on_trim, LATCHED_QOS)
         self.node.create_subscription(
-            JointState,
+            msg_class(FRAME),
             relative(FRAME),
             lambda m: setattr(self, "t_s", ns_of(m.header.stamp) * 1e-9 - self.warm),
             10,

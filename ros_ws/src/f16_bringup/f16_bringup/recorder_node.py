@@ -21,12 +21,13 @@ from collections import Counter
 from pathlib import Path
 
 from f16_nodes.node_util import NodeStartError, declare, flight_topic, main
+from f16_nodes.topics import interface_definitions
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import deserialize_message
 from rosbags.interfaces import Qos, QosDurability, QosHistory, QosLiveliness, QosReliability, QosTime
 from rosbags.rosbag2 import StoragePlugin, Writer
-from rosbags.typesys import Stores, get_typestore
+from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 from rosgraph_msgs.msg import Clock
 
 
@@ -57,6 +58,10 @@ class RecorderNode(Node):
             raise NodeStartError(f"bag_dir {bag} exists; rosbag2 needs a new directory")
         Path(bag).parent.mkdir(parents=True, exist_ok=True)
         self.ts = get_typestore(Stores.ROS2_JAZZY)
+        types = {}
+        for name, text in interface_definitions().items():    # the graph's own messages
+            types.update(get_types_from_msg(text, name))
+        self.ts.register(types)
         self.writer = Writer(bag, version=9, storage_plugin=StoragePlugin.MCAP)
         self.writer.open()
         self.conns, self.subs, self.counts, self.pending = {}, {}, Counter(), []

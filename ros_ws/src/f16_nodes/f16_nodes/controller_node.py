@@ -28,7 +28,6 @@ from f16_fcs.schedule import DEFAULT_SCHEDULE, load_schedule
 from f16_fcs.supervisor import Supervisor, lost_inputs
 from f16_plant.transport import MAX_INPUT_AGE_S
 from rclpy.clock import Clock, ClockType
-from sensor_msgs.msg import JointState
 
 from f16_nodes.node_util import LOG_QOS, STREAM_QOS, FrameNode, NodeStartError, declare, main
 from f16_nodes.topics import (
@@ -43,10 +42,11 @@ from f16_nodes.topics import (
     SENSOR_TOPICS,
     STATUS_NAMES,
     SampleAssembler,
-    named,
+    msg_class,
     ns_of,
+    pilot_values,
     stamp,
-    values_of,
+    typed,
 )
 
 
@@ -76,11 +76,11 @@ class ControllerNode(FrameNode):
             self.create_subscription(
                 MSG_TYPES[t.type], t.name, lambda m, n=t.name: self._on_sensor(n, m), sensor_qos
             )
-        self.create_subscription(JointState, PILOT, self._on_pilot, STREAM_QOS)
-        self.create_subscription(JointState, AOA, self._on_aoa, STREAM_QOS)
+        self.create_subscription(msg_class(PILOT), PILOT, self._on_pilot, STREAM_QOS)
+        self.create_subscription(msg_class(AOA), AOA, self._on_aoa, STREAM_QOS)
         self.start_frames()
         for topic in (COMMAND, FCS_STATUS):
-            self.publisher(JointState, topic, STREAM_QOS)
+            self.publisher(msg_class(topic), topic, STREAM_QOS)
         self.publisher(DiagnosticArray, DIAGNOSTICS, LOG_QOS)
         self.create_timer(0.05, self._watchdog, clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.fcs, self.pilot, self.aoa = None, (-1, None), (-1, math.nan)
@@ -109,21 +109,21 @@ class ControllerNode(FrameNode):
         self.asm.update(name, msg)  # invalid values: rejected by the FCS input check
         self.process()
 
-    def _on_pilot(self, msg: JointState) -> None:
+    def _on_pilot(self, msg) -> None:
         try:
-            self.pilot = (ns_of(msg.header.stamp), PilotInput.from_values(values_of(msg)))
+            self.pilot = (ns_of(msg.header.stamp), PilotInput.from_values(pilot_values(msg)))
         except ValueError as e:
             return self._reject(PILOT, str(e))
         self.process()
 
-    def _on_aoa(self, msg: JointState) -> None:
-        a = values_of(msg).get("alpha_used_rad", math.nan)
+    def _on_aoa(self, msg) -> None:
+        a = msg.alpha_used_rad
         if not math.isfinite(a):
             return self._reject(AOA, f"alpha_used_rad = {a!r}")
         self.aoa = (ns_of(msg.header.stamp), a)
         self.process()
 
-    def _missing(self, tick: JointState) -> list[str]:
+    def _missing(self, tick) -> list[str]:
         """The inputs frame ``tick`` still waits for."""
         now = ns_of(tick.header.stamp)
         out = self.asm.missing(tick)
@@ -177,8 +177,8 @@ class ControllerNode(FrameNode):
         if rec[2]:
             self.get_logger().error(f"rejected sensor values {self.fcs.status.faulted()}: last good held",
                                     throttle_duration_sec=1.0)
-        self.pub(COMMAND, named(now, COMMAND_NAMES, out.command, BODY_FRAME))
-        self.pub(FCS_STATUS, named(now, STATUS_NAMES, (*rec, bool(self.failsafe))))
+        self.pub(COMMAND, typed(msg_class(COMMAND), now, COMMAND_NAMES, out.command, BODY_FRAME))
+        self.pub(FCS_STATUS, typed(msg_class(FCS_STATUS), now, STATUS_NAMES, (*rec, bool(self.failsafe))))
         self._diagnose(now, rec[2])
 
     def _diagnose(self, now: int, faults: int) -> None:

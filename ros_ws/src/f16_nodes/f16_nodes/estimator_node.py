@@ -18,7 +18,6 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from f16_estimator.estimator import DEFAULT_ESTIMATOR, AoaEstimator, load_estimator_settings
 from f16_plant.params import nominal
 from f16_plant.transport import MAX_INPUT_AGE_S
-from sensor_msgs.msg import JointState
 
 from f16_nodes.node_util import LOG_QOS, STREAM_QOS, FrameNode, NodeStartError, declare, main
 from f16_nodes.topics import (
@@ -29,8 +28,9 @@ from f16_nodes.topics import (
     SENSOR_TOPICS,
     WIND_FRAME,
     SampleAssembler,
-    named,
+    msg_class,
     stamp,
+    typed,
 )
 
 
@@ -51,7 +51,7 @@ class EstimatorNode(FrameNode):
                 MSG_TYPES[t.type], t.name, lambda m, n=t.name: self._on_sensor(n, m), sensor_qos
             )
         self.start_frames()
-        self.publisher(JointState, AOA, STREAM_QOS)
+        self.publisher(msg_class(AOA), AOA, STREAM_QOS)
         self.publisher(DiagnosticArray, DIAGNOSTICS, LOG_QOS)
         self.est, self.last_health = None, None
 
@@ -79,7 +79,7 @@ class EstimatorNode(FrameNode):
     def on_frame(self, now: int) -> None:
         o = self.est.step(self.asm.sample(self.asm.stale(now, self.max_age_s)))
         v = (o.alpha_hat_rad, o.alpha_used_rad, o.alpha_model_rad, o.residual_rad, o.vane_failed, o.model_ok)
-        self.pub(AOA, named(now, AOA_NAMES, v, WIND_FRAME))
+        self.pub(AOA, typed(msg_class(AOA), now, AOA_NAMES, v, WIND_FRAME))
         health = (o.vane_failed, o.cause)
         if health != self.last_health or (now - self.warm_ns) // self.frame_ns % 10 == 0:  # 10 Hz
             self._diagnose(now, o)

@@ -19,9 +19,8 @@ from rclpy.exceptions import InvalidParameterTypeException, InvalidParameterValu
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
-from sensor_msgs.msg import JointState
 
-from f16_nodes.topics import FRAME, TRIM, ns_of, values_of
+from f16_nodes.topics import FRAME, TRIM, msg_class, ns_of, values_of
 
 
 def _profile(reliability: ReliabilityPolicy, durability: DurabilityPolicy, depth: int) -> QoSProfile:
@@ -228,8 +227,8 @@ class FrameNode(CountingNode):
 
     def start_frames(self) -> None:
         self.trim, self.ticks, self.last_tick = None, [], -1
-        self.create_subscription(JointState, TRIM, self._trim_cb, LATCHED_QOS)
-        self.create_subscription(JointState, FRAME, self._frame_cb, TICK_QOS)
+        self.create_subscription(msg_class(TRIM), TRIM, self._trim_cb, LATCHED_QOS)
+        self.create_subscription(msg_class(FRAME), FRAME, self._frame_cb, TICK_QOS)
 
     def _trim_cb(self, msg) -> None:
         tr = values_of(msg)

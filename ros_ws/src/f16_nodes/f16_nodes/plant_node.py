@@ -23,7 +23,6 @@ from f16_plant.sensors import DEFAULT_CHANNELS
 from f16_plant.simulation import WARMUP_S, PlantSimulation
 from f16_plant.transport import TransportLink
 from rosgraph_msgs.msg import Clock
-from sensor_msgs.msg import JointState
 from std_msgs.msg import String
 
 from f16_nodes.injection import (
@@ -61,9 +60,11 @@ from f16_nodes.topics import (
     TRUTH_NAMES,
     check_topic_grouping,
     encode,
-    named,
+    frame_tick,
+    msg_class,
     ns_of,
     stamp,
+    typed,
     values_of,
 )
 
@@ -101,8 +102,8 @@ class PlantNode(CountingNode):
             self.publisher(MSG_TYPES[t.type], t.name, sensor_qos)
         self.publisher(Clock, CLOCK, CLOCK_QOS)
         for name, qos in ((FRAME, STREAM_QOS), (TRIM, LATCHED_QOS), (TRUTH, LOG_QOS)):
-            self.publisher(JointState, name, qos)
-        self.create_subscription(JointState, COMMAND, self._on_command, STREAM_QOS)
+            self.publisher(msg_class(name), name, qos)
+        self.create_subscription(msg_class(COMMAND), COMMAND, self._on_command, STREAM_QOS)
         self.create_subscription(String, INJECT, self._on_inject, STREAM_QOS)
         self.sim, self.done, self.warm_ns = None, False, round(WARMUP_S * 1e9)
         self.cmds = CommandLedger(window_ns=10 * round(self.frame_s * 1e9))  # applied / rejected / late
@@ -148,7 +149,7 @@ class PlantNode(CountingNode):
         tr = self.sim.trim
         vals = (*self.ic.values(), tr.alpha_rad, tr.elevator_rad, tr.throttle, tr.qbar_pa, tr.mach, self.dt_s,
                 self.frame_s, WARMUP_S, self.duration_s, float(self.mode == "lockstep"))
-        self.pub(TRIM, named(0, TRIM_NAMES, vals))
+        self.pub(TRIM, typed(msg_class(TRIM), 0, TRIM_NAMES, vals))
         self.pub(CLOCK, Clock(clock=stamp(self._ns(0.0))))
         self.get_logger().info(f"trimmed: alpha {math.degrees(tr.alpha_rad):.3f} deg, elevator "
                                f"{math.degrees(tr.elevator_rad):.3f} deg, throttle {tr.throttle:.3f}; "
@@ -164,10 +165,8 @@ class PlantNode(CountingNode):
                 self.finished = True     # main() exits after this callback, nothing raised through rclpy
             return
         self.tick_ns = self._ns(sim.t_s)
-        self.pub(TRUTH, named(self.tick_ns, TRUTH_NAMES, [*sim.y, *sim.x], EARTH_FRAME))
-        last = self.link.delivered              # per topic: stamp of the last message released, count
-        m = named(self.tick_ns, list(last), [v[0] * 1e-9 for v in last.values()])
-        m.velocity = [float(v[1]) for v in last.values()]
+        self.pub(TRUTH, typed(msg_class(TRUTH), self.tick_ns, TRUTH_NAMES, [*sim.y, *sim.x], EARTH_FRAME))
+        m = frame_tick(self.tick_ns, self.link.delivered)   # per topic: last stamp released, count
         self.pub(FRAME, m)
         self.tick_msg, self.tick_resent = m, 0.0
         self.tick_wall = self.timing.tick()
@@ -180,7 +179,7 @@ class PlantNode(CountingNode):
                 break
         self._frame_tick()
 
-    def _on_command(self, msg: JointState) -> None:
+    def _on_command(self, msg) -> None:
         ns = ns_of(msg.header.stamp)
         params = self.sim.params if self.sim else None
         cmd, why = self.cmds.validate(lambda: values_of(msg), COMMAND_NAMES, params)

@@ -16,11 +16,10 @@ import yaml
 from f16_plant.input_models import FaultSpec
 from f16_sim.runner import pilot_inputs
 from f16_sim.scenario import ScenarioError, load_scenario
-from sensor_msgs.msg import JointState
 from std_msgs.msg import String
 
 from f16_nodes.node_util import STREAM_QOS, FrameNode, NodeStartError, declare, main
-from f16_nodes.topics import INJECT, PILOT, named
+from f16_nodes.topics import INJECT, PILOT, msg_class, typed
 
 
 def graph_settings(sc) -> dict[str, dict]:
@@ -66,7 +65,7 @@ class ScenarioNode(FrameNode):
             raise NodeStartError(
                 f"{name}: test.extra_delay_s is an offline-runner hook, not supported in the graph"
             )
-        self.publisher(JointState, PILOT, STREAM_QOS)
+        self.publisher(msg_class(PILOT), PILOT, STREAM_QOS)
         self.publisher(String, INJECT, STREAM_QOS)
         self.pub(INJECT, String(data=fault_injection(self.sc)))
         self.start_frames()
@@ -87,7 +86,7 @@ class ScenarioNode(FrameNode):
             "speed_ref_mps": p.speed_ref_mps,
         }
         d = {k: v for k, v in d.items() if v is not None}
-        self.pub(PILOT, named(now, d, d.values()))
+        self.pub(PILOT, typed(msg_class(PILOT), now, d, d.values()))
 
 
 def run(args=None) -> int:

@@ -4,10 +4,11 @@ and the conversions between the sensor-sample contract (``f16_plant.sensors``) a
 One source of truth for the nodes, the recorder, the bag reader and the README's topic table
 (``topic_table_markdown``); no rclpy here (the QoS profiles the table names are in
 ``node_util``). Units are SI and angles rad (REP-103); the body frame is FRD and the
-earth frame NED, named in the ``frame_id`` with the REP-103 suffixes. ``sensor_msgs/JointState``
-serves as a stamped named vector where no standard message fits: ``name[i]`` carries the unit
-suffix of ``position[i]``. Header stamps are the sample's measurement time, so the latency of a
-message is (time it was logged) - stamp.
+earth frame NED, named in the ``frame_id`` with the REP-103 suffixes. Where no standard message
+fits, the types are ``f16_interfaces`` messages whose field names are the contract's names (with
+the unit suffix; ``ros_ws/src/f16_interfaces/msg`` has the unit of every field in its comment), so
+``typed`` and ``values_of`` convert any of them by name. Header stamps are the sample's measurement
+time, so the latency of a message is (time it was logged) - stamp.
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ import math
 
 import numpy as np
 from builtin_interfaces.msg import Time
+from f16_interfaces import msg as f16_msg
 from f16_plant.plant import OUTPUT_NAMES
 from f16_plant.sensors import DEFAULT_CHANNELS
 from f16_plant.state import STATE_NAMES
@@ -32,7 +34,7 @@ from f16_plant.topic_contract import (  # noqa: F401  (re-exported: the topic co
     check_topic_grouping,
 )
 from f16_plant.transport import SampleHold
-from sensor_msgs.msg import FluidPressure, Imu, JointState
+from sensor_msgs.msg import FluidPressure, Imu
 
 CLOCK = "/clock"
 FRAME = "/plant/frame"
@@ -90,19 +92,19 @@ OTHER_TOPICS: tuple[Topic, ...] = (
     ),
     Topic(
         FRAME,
-        "sensor_msgs/msg/JointState",
+        "f16_interfaces/msg/FrameTick",
         "100 Hz",
         "s; count",
         "-",
         STREAM_QOS_TEXT,
-        "frame tick at the stamp: per sensor topic (name) the stamp of the last message published "
-        "(position, s) and the messages published so far (velocity)",
+        "frame tick at the stamp: per sensor topic (topics) the stamp of the last message published "
+        "(last_stamp_s) and the messages published so far (published)",
     ),
     Topic(
         TRIM,
-        "sensor_msgs/msg/JointState",
+        "f16_interfaces/msg/Trim",
         "once",
-        "SI (names)",
+        "SI (field names)",
         "-",
         LATCHED_QOS_TEXT,
         "the trim the flight starts from and the timing: " + ", ".join(TRIM_NAMES),
@@ -119,16 +121,16 @@ OTHER_TOPICS: tuple[Topic, ...] = (
     ),
     Topic(
         TRUTH,
-        "sensor_msgs/msg/JointState",
+        "f16_interfaces/msg/TruthState",
         "100 Hz",
-        "SI (names)",
+        "SI (field names)",
         EARTH_FRAME,
         "reliable, volatile, depth 100",
         "true plant outputs and state (for logging only)",
     ),
     Topic(
         PILOT,
-        "sensor_msgs/msg/JointState",
+        "f16_interfaces/msg/PilotInput",
         "100 Hz",
         "g, N, rad/s, 1, bool, m/s",
         "-",
@@ -138,7 +140,7 @@ OTHER_TOPICS: tuple[Topic, ...] = (
     ),
     Topic(
         AOA,
-        "sensor_msgs/msg/JointState",
+        "f16_interfaces/msg/AoaEstimate",
         "100 Hz",
         "rad; bool",
         WIND_FRAME,
@@ -147,7 +149,7 @@ OTHER_TOPICS: tuple[Topic, ...] = (
     ),
     Topic(
         COMMAND,
-        "sensor_msgs/msg/JointState",
+        "f16_interfaces/msg/ActuatorCommand",
         "100 Hz",
         "1, rad",
         BODY_FRAME,
@@ -156,7 +158,7 @@ OTHER_TOPICS: tuple[Topic, ...] = (
     ),
     Topic(
         FCS_STATUS,
-        "sensor_msgs/msg/JointState",
+        "f16_interfaces/msg/FcsStatus",
         "100 Hz",
         "g; bits; bool",
         "-",
@@ -174,6 +176,7 @@ OTHER_TOPICS: tuple[Topic, ...] = (
     ),
 )
 ALL_TOPICS = SENSOR_TOPICS + OTHER_TOPICS
+TOPIC = {t.name: t for t in ALL_TOPICS}
 
 
 def topic_table_markdown() -> str:
@@ -197,21 +200,58 @@ def ns_of(t: Time) -> int:
     return int(t.sec) * 1_000_000_000 + int(t.nanosec)
 
 
-def named(ns: int, names, values, frame_id: str = "") -> JointState:
-    """A JointState used as a stamped named vector."""
-    m = JointState()
+_FIELDS: dict[type, dict[str, type]] = {}
+_CAST = {"double": float, "float": float, "boolean": bool}
+
+
+def fields_of(cls) -> dict[str, type]:
+    """field name -> Python type of an ``f16_interfaces`` message class (the header left out)."""
+    if cls not in _FIELDS:
+        _FIELDS[cls] = {n: _CAST.get(t, int) for n, t in cls.get_fields_and_field_types().items()
+                        if n != "header"}
+    return _FIELDS[cls]
+
+
+def typed(cls, ns: int, names, values, frame_id: str = ""):
+    """A message of the ``f16_interfaces`` class ``cls`` with ``names[i] = values[i]``, stamped
+    ``ns``; the fields not named are NaN (float) or their default. KeyError naming a name that
+    is not a field of ``cls``."""
+    f = fields_of(cls)
+    m = cls()
     m.header.stamp = stamp(ns)
     m.header.frame_id = frame_id
-    m.name = list(names)
-    m.position = [float(v) for v in values]
+    for n, t in f.items():
+        if t is float:
+            setattr(m, n, math.nan)
+    for n, v in zip(names, values):
+        if n not in f:
+            raise KeyError(f"{cls.__name__} has no field {n!r}; fields: {list(f)}")
+        setattr(m, n, f[n](v))
     return m
 
 
-def values_of(m: JointState) -> dict[str, float]:
-    """name -> position of a named vector; ValueError if the lengths differ."""
-    if len(m.name) != len(m.position):
-        raise ValueError(f"JointState has {len(m.name)} names but {len(m.position)} positions")
-    return dict(zip(m.name, m.position))
+def values_of(m) -> dict[str, float]:
+    """field name -> value (float) of a typed message (the header left out); NaN fields
+    are the ones not given."""
+    return {n: float(getattr(m, n)) for n in fields_of(type(m))}
+
+
+PILOT_OPTIONAL = ("stick_force_n", "speed_ref_mps")   # NaN on /pilot/input: not given
+
+
+def pilot_values(m) -> dict[str, float]:
+    """The values of a /pilot/input message without the optional ones it does not give (NaN)."""
+    return {k: v for k, v in values_of(m).items() if not (k in PILOT_OPTIONAL and math.isnan(v))}
+
+
+def frame_tick(ns: int, last: dict[str, tuple[int, int]]):
+    """The frame tick: per sensor topic its last published stamp (ns, -1: none) and count."""
+    m = f16_msg.FrameTick()
+    m.header.stamp = stamp(ns)
+    m.topics = list(last)
+    m.last_stamp_s = [v[0] * 1e-9 if v[0] >= 0 else -1.0 for v in last.values()]
+    m.published = [int(v[1]) for v in last.values()]
+    return m
 
 
 _SIGMA2 = {c.name: (c.noise_density**2) * c.rate_hz / 2.0 for c in DEFAULT_CHANNELS}  # variance, unit^2
@@ -234,7 +274,7 @@ def encode(topic: Topic, ns: int, values: np.ndarray):
         m.fluid_pressure = float(values[0])
         m.variance = _SIGMA2[topic.channels[0]]
     else:
-        return named(ns, topic.channels, values, topic.frame)
+        return typed(MSG_TYPES[topic.type], ns, topic.channels, values, topic.frame)
     m.header.stamp = stamp(ns)
     m.header.frame_id = topic.frame
     return m
@@ -247,15 +287,37 @@ def decode(topic: Topic, m) -> np.ndarray:
         return np.array([a.x, a.y, a.z, f.x, f.y, f.z])
     if topic.type == "sensor_msgs/msg/FluidPressure":
         return np.array([m.fluid_pressure])
-    d = values_of(m)
-    return np.array([d.get(c, math.nan) for c in topic.channels])
+    return np.array([float(getattr(m, c)) for c in topic.channels])
 
 
 MSG_TYPES = {
     "sensor_msgs/msg/Imu": Imu,
     "sensor_msgs/msg/FluidPressure": FluidPressure,
-    "sensor_msgs/msg/JointState": JointState,
+    **{f"f16_interfaces/msg/{n}": getattr(f16_msg, n) for n in (
+        "AirData", "Attitude", "Vanes", "Surfaces", "FrameTick", "Trim", "TruthState", "PilotInput",
+        "AoaEstimate", "ActuatorCommand", "FcsStatus")},
 }
+
+
+def interface_definitions() -> dict[str, str]:
+    """"f16_interfaces/msg/X" -> the text of X.msg, from the installed package's share/ (the
+    ament index, else this interpreter's prefix, where bootstrap installs it): what the recorder
+    registers with ``rosbags`` so that the bag carries the definitions."""
+    import sys
+    from pathlib import Path
+
+    try:
+        from ament_index_python.packages import get_package_share_directory
+
+        share = Path(get_package_share_directory("f16_interfaces"))
+    except (ImportError, LookupError, OSError):           # OSError: no AMENT_PREFIX_PATH
+        share = Path(sys.prefix) / "share" / "f16_interfaces"
+    return {f"f16_interfaces/msg/{p.stem}": p.read_text() for p in sorted((share / "msg").glob("*.msg"))}
+
+
+def msg_class(topic_name: str):
+    """The message class of a topic of the contract (canonical name)."""
+    return MSG_TYPES[TOPIC[topic_name].type]
 
 
 class SampleAssembler(SampleHold):
@@ -274,11 +336,11 @@ class SampleAssembler(SampleHold):
         self.received[topic_name] += 1
         return [c for c, x in zip(t.channels, v) if not math.isfinite(x)]
 
-    def missing(self, frame: JointState) -> list[str]:
+    def missing(self, frame) -> list[str]:
         """The topics that have not yet delivered up to the last stamp the frame tick lists."""
-        return [name for name, last_s in zip(frame.name, frame.position)
+        return [name for name, last_s in zip(frame.topics, frame.last_stamp_s)
                 if name in self.stamp_ns and last_s >= 0 and self.stamp_ns[name] < round(last_s * 1e9)]
 
-    def complete(self, frame: JointState) -> bool:
+    def complete(self, frame) -> bool:
         """True when every topic has delivered up to the last stamp the frame tick lists."""
         return not self.missing(frame)

@@ -1,0 +1,17 @@
+# /plant/trim (latched, once): the trim the flight starts from and its timing.
+std_msgs/Header header
+float64 altitude_m     # (m)
+float64 airspeed_mps   # (m/s)
+float64 gamma_rad      # flight-path angle (rad)
+float64 xcg            # CG (fraction of the MAC)
+float64 weight_factor  # weight / nominal weight (1)
+float64 alpha_rad      # trim angle of attack (rad)
+float64 elevator_rad   # trim elevator (rad)
+float64 throttle       # trim throttle (0..1)
+float64 qbar_pa        # dynamic pressure (Pa)
+float64 mach           # (1)
+float64 plant_dt_s     # plant integration step (s)
+float64 frame_s        # control frame (s)
+float64 warmup_s       # sensor warm-up before t = 0 (s)
+float64 duration_s     # flight duration (s)
+bool lockstep          # true: the graph steps on the frame tick (sim time only)
