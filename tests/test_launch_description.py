@@ -118,3 +118,36 @@ def test_best_effort_sensor_streams_are_for_real_time_mode_only(tmp_path):
         plan("sil_default", tmp_path, sensor_qos="best_effort")
     with pytest.raises(InputError, match="'fast'"):
         plan("sil_default", tmp_path, mode="realtime", sensor_qos="fast")
+
+
+def test_the_recorder_yields_the_cpu_in_real_time_mode_only(tmp_path):
+    """Issue 12 (item 2): in real-time mode the recorder, which is not in the control loop, runs
+    at nice 10 so that the loop's processes get the CPU first; lockstep leaves it at 0."""
+    from f16_bringup.bringup import REALTIME_RECORDER_NICE, plan
+
+    assert REALTIME_RECORDER_NICE == 10
+    assert plan("sil_default", tmp_path, mode="realtime")["recorder"].overrides["cpu_nice"] == 10
+    assert "cpu_nice" not in plan("sil_default", tmp_path)["recorder"].overrides
+    rt = plan("sil_default", tmp_path, mode="realtime")
+    assert all("cpu_nice" not in s.overrides for n, s in rt.items() if n != "recorder")
+
+
+def test_a_real_time_deadline_is_slept_to_never_run_early(monkeypatch):
+    """``realtime_due``: a past deadline is due at once; one beyond the horizon is not due (the
+    timer comes back); one within it is slept to, and the call returns only once it has passed
+    (the clock is faked: no wall-clock bound is asserted)."""
+    pytest.importorskip("rclpy")
+    from f16_nodes import node_util
+
+    now = [100.0]
+    slept = []
+    monkeypatch.setattr(node_util.time, "monotonic", lambda: now[0])
+
+    def sleep(s):
+        slept.append(s)
+        now[0] += s
+    monkeypatch.setattr(node_util.time, "sleep", sleep)
+    assert node_util.realtime_due(99.0, 0.5, 0.002) and slept == []
+    assert not node_util.realtime_due(100.0, 0.005, 0.002) and slept == []
+    assert node_util.realtime_due(100.0, 0.0015, 0.002)
+    assert slept == [pytest.approx(0.0015)] and now[0] >= 100.0015

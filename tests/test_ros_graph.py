@@ -383,3 +383,40 @@ def test_a_dispersed_aircraft_flies_the_same_in_the_graph_and_offline(tmp_path, 
         np.testing.assert_allclose(s[k], r[k], rtol=1e-9, atol=0, err_msg=k)
     assert np.max(np.abs(r["nz_g"] - nominal["nz_g"])) > 0.01
     assert abs(r.trim["elevator_rad"] - nominal.trim["elevator_rad"]) > 1e-3
+
+
+class _SerialClient:
+    """What ``run_worst_case`` needs of a Dask client, in this process (no cluster)."""
+
+    def map(self, fn, xs, pure=False):
+        return [fn(x) for x in xs]
+
+    def gather(self, futures):
+        return futures
+
+
+def test_a_campaign_worst_case_file_flies_unchanged_in_the_graph(tmp_path, domain_id):
+    """Issue 14 (item 2): the scenario file a worst-case search writes (dispersed flight
+    condition and model, its sensor seed) is flown by the graph exactly as by the offline runner."""
+    from f16_sim.campaign import load_campaign, run_worst_case
+
+    p = tmp_path / "c.yaml"
+    p.write_text(yaml.safe_dump({
+        "schema_version": 1, "name": "wc", "seed": 5, "samples": 2, "sampling": "lhs", "duration_s": 3.0,
+        "scenarios": ["campaign_step_pull"],
+        "flight": {"altitude_m": {"dist": "uniform", "low": 3000.0, "high": 6000.0},
+                   "mach": {"dist": "uniform", "low": 0.4, "high": 0.6}},
+        "dispersions": {"cm_q": {"dist": "uniform", "low": 0.8, "high": 1.2}},
+        "worst_case": {"criterion": "overshoot_pct", "scenario": "campaign_step_pull", "maxiter": 1,
+                       "popsize": 5, "seed": 1}}))
+    c = load_campaign(p)
+    res = run_worst_case(c, c.worst_case[0], _SerialClient(), tmp_path)
+    sc = load_scenario(res["scenario"])
+    assert sc.uncertainty and set(sc.uncertainty) == {"cm_q"} and sc.duration_s == 3.0
+    bag = tmp_path / "bag"
+    with InProcessGraph(res["scenario"], domain_id, bag_dir=bag) as g:
+        g.run(timeout_s=300)
+    s, r = flight_signals(read_bag(bag)), run(sc)
+    assert len(s["t_s"]) == len(r["t_s"]) == 300
+    for k in ("nz_g", "alpha_rad", "elevator_cmd_rad", "state_elevator_rad"):
+        np.testing.assert_allclose(s[k], r[k], rtol=1e-9, atol=0, err_msg=k)

@@ -25,6 +25,7 @@ from f16_plant.loading import InputError, Strict, load
 from f16_plant.topic_contract import SENSOR_TOPICS
 from pydantic import Field
 
+REALTIME_RECORDER_NICE = 10    # real-time mode: the recorder (not in the loop) yields the CPU to the loop
 UNRECORDED_READY = ",".join(["/plant/frame:estimator+controller+scenario"]
                             + [f"{t.name}:estimator+controller" for t in SENSOR_TOPICS])
 
@@ -116,6 +117,8 @@ def plan(scenario: str | Path, out_dir: str | Path | None = None, *, mode: str =
         if record:
             over["recorder"]["bag_dir"] = str(out / "bag")
     over["plant"]["mode"] = mode
+    if record and mode == "realtime":
+        over["recorder"]["cpu_nice"] = REALTIME_RECORDER_NICE
     if sensor_qos not in ("reliable", "best_effort"):
         raise InputError(f"sensor QoS {sensor_qos!r}: expected reliable or best_effort")
     if sensor_qos == "best_effort" and mode != "realtime":

@@ -17,6 +17,7 @@ from __future__ import annotations
 import bisect
 import functools
 import json
+import os
 from collections import Counter
 from pathlib import Path
 
@@ -52,6 +53,10 @@ class RecorderNode(Node):
         bag = declare(self, "bag_dir", "", "rosbag2 directory to create (must not exist)")
         self.counts_file = declare(self, "counts_file", "", "JSON file for the per-topic message counts")
         poll = declare(self, "poll_s", 0.2, "topic discovery period (wall s)", lo=0.01, hi=10.0)
+        nice = declare(self, "cpu_nice", 0, "CPU priority decrease (nice increment) of this process: the "
+                       "recorder is not in the control loop (f16-sil sets 10 in real-time mode)", lo=0, hi=19)
+        if nice:
+            os.nice(nice)
         if not bag:
             raise NodeStartError("parameter bag_dir is required")
         if Path(bag).exists():

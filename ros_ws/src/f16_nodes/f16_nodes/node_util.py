@@ -72,6 +72,19 @@ def network_safe_env(env: dict | None = None) -> dict:
     return env
 
 
+REALTIME_TIMER_S = 0.002     # real-time mode: the period of the plant's frame timer (wall s)
+
+
+def realtime_due(t_wall0: float, flight_s: float, horizon_s: float) -> bool:
+    """Real-time mode only: whether the frame that ends at flight time ``flight_s`` (s; its wall
+    deadline is ``t_wall0 + flight_s``, monotonic s) is due. A deadline within ``horizon_s`` is
+    slept to first, so the tick leaves on time instead of up to a timer period late."""
+    wait = t_wall0 + flight_s - time.monotonic()
+    if 0.0 < wait <= horizon_s:
+        time.sleep(wait)
+    return time.monotonic() >= t_wall0 + flight_s
+
+
 def declare(
     node: Node,
     name: str,

@@ -36,6 +36,7 @@ from f16_nodes.node_util import (
     CLOCK_QOS,
     LATCHED_QOS,
     LOG_QOS,
+    REALTIME_TIMER_S,
     STREAM_QOS,
     CountingNode,
     GraphReady,
@@ -43,6 +44,7 @@ from f16_nodes.node_util import (
     WallTiming,
     declare,
     main,
+    realtime_due,
 )
 from f16_nodes.topics import (
     CLOCK,
@@ -108,7 +110,7 @@ class PlantNode(CountingNode):
         self.sim, self.done, self.warm_ns = None, False, round(WARMUP_S * 1e9)
         self.cmds = CommandLedger(window_ns=10 * round(self.frame_s * 1e9))  # applied / rejected / late
         self.tick_ns, self.tick_wall, self.timing, self.t_wall0 = -1, 0.0, WallTiming(), math.inf
-        self.create_timer(0.002 if self.mode == "realtime" else self.resend_s, self._on_timer)
+        self.create_timer(REALTIME_TIMER_S if self.mode == "realtime" else self.resend_s, self._on_timer)
 
     def _on_inject(self, msg: String) -> None:
         try:
@@ -215,8 +217,8 @@ class PlantNode(CountingNode):
                 self.pub(FRAME, self.tick_msg)
                 self.tick_resent = waited
             return
-        while not self.done and time.monotonic() - self.t_wall0 >= (self.tick_ns - self.warm_ns) * 1e-9 \
-                + self.frame_s:
+        while not self.done and realtime_due(self.t_wall0, (self.tick_ns - self.warm_ns) * 1e-9
+                                             + self.frame_s, REALTIME_TIMER_S):
             self._advance_frame()
 
     def close(self) -> None:
