@@ -288,3 +288,4 @@ def test_no_scheduler_at_the_address_is_one_line_and_exit_2(tmp_path):
     assert r.returncode == 2 and "Traceback" not in r.stderr
     assert "no Dask scheduler with a worker at tcp://127.0.0.1:1" in r.stderr
     assert len(r.stderr.strip().splitlines()) == 1
+    assert not (tmp_path / "out").exists()          # nothing written for a campaign that did not fly

@@ -37,7 +37,6 @@ def parser() -> argparse.ArgumentParser:
 @cli_entry("f16-campaign")
 def main(argv: list[str] | None = None) -> int:
     import dataclasses
-    import shutil
 
     args = parser().parse_args(argv)
     from f16_plant.loading import InputError
@@ -57,15 +56,12 @@ def main(argv: list[str] | None = None) -> int:
     except (InputError, OSError) as e:
         print(f"f16-campaign: {e}", file=sys.stderr)
         return 2
-    out = args.out or Path("out/campaign") / c.name
-    if args.fresh and (out / "runs").exists():
-        shutil.rmtree(out / "runs")
-    out.mkdir(parents=True, exist_ok=True)
-    return fly(c, out, args)
+    return fly(c, args.out or Path("out/campaign") / c.name, args)
 
 
 def fly(c, out: Path, args) -> int:
     import contextlib
+    import shutil
     import time
 
     from dask.distributed import Client
@@ -86,6 +82,9 @@ def fly(c, out: Path, args) -> int:
         else:
             cluster = stack.enter_context(local_cluster(args.workers))
             client = stack.enter_context(Client(cluster))
+        if args.fresh and (out / "runs").exists():       # only once there is a cluster to fly on
+            shutil.rmtree(out / "runs")
+        out.mkdir(parents=True, exist_ok=True)
         n = len(client.scheduler_info(n_workers=-1)["workers"])
         n_all = c.samples * len(c.scenarios)
         n_lin = c.samples if LINEAR in c.scenarios else 0
