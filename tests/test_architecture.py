@@ -13,6 +13,7 @@ CORES = ("f16_plant", "f16_design", "f16_fcs", "f16_estimator", "f16_sim")
 ROS_IMPORTS = {
     "rclpy",
     "f16_interfaces",
+    "nav_msgs",
     "sensor_msgs",
     "std_msgs",
     "rosgraph_msgs",

@@ -420,3 +420,25 @@ def test_a_campaign_worst_case_file_flies_unchanged_in_the_graph(tmp_path, domai
     assert len(s["t_s"]) == len(r["t_s"]) == 300
     for k in ("nz_g", "alpha_rad", "elevator_cmd_rad", "state_elevator_rad"):
         np.testing.assert_allclose(s[k], r[k], rtol=1e-9, atol=0, err_msg=k)
+
+
+def test_the_truth_odometry_is_the_true_pose_in_ros_conventions(sil_default):
+    """/truth/odometry (nav_msgs/Odometry, issue 12 item 3) at every frame: position = the state's
+    NED position, twist = body velocity and rates, and its orientation read the ROS way (the body
+    frame in the NED frame, x y z w, ZYX Euler) gives the truth's bank, pitch and heading."""
+    odo = {m.stamp_ns: m.msg for m in sil_default["msgs"]["/truth/odometry"]}
+    truth = {m.stamp_ns: m.msg for m in sil_default["msgs"]["/truth/state"]}
+    assert len(odo) == len(truth) >= 1600 and set(odo) == set(truth)
+    for ns, o in odo.items():
+        t = truth[ns]
+        assert (o.header.frame_id, o.child_frame_id) == ("f16/ned", "f16/base_link_frd")
+        p, q = o.pose.pose.position, o.pose.pose.orientation
+        assert (p.x, p.y, p.z) == (t.state_north_m, t.state_east_m, t.state_down_m)
+        v, w = o.twist.twist.linear, o.twist.twist.angular
+        assert (v.x, v.y, v.z, w.x, w.y, w.z) == (t.state_u_mps, t.state_v_mps, t.state_w_mps, t.state_p_rps,
+                                                  t.state_q_rps, t.state_r_rps)
+        phi = math.atan2(2 * (q.w * q.x + q.y * q.z), 1 - 2 * (q.x ** 2 + q.y ** 2))
+        theta = math.asin(max(-1.0, min(1.0, 2 * (q.w * q.y - q.z * q.x))))
+        psi = math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y ** 2 + q.z ** 2))
+        assert abs(phi - t.phi_rad) < 1e-9 and abs(theta - t.theta_rad) < 1e-9, ns
+        assert abs(math.remainder(psi - t.psi_rad, 2 * math.pi)) < 1e-9, ns

@@ -33,14 +33,17 @@ from f16_nodes.topics import (  # noqa: E402
     TRIM_NAMES,
     TRUTH,
     TRUTH_NAMES,
+    TRUTH_ODOM,
     decode,
     encode,
     fields_of,
     frame_tick,
     msg_class,
+    odometry,
     typed,
     values_of,
 )
+from f16_plant.state import STATE_NAMES  # noqa: E402
 from rclpy.executors import SingleThreadedExecutor  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
 from rosbags.highlevel import AnyReader  # noqa: E402
@@ -101,6 +104,8 @@ def test_every_data_topic_round_trips_through_the_bag_by_field_name(domain_id, t
             sent[topic] = (typed(msg_class(topic), STAMP_NS, v, v.values()), v)
         tick = frame_tick(STAMP_NS, {"/sensors/imu": (STAMP_NS - 5_000_000, 7), "/sensors/vanes": (-1, 0)})
         sent[FRAME] = (tick, None)
+        x = np.arange(1.0, len(STATE_NAMES) + 1)
+        sent[TRUTH_ODOM] = (odometry(STAMP_NS, x), dict(zip(STATE_NAMES, x)))
         pubs = {name: node.create_publisher(type(m), name, STREAM_QOS) for name, (m, _) in sent.items()}
         _spin(ex, lambda: all(rec.subs.get(name) is not None for name in sent))
         for name, (m, _) in sent.items():
@@ -125,6 +130,13 @@ def test_every_data_topic_round_trips_through_the_bag_by_field_name(domain_id, t
             assert list(back.topics) == ["/sensors/imu", "/sensors/vanes"]
             assert list(back.last_stamp_s) == [pytest.approx((STAMP_NS - 5_000_000) * 1e-9), -1.0]
             assert list(back.published) == [7, 0]
+        elif name == TRUTH_ODOM:
+            p, q, v, w = (back.pose.pose.position, back.pose.pose.orientation, back.twist.twist.linear,
+                          back.twist.twist.angular)
+            got_x = {"north_m": p.x, "east_m": p.y, "down_m": p.z, "q0": q.w, "q1": q.x, "q2": q.y, "q3": q.z,
+                     "u_mps": v.x, "v_mps": v.y, "w_mps": v.z, "p_rps": w.x, "q_rps": w.y, "r_rps": w.z}
+            assert got_x == {k: values[k] for k in got_x}
+            assert (back.header.frame_id, back.child_frame_id) == ("f16/ned", "f16/base_link_frd")
         elif name in NAMES:
             assert {n: float(getattr(back, n)) for n in values} == values, name
         else:

@@ -60,11 +60,13 @@ from f16_nodes.topics import (
     TRIM_NAMES,
     TRUTH,
     TRUTH_NAMES,
+    TRUTH_ODOM,
     check_topic_grouping,
     encode,
     frame_tick,
     msg_class,
     ns_of,
+    odometry,
     stamp,
     typed,
     values_of,
@@ -103,7 +105,7 @@ class PlantNode(CountingNode):
         for t in SENSOR_TOPICS:
             self.publisher(MSG_TYPES[t.type], t.name, sensor_qos)
         self.publisher(Clock, CLOCK, CLOCK_QOS)
-        for name, qos in ((FRAME, STREAM_QOS), (TRIM, LATCHED_QOS), (TRUTH, LOG_QOS)):
+        for name, qos in ((FRAME, STREAM_QOS), (TRIM, LATCHED_QOS), (TRUTH, LOG_QOS), (TRUTH_ODOM, LOG_QOS)):
             self.publisher(msg_class(name), name, qos)
         self.create_subscription(msg_class(COMMAND), COMMAND, self._on_command, STREAM_QOS)
         self.create_subscription(String, INJECT, self._on_inject, STREAM_QOS)
@@ -168,6 +170,7 @@ class PlantNode(CountingNode):
             return
         self.tick_ns = self._ns(sim.t_s)
         self.pub(TRUTH, typed(msg_class(TRUTH), self.tick_ns, TRUTH_NAMES, [*sim.y, *sim.x], EARTH_FRAME))
+        self.pub(TRUTH_ODOM, odometry(self.tick_ns, sim.x))
         m = frame_tick(self.tick_ns, self.link.delivered)   # per topic: last stamp released, count
         self.pub(FRAME, m)
         self.tick_msg, self.tick_resent = m, 0.0

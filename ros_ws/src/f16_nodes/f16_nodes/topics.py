@@ -34,12 +34,14 @@ from f16_plant.topic_contract import (  # noqa: F401  (re-exported: the topic co
     check_topic_grouping,
 )
 from f16_plant.transport import SampleHold
+from nav_msgs.msg import Odometry
 from sensor_msgs.msg import FluidPressure, Imu
 
 CLOCK = "/clock"
 FRAME = "/plant/frame"
 TRIM = "/plant/trim"
 TRUTH = "/truth/state"
+TRUTH_ODOM = "/truth/odometry"
 PILOT = "/pilot/input"
 AOA = "/estimator/aoa"
 COMMAND = "/fcs/actuator_cmd"
@@ -127,6 +129,17 @@ OTHER_TOPICS: tuple[Topic, ...] = (
         EARTH_FRAME,
         "reliable, volatile, depth 100",
         "true plant outputs and state (for logging only)",
+    ),
+    Topic(
+        TRUTH_ODOM,
+        "nav_msgs/msg/Odometry",
+        "100 Hz",
+        "m, 1, m/s, rad/s",
+        f"{EARTH_FRAME} -> {BODY_FRAME}",
+        "reliable, volatile, depth 100",
+        "true pose (position NED, orientation of the FRD body frame in NED) and twist (body-axis "
+        "velocity u, v, w and rates p, q, r, in the child frame) for standard tools; no covariance "
+        "(-1)",
     ),
     Topic(
         PILOT,
@@ -244,6 +257,26 @@ def pilot_values(m) -> dict[str, float]:
     return {k: v for k, v in values_of(m).items() if not (k in PILOT_OPTIONAL and math.isnan(v))}
 
 
+_X = {n: i for i, n in enumerate(STATE_NAMES)}
+
+
+def odometry(ns: int, x) -> Odometry:
+    """/truth/odometry of the plant state ``x`` (``f16_plant.state.STATE_NAMES``): the pose of the
+    body (FRD) frame in the earth (NED) frame, the quaternion (q0 scalar) as ROS orders it
+    (x, y, z, w), and the twist in the body frame; covariances unknown (-1)."""
+    m = Odometry()
+    m.header.stamp = stamp(ns)
+    m.header.frame_id, m.child_frame_id = EARTH_FRAME, BODY_FRAME
+    p, o = m.pose.pose.position, m.pose.pose.orientation
+    p.x, p.y, p.z = (float(x[_X[n]]) for n in ("north_m", "east_m", "down_m"))
+    o.w, o.x, o.y, o.z = (float(x[_X[n]]) for n in ("q0", "q1", "q2", "q3"))
+    v, w = m.twist.twist.linear, m.twist.twist.angular
+    v.x, v.y, v.z = (float(x[_X[n]]) for n in ("u_mps", "v_mps", "w_mps"))
+    w.x, w.y, w.z = (float(x[_X[n]]) for n in ("p_rps", "q_rps", "r_rps"))
+    m.pose.covariance[0] = m.twist.covariance[0] = -1.0
+    return m
+
+
 def frame_tick(ns: int, last: dict[str, tuple[int, int]]):
     """The frame tick: per sensor topic its last published stamp (ns, -1: none) and count."""
     m = f16_msg.FrameTick()
@@ -291,6 +324,7 @@ def decode(topic: Topic, m) -> np.ndarray:
 
 
 MSG_TYPES = {
+    "nav_msgs/msg/Odometry": Odometry,
     "sensor_msgs/msg/Imu": Imu,
     "sensor_msgs/msg/FluidPressure": FluidPressure,
     **{f"f16_interfaces/msg/{n}": getattr(f16_msg, n) for n in (

@@ -10,7 +10,7 @@
     # start when these nodes have subscribed (topic:node+node or topic:count): the graph's nodes
     # the frame ticks and the sensor streams, the recorder every topic it must log from the first
     # message (the streams are volatile: what is published before a subscription is not seen)
-    ready_subscriptions: "/plant/frame:estimator+controller+scenario+recorder,/clock:recorder,/truth/state:recorder,/diagnostics:recorder,/fcs/actuator_cmd:recorder,/fcs/status:recorder,/estimator/aoa:recorder,/pilot/input:recorder,/plant/inject:recorder,/sensors/imu:estimator+controller+recorder,/sensors/attitude:estimator+controller+recorder,/sensors/static_pressure:estimator+controller+recorder,/sensors/dynamic_pressure:estimator+controller+recorder,/sensors/air_data:estimator+controller+recorder,/sensors/vanes:estimator+controller+recorder,/sensors/surfaces:estimator+controller+recorder"
+    ready_subscriptions: "/plant/frame:estimator+controller+scenario+recorder,/clock:recorder,/truth/state:recorder,/truth/odometry:recorder,/diagnostics:recorder,/fcs/actuator_cmd:recorder,/fcs/status:recorder,/estimator/aoa:recorder,/pilot/input:recorder,/plant/inject:recorder,/sensors/imu:estimator+controller+recorder,/sensors/attitude:estimator+controller+recorder,/sensors/static_pressure:estimator+controller+recorder,/sensors/dynamic_pressure:estimator+controller+recorder,/sensors/air_data:estimator+controller+recorder,/sensors/vanes:estimator+controller+recorder,/sensors/surfaces:estimator+controller+recorder"
     # ROS-level faults (sensor faults: parameter `faults`, set by the scenario)
     loss_topics: ""
     loss_probability: 0.0
