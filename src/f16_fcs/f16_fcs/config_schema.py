@@ -7,17 +7,14 @@ from __future__ import annotations
 import math
 from typing import Literal
 
-from f16_plant.loading import Strict
+from f16_plant.loading import Interval, Strict
 from pydantic import Field, model_validator
 
 Pos = Field(gt=0.0)
 
 
-class Range(Strict):
-    """Validity range [low, high] of one measurement (its unit)."""
-
-    low: float
-    high: float
+class Range(Interval):
+    """Validity range [low, high] of one measurement (its unit), written [low, high]."""
 
     @model_validator(mode="before")
     @classmethod
@@ -25,12 +22,6 @@ class Range(Strict):
         if isinstance(v, list) and len(v) == 2:
             return {"low": v[0], "high": v[1]}
         raise ValueError(f"must be a list [low, high], got {v!r}")
-
-    @model_validator(mode="after")
-    def _ordered(self):
-        if not self.low < self.high:
-            raise ValueError(f"low {self.low} must be below high {self.high}")
-        return self
 
 
 class ValidRanges(Strict):

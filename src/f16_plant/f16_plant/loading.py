@@ -20,7 +20,7 @@ from pathlib import Path
 from typing import TypeVar
 
 import yaml
-from pydantic import BaseModel, ConfigDict, ValidationError
+from pydantic import BaseModel, ConfigDict, ValidationError, model_validator
 
 M = TypeVar("M", bound=BaseModel)
 
@@ -49,6 +49,19 @@ class Strict(BaseModel):
     """Base of every input model: unknown keys refused, no type coercion, no NaN / Inf."""
 
     model_config = ConfigDict(extra="forbid", strict=True, frozen=True, allow_inf_nan=False)
+
+
+class Interval(Strict):
+    """An interval [low, high] of an input model (its unit); low must be below high."""
+
+    low: float
+    high: float
+
+    @model_validator(mode="after")
+    def _ordered(self):
+        if not self.low < self.high:
+            raise ValueError(f"low {self.low} must be below high {self.high}")
+        return self
 
 
 def _field_path(loc: tuple) -> str:

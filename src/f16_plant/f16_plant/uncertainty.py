@@ -32,9 +32,9 @@ from dataclasses import dataclass
 from typing import Annotated, Literal
 
 import numpy as np
-from pydantic import Field, model_validator
+from pydantic import Field
 
-from f16_plant.loading import InputError, Strict, check
+from f16_plant.loading import InputError, Interval, Strict, check
 
 
 @dataclass(frozen=True)
@@ -124,17 +124,8 @@ def extra_delay_s(d: dict[str, float]) -> float:
 
 
 # -- distributions and sampling (campaigns) ---------------------------------------------------
-class _Bounded(Strict):
+class _Bounded(Interval):
     """A distribution on [low, high]; low must be below high."""
-
-    low: float
-    high: float
-
-    @model_validator(mode="after")
-    def _order(self):
-        if not self.low < self.high:
-            raise ValueError(f"low {self.low} must be below high {self.high}")
-        return self
 
 
 class Uniform(_Bounded):
