@@ -220,3 +220,14 @@ def test_target_filter_is_the_generator_target_row_at_the_nodes(gs):
         num, den = target_filter_tf(law)
         want = np.polyval(law.generator_num[5], s) / np.polyval(law.generator_den, s)
         np.testing.assert_allclose(np.polyval(num, s) / np.polyval(den, s), want, rtol=1e-8, atol=1e-10)
+
+
+def test_a_reversed_validity_range_is_refused_by_name(tmp_path):
+    """fcs.yaml's valid_ranges are ordered intervals: [high, low] is one line naming the field."""
+    from f16_fcs.fcs import DEFAULT_FCS, load_fcs_config
+    from f16_plant.loading import InputError
+
+    p = tmp_path / "fcs.yaml"
+    p.write_text(DEFAULT_FCS.read_text().replace("vt_mps: [20.0, 400.0]", "vt_mps: [400.0, 20.0]"))
+    with pytest.raises(InputError, match=r"valid_ranges\.vt_mps.*low 400\.0 must be below high 20\.0"):
+        load_fcs_config(p)
