@@ -230,16 +230,18 @@ def typed(cls, ns: int, names, values, frame_id: str = ""):
     ``ns``; the fields not named are NaN (float) or their default. KeyError naming a name that
     is not a field of ``cls``."""
     f = fields_of(cls)
+    given = dict(zip(names, values))
+    unknown = [n for n in given if n not in f]
+    if unknown:
+        raise KeyError(f"{cls.__name__} has no field {unknown[0]!r}; fields: {list(f)}")
     m = cls()
     m.header.stamp = stamp(ns)
     m.header.frame_id = frame_id
-    for n, t in f.items():
-        if t is float:
+    for n, t in f.items():                 # each field set once: given, or NaN for a float not given
+        if n in given:
+            setattr(m, n, t(given[n]))
+        elif t is float:
             setattr(m, n, math.nan)
-    for n, v in zip(names, values):
-        if n not in f:
-            raise KeyError(f"{cls.__name__} has no field {n!r}; fields: {list(f)}")
-        setattr(m, n, f[n](v))
     return m
 
 
