@@ -7,6 +7,7 @@ import math
 
 import numpy as np
 import scipy.linalg
+from numba import njit
 
 
 def zoh(a: np.ndarray, b: np.ndarray, dt_s: float) -> tuple[np.ndarray, np.ndarray]:
@@ -34,8 +35,10 @@ class DiscreteLti:
     def reschedule(self, a, b, c, d, *, hold_u=None) -> None:
         a, b = np.atleast_2d(np.asarray(a, float)), np.asarray(b, float).reshape(len(a), -1)
         x_ss_old = self.steady(hold_u) if hold_u is not None else None
-        self.phi, self.gamma = zoh(a, b, self.dt_s)
-        self.c, self.d = np.atleast_2d(np.asarray(c, float)), np.atleast_2d(np.asarray(d, float))
+        phi, gamma = zoh(a, b, self.dt_s)
+        self.phi, self.gamma = np.ascontiguousarray(phi), np.ascontiguousarray(gamma)
+        self.c = np.ascontiguousarray(np.atleast_2d(np.asarray(c, float)))
+        self.d = np.ascontiguousarray(np.atleast_2d(np.asarray(d, float)))
         if self.x.shape[0] != a.shape[0]:
             raise ValueError(f"rescheduled block has {a.shape[0]} states, had {self.x.shape[0]}")
         if x_ss_old is not None:
@@ -48,14 +51,31 @@ class DiscreteLti:
 
     def output(self, u: np.ndarray) -> np.ndarray:
         """y_k for the input vector u (shape (m,))."""
-        return self.c @ self.x + self.d @ u
+        return lti_output(self.c, self.x, self.d, np.asarray(u, dtype=float))
 
     def advance(self, u: np.ndarray) -> None:
-        self.x = self.phi @ self.x + self.gamma @ u
+        self.x = lti_next(self.phi, self.x, self.gamma, np.asarray(u, dtype=float))
 
     def set_steady(self, u) -> None:
         """Put the block at the equilibrium of a constant input (for initialisation)."""
         self.x = self.steady(u)
+
+
+@njit(cache=True)
+def lti_output(c, x, d, u):
+    """C x + D u: the one implementation of a block's output, shared by ``DiscreteLti`` and the
+    compiled closed loop (``f16_sim.compiled_loop``) so both give the same bits."""
+    if x.shape[0] == 0:
+        return d @ u
+    return c @ x + d @ u
+
+
+@njit(cache=True)
+def lti_next(phi, x, gamma, u):
+    """Phi x + Gamma u, the next state (shared like ``lti_output``)."""
+    if x.shape[0] == 0:
+        return x.copy()
+    return phi @ x + gamma @ u
 
 
 def filter_matrices(kind: str, bandwidth_rad_s: float, zeta: float):

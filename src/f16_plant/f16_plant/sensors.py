@@ -148,7 +148,7 @@ class SensorSuite:
         if self._lagged is None:
             self._lagged = np.asarray(truth, dtype=float)[self._src].copy()
         if not self.faults:                          # the common case, compiled
-            _update(self._k, np.asarray(truth, dtype=float), self._src, self._lagged, self._alpha,
+            update_channels(self._k, np.asarray(truth, dtype=float), self._src, self._lagged, self._alpha,
                     self._bias, self._sigma, noise, self._period, self._q, self._held, self._ring)
             return
         x = np.asarray(truth, dtype=float)[self._src]
@@ -215,7 +215,7 @@ _CH_POS = np.array([IS[n] for n in IS_CH])          # channel j -> its place in 
 
 
 @njit(cache=True)
-def _update(k, truth, src, lagged, alpha, bias, sigma, noise, period, quantum, held, ring):
+def update_channels(k, truth, src, lagged, alpha, bias, sigma, noise, period, quantum, held, ring):
     """The fault-free channel update of ``SensorSuite.update`` (same arithmetic, in place)."""
     row = k % ring.shape[0]
     for j in range(src.shape[0]):

@@ -51,9 +51,14 @@ class RunResult:
         return self.signals[name]
 
 
-def run(sc: Scenario, schedule: GainSchedule | None = None, *, progress=None) -> RunResult:
-    """Fly ``sc``; ``progress`` is an optional callable(fraction) for a progress bar."""
+def run(sc: Scenario, schedule: GainSchedule | None = None, *, progress=None,
+        compiled: bool = True) -> RunResult:
+    """Fly ``sc``; ``progress`` is an optional callable(fraction) for a progress bar. With
+    ``compiled`` (default) the flight after the engagement frame is flown by
+    ``f16_sim.compiled_loop`` where it applies (``compiled_loop.eligible``): the same bits, faster."""
     import time
+
+    from f16_sim import compiled_loop
     t_wall = time.perf_counter()
     fcs = FlightControlSystem(schedule, xcg=sc.xcg, weight_factor=sc.weight_factor)
     fcs.lon.gain_scale = sc.gain_scale
@@ -81,7 +86,9 @@ def run(sc: Scenario, schedule: GainSchedule | None = None, *, progress=None) ->
     sup = Supervisor(fcs, trim_elevator_rad=tr.elevator_rad, trim_throttle=tr.throttle,
                      use_estimator=est is not None)
     t_grid = np.arange(0, n_steps, ratio) * dt
-    pilots = pilot_inputs(sc, t_grid, tr.throttle)
+    arrays = pilot_arrays(sc, t_grid, tr.throttle)
+    pilots = pilot_inputs(sc, t_grid, tr.throttle, arrays)
+    fast = compiled and compiled_loop.eligible(sc, est)
     n_rec = len(t_grid)
     rec_y = np.full((n_rec, len(OUTPUT_NAMES)), np.nan)
     rec_x = np.full((n_rec, len(STATE_NAMES)), np.nan)
@@ -106,6 +113,10 @@ def run(sc: Scenario, schedule: GainSchedule | None = None, *, progress=None) ->
             j += 1
             if progress is not None and j % 500 == 0:
                 progress(j / n_rec)
+        if fast:
+            j = compiled_loop.fly(sim, fcs, hold, arrays, (rec_y, rec_x, rec_s, rec_e), j, n_steps, warm_ns,
+                                  progress)
+            break
         if not sim.advance():
             break
     signals = {"t_s": t_grid[:j]}
@@ -123,20 +134,29 @@ def run(sc: Scenario, schedule: GainSchedule | None = None, *, progress=None) ->
 
 
 
-def pilot_inputs(sc: Scenario, t_grid: np.ndarray, trim_throttle: float):
+def pilot_arrays(sc: Scenario, t_grid: np.ndarray, trim_throttle: float) -> dict:
+    """The scenario's pilot inputs on the frame times ``t_grid`` (s) as arrays: ``nz_cmd_g`` (g),
+    ``force`` (N; None when the scenario flies no stick force), ``roll_rate_cmd_rps``, ``throttle``
+    (0..1), ``autothrottle`` (bool) and the scalar ``speed_ref_mps`` (m/s or None)."""
+    t_grid = np.atleast_1d(np.asarray(t_grid, dtype=float))
+    return {"nz_cmd_g": sc.channel("nz_cmd_g", t_grid),
+            "force": sc.channel("stick_force_n", t_grid) if sc.uses("stick_force_n") else None,
+            "roll_rate_cmd_rps": sc.channel("roll_rate_cmd_rps", t_grid),
+            "throttle": trim_throttle + sc.channel("throttle", t_grid),
+            "autothrottle": t_grid >= sc.autothrottle_on_s, "speed_ref_mps": sc.speed_ref_mps}
+
+
+def pilot_inputs(sc: Scenario, t_grid: np.ndarray, trim_throttle: float, arrays: dict | None = None):
     """The scenario's pilot inputs on the frame times ``t_grid`` (s): a function frame index ->
     ``PilotInput`` (the same arithmetic for the whole grid or one frame at a time)."""
-    t_grid = np.atleast_1d(np.asarray(t_grid, dtype=float))
-    nz_cmd = sc.channel("nz_cmd_g", t_grid)
-    force = sc.channel("stick_force_n", t_grid) if sc.uses("stick_force_n") else None
-    roll = sc.channel("roll_rate_cmd_rps", t_grid)
-    thr = trim_throttle + sc.channel("throttle", t_grid)
+    a = arrays or pilot_arrays(sc, t_grid, trim_throttle)
+    nz_cmd, force, roll, thr, at_on = (a[k] for k in ("nz_cmd_g", "force", "roll_rate_cmd_rps", "throttle",
+                                                      "autothrottle"))
 
     def at(j: int) -> PilotInput:
         return PilotInput(nz_cmd_g=float(nz_cmd[j]), stick_force_n=None if force is None else float(force[j]),
                           roll_rate_cmd_rps=float(roll[j]), throttle=float(thr[j]),
-                          autothrottle=bool(t_grid[j] >= sc.autothrottle_on_s),
-                          speed_ref_mps=sc.speed_ref_mps)
+                          autothrottle=bool(at_on[j]), speed_ref_mps=a["speed_ref_mps"])
     return at
 
 

@@ -1,0 +1,429 @@
+"""The offline closed loop compiled (issue 14, item 5): the runner's plant step, sensor link,
+supervisor frame and flight control system frame in one numba loop, flying the Python objects'
+own arrays in place, so it gives the same bits as the Python path (``f16_sim.runner``), which
+stays the reference.
+
+What the loop hands back to Python (an *event*; the loop resumes where it stopped):
+- a gain reschedule (every ``reschedule_s``): ``LongitudinalLaw._reschedule`` at the validated
+  static pressure and Mach of the frame about to fly, as the law would do inside that frame;
+- a scheduling-variable excursion (the FCS's log line, ``FlightControlSystem._track_excursions``);
+- progress every 500 frames, and the end (or an envelope abort, with the time and status bits).
+
+Which flights it flies (``eligible``): no sensor faults, no transport faults, no AoA estimator;
+the others fly the Python path (the fault path of the sensors, the link and the estimator are
+not compiled yet). The arithmetic is the Python path's, operation for operation; the small
+matrix products are the shared ``f16_fcs.discrete.lti_output`` / ``lti_next``.
+``tests/test_compiled_loop.py`` checks equality bit for bit on every shipped scenario it flies.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from f16_fcs.discrete import lti_next, lti_output
+from f16_fcs.fcs import ENGAGE_FADE_S, EXCURSION_HYSTERESIS, INPUTS
+from f16_fcs.protection import AOA_LIMIT, G_MAX, G_MIN
+from f16_fcs.schedule import VARIABLES
+from f16_plant.actuators import lef_command
+from f16_plant.aero import coefficients
+from f16_plant.atmosphere import GAMMA_AIR
+from f16_plant.plant import evaluate, rk4_step
+from f16_plant.sensors import IS, IS_CH, update_channels
+from f16_plant.topic_contract import CHANNEL_INDEX, SENSOR_TOPICS
+from f16_plant.transport import MAX_INPUT_AGE_S
+from f16_plant.units import DEG, G0_MPS2
+from numba import njit
+
+from f16_plant import status
+
+EV_DONE, EV_RESCHEDULE, EV_EXCURSION, EV_PROGRESS, EV_ABORT, EV_STALE = range(6)
+PROGRESS_FRAMES = 500
+
+# the loop's scalar state (float64 vector ``s``)
+(S_STEP, S_PHASE, S_J, S_K, S_FLAGS, S_UI, S_CMD, S_LT, S_TSCHED, S_NCLAST, S_SAT, S_VREF, S_THREF,
+ S_PHIREF, S_RLP, S_AT_T0, S_AT_I, S_AT_VREF, S_THR, S_ATON, S_FRAMES, S_FAULTS, S_PROT, S_NZLIM,
+ S_OUTMASK, S_NALIM, S_ABORT_T, S_ABORT_FLAGS, S_EV_PS, S_EV_MACH, S_MASK_OLD, N_S) = range(32)
+# constants (float64 vector ``c``)
+(C_DT, C_FDT, C_RATIO, C_NSTEPS, C_WARM_NS, C_DT_NS, C_MAXAGE_NS, C_DELAY, C_EXTRA, C_K0,
+ C_RESCHED, C_CV, C_DEMIN, C_DEMAX, C_DERATE, C_GSCALE, C_KED, C_KDD, C_KI, C_ATRIM, C_ETRIM,
+ C_FPG, C_HAS_FORCE, C_SPEED_REF,
+ C_LKP, C_LKPHI, C_LKR, C_LWO, C_LKBETA, C_LBANK, C_LQREF, C_LGSMAX, C_LLIMA, C_LLIMR,
+ C_AKP, C_AKI, C_PALIM, C_PLEAD, C_PONSET, C_PGAIN, C_PNZMAX, C_PNZMIN, C_PMASS, C_PSW,
+ C_XCG, C_WF, C_TWO, N_C) = range(48)
+_INPUT_INDEX = np.array([IS[n] for n in INPUTS])
+_TOPIC_CH = np.full((len(SENSOR_TOPICS), max(len(v) for v in CHANNEL_INDEX.values())), -1, dtype=np.int64)
+for _i, _t in enumerate(SENSOR_TOPICS):
+    _TOPIC_CH[_i, :len(CHANNEL_INDEX[_t.name])] = CHANNEL_INDEX[_t.name]
+_CH_POS = np.array([IS[n] for n in IS_CH])
+_NZ, _FZ = IS["nz_g"], IS_CH["fz_mps2"]
+# INPUTS positions of the FCS's named inputs
+(_VT, _AL, _Q, _TH, _NZI, _PS, _MA, _P, _R, _PHI, _BE) = (INPUTS.index(n) for n in (
+    "vt_mps", "alpha_rad", "q_rps", "theta_rad", "nz_g", "ps_pa", "mach", "p_rps", "r_rps", "phi_rad",
+    "beta_rad"))
+
+
+def eligible(sc, estimator) -> bool:
+    """Whether the compiled loop flies ``sc`` (see the module docstring)."""
+    tr = sc.transport
+    return (estimator is None and not sc.faults and not str(tr.get("loss_topics", ""))
+            and not str(tr.get("delay_topics", "")))
+
+
+@njit(cache=True)
+def _channel_values(ring, k, lat):
+    n = ring.shape[0]
+    out = np.empty(lat.shape[0])
+    for j in range(lat.shape[0]):
+        out[j] = ring[(k - lat[j]) % n, j] if k - lat[j] >= 0 else np.nan
+    return out
+
+
+@njit(cache=True)
+def _assemble(vals, out):
+    for j in range(vals.shape[0]):
+        out[_CH_POS[j]] = vals[j]
+    out[_NZ] = -vals[_FZ] / G0_MPS2
+
+
+@njit(cache=True)
+def _rate_limit(previous, command, lo, hi, rate, dt):
+    step = rate * dt
+    if not math.isfinite(command):
+        return previous
+    return min(max(command, lo, previous - step), hi, previous + step)
+
+
+@njit(cache=True)
+def loop(s, c, plant, sens, hold, fcs, lon, lon_k, pilot, rec):
+    """Fly from the state ``s`` until the next event; returns the event code."""
+    x, applied, y, prm, q_t, q_cmd, q2_t, q2_v, qi = plant
+    src, lagged, alpha_f, bias, sigma, period, quantum, held, ring, lat, noise = sens
+    values, stamps = hold
+    last_good, lo_in, hi_in, bp_lo, bp_hi, fprm = fcs
+    (fl_phi, fl_gam, fl_c, fl_d, fl_x, g_phi, g_gam, g_c, g_d, g_x, t_phi, t_gam, t_c, t_d, t_x,
+     w_phi, w_gam, w_c, w_d, w_x, d_phi, d_gam, d_x) = lon
+    k_plant, k_shaping = lon_k
+    p_nz, p_force, p_roll, p_thr, p_at = pilot
+    rec_y, rec_x, rec_s, rec_e = rec
+    dt, fdt, ratio, n_steps = c[C_DT], c[C_FDT], int(c[C_RATIO]), int(c[C_NSTEPS])
+    warm_ns, dt_ns, k0 = int(c[C_WARM_NS]), int(c[C_DT_NS]), int(c[C_K0])
+    cap = q_t.shape[0]
+    sample = np.empty(len(_CH_POS) + 1)
+    d = np.empty(len(_INPUT_INDEX))
+    zero1 = np.zeros(1)
+    while True:
+        i = int(s[S_STEP])
+        if i >= n_steps:
+            return EV_DONE
+        t = i * dt
+        if i % ratio == 0 and s[S_PHASE] == 0.0:
+            # ---- the controller frame (runner: supervisor.frame -> FlightControlSystem.step)
+            if s[S_LT] - s[S_TSCHED] >= c[C_RESCHED] - 1e-9:
+                return EV_RESCHEDULE
+            now = round(t * 1e9) + warm_ns
+            lim = now - int(c[C_MAXAGE_NS])
+            for m in range(stamps.shape[0]):
+                if stamps[m] < lim:
+                    return EV_STALE
+            _assemble(values, sample)
+            j = int(s[S_J])
+            faults = 0
+            for m in range(d.shape[0]):
+                v = sample[_INPUT_INDEX[m]]
+                if v >= lo_in[m] and v <= hi_in[m]:
+                    last_good[m] = v
+                else:
+                    faults |= 1 << m
+                d[m] = last_good[m]
+            s[S_FAULTS] = faults
+            n_raw = p_force[j] / c[C_FPG] if c[C_HAS_FORCE] != 0.0 else p_nz[j]
+            n_c = n_raw if math.isfinite(n_raw) else 0.0
+            s[S_FRAMES] += 1.0
+            n_c *= min(1.0, s[S_FRAMES] * fdt / ENGAGE_FADE_S)
+            at_now = p_at[j] != 0.0
+            if at_now and s[S_ATON] == 0.0:
+                vr = c[C_SPEED_REF]
+                s[S_AT_T0], s[S_AT_I] = s[S_THR], 0.0
+                s[S_AT_VREF] = vr if (math.isfinite(vr) and vr != 0.0) else d[_VT]
+                s[S_VREF] = s[S_AT_VREF]
+            s[S_ATON] = 1.0 if at_now else 0.0
+            # envelope protection (f16_fcs.protection.EnvelopeProtection.limit)
+            vt, ps, mach, q_m, al = d[_VT], d[_PS], d[_MA], d[_Q], d[_AL]
+            qbar = 0.5 * GAMMA_AIR * ps * mach * mach
+            a_lim = c[C_PALIM]
+            lef = lef_command(a_lim, qbar / max(ps, 1.0), fprm)
+            de_deg = min(max(s[S_CMD] / DEG, -25.0), 25.0)
+            cz = coefficients(a_lim / DEG, 0.0, de_deg, 0.0, 0.0, lef / DEG, 0.0, q_m, 0.0, max(vt, 1.0),
+                              fprm)[2]
+            n_a = -qbar * c[C_PSW] * cz / (c[C_PMASS] * G0_MPS2)
+            excess = al + c[C_PLEAD] * q_m - (a_lim - c[C_PONSET])
+            if excess > 0.0:
+                n_a -= c[C_PGAIN] * excess
+            s[S_NALIM] = n_a
+            hi_alpha, hi_g, lo_g = n_a - 1.0, c[C_PNZMAX] - 1.0, c[C_PNZMIN] - 1.0
+            active = 0
+            if n_c > hi_g:
+                n_c, active = hi_g, G_MAX
+            if n_c > hi_alpha:
+                n_c, active = hi_alpha, AOA_LIMIT
+            if n_c < lo_g:
+                n_c, active = lo_g, G_MIN
+            s[S_PROT], s[S_NZLIM] = active, n_c
+            # the longitudinal law (f16_fcs.longitudinal.LongitudinalLaw.step / _demand)
+            y5 = d[:5].copy()
+            yf = lti_output(fl_c, fl_x, fl_d, y5)
+            fl_x[:] = lti_next(fl_phi, fl_x, fl_gam, y5)
+            dy = np.array([yf[0] - s[S_VREF], yf[1] - c[C_ATRIM], yf[2], yf[3] - s[S_THREF], yf[4] - 1.0])
+            nc = np.array([n_c])
+            g = lti_output(g_c, g_x, g_d, nc)
+            u_ff, x_r = g[0], g[1:5]
+            n_t = lti_output(t_c, t_x, t_d, nc)[0]
+            e = dy[4] + c[C_CV] * dy[0] - n_t
+            ev = np.array([e])
+            w = lti_output(w_c, w_x, w_d, ev)[0]
+            u_fb = (np.dot(-k_plant, dy[:4] - x_r) - c[C_KED] * d_x[0] - c[C_KDD] * d_x[1]
+                    - np.dot(k_shaping, w_x) - s[S_UI])
+            g_x[:] = lti_next(g_phi, g_x, g_gam, nc)
+            t_x[:] = lti_next(t_phi, t_x, t_gam, nc)
+            w_x[:] = lti_next(w_phi, w_x, w_gam, ev)
+            u = u_ff + c[C_GSCALE] * u_fb
+            s[S_NCLAST] = n_c
+            trim = c[C_ETRIM]
+            demand = trim + u
+            limited = _rate_limit(s[S_CMD], demand, c[C_DEMIN], c[C_DEMAX], c[C_DERATE], fdt)
+            sat = abs(limited - demand) > 1e-12
+            du_i = fdt * c[C_KI] * w
+            if not (sat and (-du_i) * (demand - limited) > 0):
+                s[S_UI] += du_i
+            d_x[:] = lti_next(d_phi, d_x, d_gam, np.array([((limited - trim) - u_ff) / c[C_GSCALE]]))
+            s[S_CMD], s[S_SAT] = limited, 1.0 if sat else 0.0
+            s[S_LT] += fdt
+            # the lateral SAS (f16_fcs.lateral.LateralSas.step)
+            qbar_l = 0.5 * GAMMA_AIR * ps * mach ** c[C_TWO]   # libm pow, as CPython's ** 2 (not x * x)
+            kq = c[C_LQREF] / max(qbar_l, 1.0)
+            kq = min(max(kq, 1.0 / c[C_LGSMAX]), c[C_LGSMAX])
+            ca, sa = math.cos(al), math.sin(al)
+            pr, rr, phi = d[_P], d[_R], d[_PHI]
+            p_s, r_s = pr * ca + rr * sa, rr * ca - pr * sa
+            p_cmd = p_roll[j]
+            s[S_PHIREF] += p_cmd * fdt
+            if abs(d[_TH]) > c[C_LBANK]:
+                s[S_PHIREF] = phi
+            da = kq * (c[C_LKP] * (p_s - p_cmd) + c[C_LKPHI] * (phi - s[S_PHIREF]))
+            r_w = r_s - s[S_RLP]
+            s[S_RLP] += fdt / c[C_LWO] * r_w
+            dr = kq * (c[C_LKR] * r_w - c[C_LKBETA] * d[_BE])
+            da = min(max(da, -c[C_LLIMA]), c[C_LLIMA])
+            dr = min(max(dr, -c[C_LLIMR]), c[C_LLIMR])
+            # the throttle (f16_fcs.autothrottle.Autothrottle.step, or the pilot's)
+            if s[S_ATON] != 0.0:
+                err = s[S_AT_VREF] - vt
+                dem = s[S_AT_T0] + c[C_AKP] * err + s[S_AT_I]
+                cmd_t = min(max(dem, 0.0), 1.0)
+                if cmd_t == dem or (cmd_t > dem) == (err > 0):
+                    s[S_AT_I] += fdt * c[C_AKI] * err
+                s[S_THR] = cmd_t
+            elif math.isfinite(p_thr[j]):
+                s[S_THR] = min(max(p_thr[j], 0.0), 1.0)
+            # scheduling-variable excursions (FlightControlSystem._track_excursions)
+            xs = (ps, mach, c[C_XCG], c[C_WF])
+            old = int(s[S_OUTMASK])
+            mask = old
+            for m in range(4):
+                lo_b, hi_b = bp_lo[m], bp_hi[m]
+                band = EXCURSION_HYSTERESIS * (hi_b - lo_b)
+                if not (mask >> m) & 1 and not (lo_b <= xs[m] <= hi_b):
+                    mask |= 1 << m
+                elif (mask >> m) & 1 and lo_b + band <= xs[m] <= hi_b - band:
+                    mask &= ~(1 << m)
+            s[S_OUTMASK] = mask
+            # the runner: command to the plant's transport queue, the frame's record
+            hd, cnt = int(qi[0]), int(qi[1])
+            slot = (hd + cnt) % cap
+            q_t[slot] = t + c[C_DELAY] - 1e-9
+            q_cmd[slot, 0], q_cmd[slot, 1], q_cmd[slot, 2], q_cmd[slot, 3] = s[S_THR], limited, da, dr
+            qi[1] = cnt + 1
+            hd2, cnt2 = int(qi[2]), int(qi[3])
+            slot2 = (hd2 + cnt2) % cap
+            q2_t[slot2], q2_v[slot2] = t + c[C_DELAY] + c[C_EXTRA] - 1e-9, limited
+            qi[3] = cnt2 + 1
+            rec_y[j] = y
+            rec_x[j] = x
+            _assemble(_channel_values(ring, int(s[S_K]), lat), rec_s[j])
+            g_out = lti_output(t_c, t_x, t_d, zero1)[0]
+            r = rec_e[j]
+            r[0], r[1], r[2], r[3], r[4], r[5], r[6] = t, n_raw, g_out, s[S_THR], limited, da, dr
+            r[7], r[8], r[9], r[10], r[11], r[12] = faults, s[S_SAT], s[S_ATON], n_c, active, mask
+            r[13:18] = np.nan
+            r[18] = 0.0
+            s[S_J] = j + 1
+            s[S_PHASE] = 1.0
+            if mask != old:
+                s[S_EV_PS], s[S_EV_MACH], s[S_MASK_OLD] = ps, mach, old
+                return EV_EXCURSION
+            if (j + 1) % PROGRESS_FRAMES == 0:
+                return EV_PROGRESS
+        # ---- the plant step (f16_plant.simulation.PlantSimulation.advance)
+        while qi[1] > 0 and q_t[int(qi[0])] <= t:
+            hd = int(qi[0])
+            de = applied[1]
+            applied[:] = q_cmd[hd]
+            applied[1] = de
+            qi[0], qi[1] = (hd + 1) % cap, qi[1] - 1
+        while qi[3] > 0 and q2_t[int(qi[2])] <= t:
+            hd2 = int(qi[2])
+            applied[1] = q2_v[hd2]
+            qi[2], qi[3] = (hd2 + 1) % cap, qi[3] - 1
+        x_new, flags = rk4_step(x, applied, prm, dt, np.nan)
+        if flags & status.HARD:
+            s[S_ABORT_T], s[S_ABORT_FLAGS] = t, flags
+            return EV_ABORT
+        x[:] = x_new
+        s[S_FLAGS] = int(s[S_FLAGS]) | flags
+        y[:] = evaluate(x, applied, prm, np.nan)[2]
+        k = int(s[S_K]) + 1
+        s[S_K] = k
+        update_channels(k, y, src, lagged, alpha_f, bias, sigma, noise[k - k0], period, quantum, held, ring)
+        s[S_STEP] = i + 1
+        s[S_PHASE] = 0.0
+        # the sensor link without faults: every fresh topic delivered now (runner.deliver)
+        now = round((t + dt) * 1e9) + warm_ns
+        vals = _channel_values(ring, k, lat)
+        for m in range(_TOPIC_CH.shape[0]):
+            first = _TOPIC_CH[m, 0]
+            age = k - lat[first]
+            if age >= 0 and age % period[first] == 0:
+                for ch in _TOPIC_CH[m]:
+                    if ch >= 0:
+                        values[ch] = vals[ch]
+                stamps[m] = max(stamps[m], now - lat[first] * dt_ns)
+
+
+def _lon_arrays(lon) -> tuple:
+    blocks = (lon.filters, lon.gen, lon.tgt, lon.w)
+    out = []
+    for b in blocks:
+        out += [b.phi, b.gamma, b.c, b.d, b.x]
+    return (*out, lon.dev.phi, lon.dev.gamma, lon.dev.x)
+
+
+def _lon_constants(c: np.ndarray, lon) -> tuple:
+    law, f = lon.law, lon.fields
+    c[C_KED], c[C_KDD], c[C_KI] = law.k_elevator_dev, law.k_delay_dev, law.k_integral
+    c[C_ATRIM], c[C_ETRIM] = f["alpha_trim_rad"], f["elevator_trim_rad"]
+    return (np.ascontiguousarray(law.k_plant, dtype=float), np.ascontiguousarray(law.k_shaping, dtype=float))
+
+
+def fly(sim, fcs, hold, pilot: dict, rec: tuple, j: int, n_steps: int, warm_ns: int, progress=None) -> int:
+    """Fly the rest of a runner flight compiled, from the plant step after the frame ``j`` - 1 the
+    Python path flew (the engagement); returns the number of frames recorded. ``sim``, ``fcs``
+    and ``hold`` are the runner's objects (their arrays are flown in place, their scalars synced
+    back at the end); ``pilot`` the runner's ``pilot_arrays``; ``rec`` its record arrays."""
+    lon, lat, at, prot, sens = fcs.lon, fcs.lat, fcs.at, fcs.protection, sim.sensors
+    st = fcs.status
+    s, c = np.zeros(N_S), np.zeros(N_C)
+    s[S_STEP], s[S_PHASE], s[S_J], s[S_K], s[S_FLAGS] = sim.i, 1.0, j, sens._k, sim.flags_seen
+    s[S_UI], s[S_CMD], s[S_LT], s[S_TSCHED] = lon.u_i, lon.cmd, lon.t, lon._t_sched
+    s[S_NCLAST], s[S_SAT], s[S_VREF], s[S_THREF] = lon.n_c_last, lon.saturated, lon.v_ref, lon.theta_ref
+    s[S_PHIREF], s[S_RLP] = lat.phi_ref, lat.r_lp
+    s[S_AT_T0], s[S_AT_I], s[S_AT_VREF] = at.throttle_0, at.i, at.v_ref
+    s[S_THR], s[S_ATON], s[S_FRAMES] = fcs.throttle, fcs._at_on, fcs._frames_engaged
+    s[S_FAULTS], s[S_PROT], s[S_NZLIM] = st.input_faults, prot.active, st.nz_cmd_limited_g
+    names = [n for n, _ in VARIABLES]
+    s[S_OUTMASK] = sum(1 << names.index(n) for n in st.scheduling_clamped)
+    s[S_NALIM] = prot.nz_alpha_limit_g
+    dt_ns = round(sim.dt_s * 1e9)
+    c[C_DT], c[C_FDT], c[C_RATIO], c[C_NSTEPS] = sim.dt_s, fcs.cfg.dt_s, sim.ratio, n_steps
+    c[C_WARM_NS], c[C_DT_NS], c[C_MAXAGE_NS] = warm_ns, dt_ns, round(MAX_INPUT_AGE_S * 1e9)
+    c[C_DELAY], c[C_EXTRA], c[C_K0] = sim._delay, sim._extra, sens._k + 1
+    c[C_RESCHED], c[C_CV] = lon.st.reschedule_s, lon.c_v
+    c[C_GSCALE], c[C_FPG] = lon.gain_scale, lon.force_per_g
+    c[C_DEMIN], c[C_DEMAX], c[C_DERATE] = lon.de_min, lon.de_max, lon.de_rate
+    c[C_HAS_FORCE] = pilot["force"] is not None
+    c[C_SPEED_REF] = math.nan if pilot["speed_ref_mps"] is None else pilot["speed_ref_mps"]
+    g = lat.g
+    c[C_LKP], c[C_LKPHI], c[C_LKR], c[C_LWO], c[C_LKBETA] = g.k_p, g.k_phi, g.k_r, g.washout_s, g.k_beta
+    c[C_LBANK], c[C_LQREF], c[C_LGSMAX] = g.bank_hold_pitch_rad, g.qbar_ref_pa, g.gain_scale_max
+    c[C_LLIMA], c[C_LLIMR] = g.aileron_limit_rad, g.rudder_limit_rad
+    c[C_AKP], c[C_AKI] = at.g.k_p_per_mps, at.g.k_i_per_m
+    p = prot.st
+    c[C_PALIM], c[C_PLEAD], c[C_PONSET], c[C_PGAIN] = (p.alpha_limit_rad, p.alpha_lead_s, p.alpha_onset_rad,
+                                                       p.alpha_gain_g_per_rad)
+    c[C_PNZMAX], c[C_PNZMIN], c[C_PMASS], c[C_PSW] = prot.nz_max_g, prot.nz_min_g, prot.mass_kg, prot.s_m2
+    c[C_XCG], c[C_WF], c[C_TWO] = lon.st.xcg, lon.st.weight_factor, 2.0
+    cap = 64
+    q_t, q_cmd, q2_t, q2_v = np.zeros(cap), np.zeros((cap, 4)), np.zeros(cap), np.zeros(cap)
+    for k, (tq, cmd) in enumerate(sim._queue):
+        q_t[k], q_cmd[k] = tq, cmd
+    for k, (tq, v) in enumerate(sim._elev_queue):
+        q2_t[k], q2_v[k] = tq, v
+    qi = np.array([0, len(sim._queue), 0, len(sim._elev_queue)], dtype=np.int64)
+    sim.applied = np.array(sim.applied, dtype=float)
+    sim.y = np.array(sim.y, dtype=float)
+    plant = (sim.x, sim.applied, sim.y, sim._prm, q_t, q_cmd, q2_t, q2_v, qi)
+    noise = sens._rng.standard_normal((max(n_steps - sim.i, 1), len(sens._src)))
+    sens_t = (sens._src, sens._lagged, sens._alpha, sens._bias, sens._sigma, sens._period, sens._q,
+              sens._held, sens._ring, sens._lat, noise)
+    stamps = np.array([hold.stamp_ns[t.name] for t in SENSOR_TOPICS], dtype=np.int64)
+    bp = [np.asarray(fcs.schedule.breakpoints[n], dtype=float) for n in names]
+    fcs.last_good = np.array(fcs.last_good, dtype=float)
+    fcs_t = (fcs.last_good, fcs._lo, fcs._hi, np.array([b[0] for b in bp]), np.array([b[-1] for b in bp]),
+             prot.prm)
+    pil = (pilot["nz_cmd_g"], pilot["force"] if pilot["force"] is not None else pilot["nz_cmd_g"],
+           pilot["roll_rate_cmd_rps"], pilot["throttle"], pilot["autothrottle"].astype(float))
+    lon_k = _lon_constants(c, lon)
+    n_rec = rec[0].shape[0]
+    while True:
+        ev = loop(s, c, plant, sens_t, (hold.values, stamps), fcs_t, _lon_arrays(lon), lon_k, pil, rec)
+        if ev == EV_RESCHEDULE:
+            lon.t, lon.n_c_last = float(s[S_LT]), float(s[S_NCLAST])
+            ps, mach = _validated(fcs, hold, ("ps_pa", "mach"))
+            lon._reschedule(ps, mach)
+            lon._t_sched = lon.t
+            s[S_TSCHED] = lon.t
+            lon_k = _lon_constants(c, lon)
+        elif ev == EV_EXCURSION:
+            st.scheduling_clamped = [n for i, n in enumerate(names) if int(s[S_MASK_OLD]) >> i & 1]
+            fcs._track_excursions((float(s[S_EV_PS]), float(s[S_EV_MACH]), lon.st.xcg, lon.st.weight_factor))
+            if st.schedule_out_of_range != int(s[S_OUTMASK]):
+                raise RuntimeError("compiled loop: excursion bits differ from the FCS's")
+        elif ev == EV_PROGRESS:
+            if progress is not None:
+                progress(s[S_J] / n_rec)
+        elif ev == EV_ABORT:
+            sim.aborted = f"t = {s[S_ABORT_T]:.2f} s: {status.describe(int(s[S_ABORT_FLAGS]))}"
+            break
+        elif ev == EV_STALE:
+            raise RuntimeError("compiled loop: a sensor topic went stale without a transport fault")
+        else:
+            break
+    # the objects' scalars as the Python path leaves them
+    sim.i, sim.flags_seen, sens._k = int(s[S_STEP]), int(s[S_FLAGS]), int(s[S_K])
+    sim._queue.clear()
+    sim._elev_queue.clear()
+    lon.u_i, lon.cmd = float(s[S_UI]), float(s[S_CMD])
+    lon.t, lon.n_c_last = float(s[S_LT]), float(s[S_NCLAST])
+    lon.saturated, lon.v_ref = bool(s[S_SAT]), float(s[S_VREF])
+    lat.phi_ref, lat.r_lp = float(s[S_PHIREF]), float(s[S_RLP])
+    at.throttle_0, at.i, at.v_ref = float(s[S_AT_T0]), float(s[S_AT_I]), float(s[S_AT_VREF])
+    fcs.throttle, fcs._at_on, fcs._frames_engaged = float(s[S_THR]), bool(s[S_ATON]), int(s[S_FRAMES])
+    st.input_faults, prot.active, st.nz_cmd_limited_g = int(s[S_FAULTS]), int(s[S_PROT]), float(s[S_NZLIM])
+    prot.nz_alpha_limit_g = float(s[S_NALIM])
+    for m, t in enumerate(SENSOR_TOPICS):
+        hold.stamp_ns[t.name] = int(stamps[m])
+    return int(s[S_J])
+
+
+def _validated(fcs, hold, names: tuple[str, ...]) -> list[float]:
+    """What ``FlightControlSystem._validate`` will give for ``names`` from the held sample
+    (the value if inside its valid range, else the last good one), without changing the FCS."""
+    from f16_plant.sensors import assemble_sample
+
+    smp = assemble_sample(hold.values)
+    out = []
+    for n in names:
+        m = INPUTS.index(n)
+        v = smp[IS[n]]
+        out.append(float(v) if fcs._lo[m] <= v <= fcs._hi[m] else float(fcs.last_good[m]))
+    return out
