@@ -72,12 +72,18 @@ def test_model_aoa_no_root_and_several_roots():
     m = ModelAoa(P, 1.0)
     a, ok = m.solve(-9.8 * 50, 1000.0, 60.0, 0.0, 0.0, 0.0, 0.0, 0.1)    # 50 g at 1 kPa: no alpha does it
     assert not ok and math.isnan(a)
-    # two roots: the one nearest the previous estimate is taken
-    m._residual = lambda ad, *args: (ad - 5.0) * (ad - 30.0)
-    assert m.solve(-9.8, 9000.0, 150.0, 0.0, 0.0, 0.0, 0.0, math.radians(25.0)) == pytest.approx(
-        (math.radians(30.0), True))
-    assert m.solve(-9.8, 9000.0, 150.0, 0.0, 0.0, 0.0, 0.0, math.radians(9.5))[0] == pytest.approx(
-        math.radians(5.0))
+    # a guess 20 deg from the root: no sign change in +-4 deg, the -10..45 deg scan finds it (the
+    # database's C_Z falls monotonically over the scan here, so one root), as scipy's brentq does
+    import scipy.optimize
+    from f16_estimator.model_aoa import SCAN_DEG, XTOL_DEG, _residual
+
+    target = -0.9
+    az = target * 9000.0 * P.wing_area_m2 / P.mass_kg
+    a, ok = m.solve(az, 9000.0, 150.0, 0.0, 0.0, 0.0, 0.0, math.radians(30.0))
+    args = (0.0, 0.0, 0.0, 0.0, 150.0, P.mass_kg * az / (9000.0 * P.wing_area_m2), 1.0, P.packed)
+    i = int(np.nonzero(np.diff(np.sign([_residual(x, *args) for x in SCAN_DEG])))[0][0])
+    ref = round(scipy.optimize.brentq(_residual, SCAN_DEG[i], SCAN_DEG[i + 1], args=args, xtol=XTOL_DEG), 9)
+    assert ok and a == math.radians(ref) and 5.0 < ref < 15.0
 
 
 @pytest.mark.parametrize("order", [1, 2])
