@@ -34,7 +34,7 @@ SHORT = ["nz_step_15kft_500fps", "nz_step_40kft_m060", "pullup_5g_low_qbar"]
 def test_compiled_loop_equals_the_python_path_bit_for_bit(name, caplog):
     """Three shipped scenarios (one sets a schedule out-of-range bit and logs it: the event path)."""
     sc = load_scenario(name)
-    assert compiled_loop.eligible(sc, sc.estimator)
+    assert compiled_loop.eligible(sc)
     with caplog.at_level(logging.WARNING, logger="f16_fcs"):
         a, b, differ = _same(sc)
     assert differ == []
@@ -46,13 +46,13 @@ def test_every_shipped_scenario_it_flies_equals_the_python_path():
     flown = 0
     for path in shipped():
         sc = load_scenario(path)
-        if not compiled_loop.eligible(sc, sc.estimator):
+        if not compiled_loop.eligible(sc):
             continue
         a, b, differ = _same(sc)
         assert differ == [], f"{path}: {differ[:5]}"
         assert a.aborted == b.aborted and a.plant_flags == b.plant_flags
         flown += 1
-    assert flown >= 14
+    assert flown == len(shipped())
 
 
 def test_stick_force_autothrottle_gain_hook_and_dispersion_fly_the_same_bits():
@@ -82,11 +82,28 @@ def test_an_envelope_abort_stops_both_paths_at_the_same_step_with_the_same_messa
     assert differ == [] and len(a["t_s"]) == len(b["t_s"]) < 2000
 
 
-def test_flights_with_faults_or_the_estimator_fly_the_python_path():
-    sc = load_scenario("sil_default")
-    assert not compiled_loop.eligible(sc, sc.estimator)
-    base = _scenario("plain", 1.0, [])
-    assert compiled_loop.eligible(base, None)
+def test_sensor_faults_of_every_kind_and_the_estimator_fly_the_same_bits():
+    """Bias, runaway, noise (its own generator) and dropout faults on four channels, and a stuck
+    vane that the estimator's monitor declares, the law then flying the estimated AoA."""
+    sc = _scenario("faults", 8.0, [{"channel": "nz_cmd_g", "kind": "pulse", "start_s": 0.5, "duration_s": 4.0,
+                                    "amplitude": 1.0}],
+                   faults=[{"channel": "q_rps", "kind": "bias", "start_s": 1.0, "duration_s": 1.0,
+                            "value": 0.01},
+                           {"channel": "theta_rad", "kind": "runaway", "start_s": 2.0, "duration_s": 1.0,
+                            "value": 0.005},
+                           {"channel": "fz_mps2", "kind": "noise", "start_s": 1.5,
+                            "duration_s": 2.0, "value": 0.2},
+                           {"channel": "beta_rad", "kind": "dropout", "start_s": 3.0, "duration_s": 0.05},
+                           {"channel": "alpha_rad", "kind": "stuck", "start_s": 2.5}],
+                   estimator=True, sensors={"seed": 3})
+    assert compiled_loop.eligible(sc)
+    a, b, differ = _same(sc)
+    assert differ == []
+    assert np.nanmax(a["vane_failed"]) == 1.0 and np.any(a["input_faults"] > 0)
+
+
+def test_flights_with_transport_faults_fly_the_python_path():
+    assert compiled_loop.eligible(load_scenario("sil_default"))
     lossy = _scenario("loss", 1.0, [], transport={"loss": {"topics": ["/sensors/imu"], "probability": 0.5,
                                                            "start_s": 0.2, "end_s": 0.5}})
-    assert not compiled_loop.eligible(lossy, None)
+    assert not compiled_loop.eligible(lossy)

@@ -11,6 +11,7 @@
   <exec_depend>f16_fcs</exec_depend>
   <exec_depend>f16_estimator</exec_depend>
   <exec_depend>f16_design</exec_depend>
+  <exec_depend>python3-numba</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-pydantic</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>

@@ -19,6 +19,7 @@ import math
 
 import numpy as np
 import scipy.linalg
+from numba import njit
 
 
 def blend_time_constant(model_density: float, rate_density: float) -> float:
@@ -26,6 +27,13 @@ def blend_time_constant(model_density: float, rate_density: float) -> float:
     if not (model_density > 0 and rate_density > 0):
         raise ValueError("noise densities must be positive")
     return model_density / rate_density
+
+
+@njit(cache=True)
+def filter_next(phi, x, gamma, alpha_model, alpha_rate):
+    """The next filter state Phi x + Gamma [alpha_m, alpha_dot_kin] (compiled: the Python filter
+    and the compiled closed loop share the product, so both give the same bits)."""
+    return phi @ x + gamma @ np.array([alpha_model, alpha_rate])
 
 
 class ComplementaryFilter:
@@ -45,7 +53,7 @@ class ComplementaryFilter:
             b = np.array([[k1, 1.0], [k2, 0.0]])
         n = a.shape[0]
         e = scipy.linalg.expm(np.block([[a, b], [np.zeros((2, n + 2))]]) * dt_s)
-        self.phi, self.gamma = e[:n, :n], e[:n, n:]
+        self.phi, self.gamma = np.ascontiguousarray(e[:n, :n]), np.ascontiguousarray(e[:n, n:])
         self.x = np.zeros(n)
         self.initialised = False
 
@@ -76,5 +84,5 @@ class ComplementaryFilter:
             x[0] += self.dt * (alpha_rate + self.bias)
             self.x = x
         else:
-            self.x = self.phi @ self.x + self.gamma @ np.array([alpha_model, alpha_rate])
+            self.x = filter_next(self.phi, self.x, self.gamma, float(alpha_model), float(alpha_rate))
         return self.alpha

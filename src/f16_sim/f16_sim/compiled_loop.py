@@ -9,10 +9,11 @@ What the loop hands back to Python (an *event*; the loop resumes where it stoppe
 - a scheduling-variable excursion (the FCS's log line, ``FlightControlSystem._track_excursions``);
 - progress every 500 frames, and the end (or an envelope abort, with the time and status bits).
 
-Which flights it flies (``eligible``): no sensor faults, no transport faults, no AoA estimator;
-the others fly the Python path (the fault path of the sensors, the link and the estimator are
-not compiled yet). The arithmetic is the Python path's, operation for operation; the small
-matrix products are the shared ``f16_fcs.discrete.lti_output`` / ``lti_next``.
+Which flights it flies (``eligible``): every flight without transport faults (message loss or
+added latency on the sensor link, which the Python path flies), with or without sensor faults and
+the AoA estimator (``f16_sim.compiled_estimator``). The arithmetic is the Python path's,
+operation for operation; the small matrix products are the shared
+``f16_fcs.discrete.lti_output`` / ``lti_next``.
 ``tests/test_compiled_loop.py`` checks equality bit for bit on every shipped scenario it flies.
 """
 
@@ -36,6 +37,7 @@ from f16_plant.units import DEG, G0_MPS2
 from numba import njit
 
 from f16_plant import status
+from f16_sim import compiled_estimator
 
 EV_DONE, EV_RESCHEDULE, EV_EXCURSION, EV_PROGRESS, EV_ABORT, EV_STALE = range(6)
 PROGRESS_FRAMES = 500
@@ -50,24 +52,23 @@ PROGRESS_FRAMES = 500
  C_FPG, C_HAS_FORCE, C_SPEED_REF,
  C_LKP, C_LKPHI, C_LKR, C_LWO, C_LKBETA, C_LBANK, C_LQREF, C_LGSMAX, C_LLIMA, C_LLIMR,
  C_AKP, C_AKI, C_PALIM, C_PLEAD, C_PONSET, C_PGAIN, C_PNZMAX, C_PNZMIN, C_PMASS, C_PSW,
- C_XCG, C_WF, C_TWO, N_C) = range(48)
+ C_XCG, C_WF, C_TWO, C_HAS_EST, N_C) = range(49)
 _INPUT_INDEX = np.array([IS[n] for n in INPUTS])
 _TOPIC_CH = np.full((len(SENSOR_TOPICS), max(len(v) for v in CHANNEL_INDEX.values())), -1, dtype=np.int64)
 for _i, _t in enumerate(SENSOR_TOPICS):
     _TOPIC_CH[_i, :len(CHANNEL_INDEX[_t.name])] = CHANNEL_INDEX[_t.name]
 _CH_POS = np.array([IS[n] for n in IS_CH])
-_NZ, _FZ = IS["nz_g"], IS_CH["fz_mps2"]
+_NZ, _FZ, _ALPHA_S = IS["nz_g"], IS_CH["fz_mps2"], IS["alpha_rad"]
 # INPUTS positions of the FCS's named inputs
 (_VT, _AL, _Q, _TH, _NZI, _PS, _MA, _P, _R, _PHI, _BE) = (INPUTS.index(n) for n in (
     "vt_mps", "alpha_rad", "q_rps", "theta_rad", "nz_g", "ps_pa", "mach", "p_rps", "r_rps", "phi_rad",
     "beta_rad"))
 
 
-def eligible(sc, estimator) -> bool:
+def eligible(sc) -> bool:
     """Whether the compiled loop flies ``sc`` (see the module docstring)."""
     tr = sc.transport
-    return (estimator is None and not sc.faults and not str(tr.get("loss_topics", ""))
-            and not str(tr.get("delay_topics", "")))
+    return not str(tr.get("loss_topics", "")) and not str(tr.get("delay_topics", ""))
 
 
 @njit(cache=True)
@@ -95,7 +96,42 @@ def _rate_limit(previous, command, lo, hi, rate, dt):
 
 
 @njit(cache=True)
-def loop(s, c, plant, sens, hold, fcs, lon, lon_k, pilot, rec):
+def _update_faulted(k, t_s, truth, sens, flt):
+    """``SensorSuite.update``'s path with faults (same arithmetic, in place)."""
+    src, lagged, alpha_f, bias, sigma, period, quantum, held, ring, lat, noise = sens
+    f_ch, f_kind, f_start, f_dur, f_val, stuck_val, stuck_set, fnoise, fstate = flt
+    nz = noise[k - int(fstate[1])]
+    meas = np.empty(src.shape[0])
+    for j in range(src.shape[0]):
+        lagged[j] += alpha_f[j] * (truth[src[j]] - lagged[j])
+        meas[j] = lagged[j] + bias[j] + sigma[j] * nz[j]
+    for m in range(f_ch.shape[0]):
+        if not f_start[m] <= t_s < f_start[m] + f_dur[m]:
+            continue
+        j, kind = f_ch[m], f_kind[m]
+        if kind == 0:                                   # stuck at the value when it started
+            if stuck_set[m] == 0:
+                stuck_val[m], stuck_set[m] = held[j], 1
+            meas[j] = stuck_val[m]
+        elif kind == 1:
+            meas[j] += f_val[m]
+        elif kind == 2:
+            meas[j] += f_val[m] * (t_s - f_start[m])
+        elif kind == 3:
+            meas[j] += f_val[m] * fnoise[int(fstate[0])]
+            fstate[0] += 1
+        else:
+            meas[j] = np.nan
+    row = k % ring.shape[0]
+    for j in range(src.shape[0]):
+        m_j = np.round(meas[j] / quantum[j]) * quantum[j] if quantum[j] > 0 else meas[j]
+        if k % period[j] == 0:
+            held[j] = m_j
+        ring[row, j] = held[j]
+
+
+@njit(cache=True)
+def loop(s, c, plant, sens, hold, fcs, lon, lon_k, pilot, rec, est, flt):
     """Fly from the state ``s`` until the next event; returns the event code."""
     x, applied, y, prm, q_t, q_cmd, q2_t, q2_v, qi = plant
     src, lagged, alpha_f, bias, sigma, period, quantum, held, ring, lat, noise = sens
@@ -128,6 +164,9 @@ def loop(s, c, plant, sens, hold, fcs, lon, lon_k, pilot, rec):
                     return EV_STALE
             _assemble(values, sample)
             j = int(s[S_J])
+            if c[C_HAS_EST] != 0.0:                     # the AoA estimator, then the law flies its AoA
+                compiled_estimator.step(sample, *est)
+                sample[_ALPHA_S] = est[-1][0]
             faults = 0
             for m in range(d.shape[0]):
                 v = sample[_INPUT_INDEX[m]]
@@ -255,7 +294,11 @@ def loop(s, c, plant, sens, hold, fcs, lon, lon_k, pilot, rec):
             r = rec_e[j]
             r[0], r[1], r[2], r[3], r[4], r[5], r[6] = t, n_raw, g_out, s[S_THR], limited, da, dr
             r[7], r[8], r[9], r[10], r[11], r[12] = faults, s[S_SAT], s[S_ATON], n_c, active, mask
-            r[13:18] = np.nan
+            if c[C_HAS_EST] != 0.0:
+                o = est[-1]                             # runner.aoa_record's order
+                r[13], r[14], r[15], r[16], r[17] = o[1], o[0], o[2], o[3], o[4]
+            else:
+                r[13:18] = np.nan
             r[18] = 0.0
             s[S_J] = j + 1
             s[S_PHASE] = 1.0
@@ -284,7 +327,11 @@ def loop(s, c, plant, sens, hold, fcs, lon, lon_k, pilot, rec):
         y[:] = evaluate(x, applied, prm, np.nan)[2]
         k = int(s[S_K]) + 1
         s[S_K] = k
-        update_channels(k, y, src, lagged, alpha_f, bias, sigma, noise[k - k0], period, quantum, held, ring)
+        if flt[0].shape[0] == 0:
+            update_channels(k, y, src, lagged, alpha_f, bias, sigma, noise[k - k0], period, quantum, held,
+                            ring)
+        else:
+            _update_faulted(k, t + dt, y, sens, flt)
         s[S_STEP] = i + 1
         s[S_PHASE] = 0.0
         # the sensor link without faults: every fresh topic delivered now (runner.deliver)
@@ -315,11 +362,13 @@ def _lon_constants(c: np.ndarray, lon) -> tuple:
     return (np.ascontiguousarray(law.k_plant, dtype=float), np.ascontiguousarray(law.k_shaping, dtype=float))
 
 
-def fly(sim, fcs, hold, pilot: dict, rec: tuple, j: int, n_steps: int, warm_ns: int, progress=None) -> int:
+def fly(sim, fcs, hold, est, pilot: dict, rec: tuple, j: int, n_steps: int, warm_ns: int,
+        progress=None) -> int:
     """Fly the rest of a runner flight compiled, from the plant step after the frame ``j`` - 1 the
     Python path flew (the engagement); returns the number of frames recorded. ``sim``, ``fcs``
     and ``hold`` are the runner's objects (their arrays are flown in place, their scalars synced
-    back at the end); ``pilot`` the runner's ``pilot_arrays``; ``rec`` its record arrays."""
+    back at the end); ``est`` its AoA estimator or None; ``pilot`` the runner's ``pilot_arrays``;
+    ``rec`` its record arrays."""
     lon, lat, at, prot, sens = fcs.lon, fcs.lat, fcs.at, fcs.protection, sim.sensors
     st = fcs.status
     s, c = np.zeros(N_S), np.zeros(N_C)
@@ -374,8 +423,17 @@ def fly(sim, fcs, hold, pilot: dict, rec: tuple, j: int, n_steps: int, warm_ns: 
            pilot["roll_rate_cmd_rps"], pilot["throttle"], pilot["autothrottle"].astype(float))
     lon_k = _lon_constants(c, lon)
     n_rec = rec[0].shape[0]
+    c[C_HAS_EST] = est is not None
+    if est is not None:
+        e_s, e_k, e_arrays = compiled_estimator.pack(est)
+        est_t = (e_s, e_k, *e_arrays, np.zeros(5))
+    else:
+        est_t = (np.zeros(compiled_estimator.N_E), np.zeros(compiled_estimator.N_K), *(np.zeros(1),) * 11,
+                 np.zeros(5))
+    flt = _fault_arrays(sens, n_steps - sim.i, sens._k + 1)
     while True:
-        ev = loop(s, c, plant, sens_t, (hold.values, stamps), fcs_t, _lon_arrays(lon), lon_k, pil, rec)
+        ev = loop(s, c, plant, sens_t, (hold.values, stamps), fcs_t, _lon_arrays(lon), lon_k, pil, rec, est_t,
+                  flt)
         if ev == EV_RESCHEDULE:
             lon.t, lon.n_c_last = float(s[S_LT]), float(s[S_NCLAST])
             ps, mach = _validated(fcs, hold, ("ps_pa", "mach"))
@@ -412,7 +470,28 @@ def fly(sim, fcs, hold, pilot: dict, rec: tuple, j: int, n_steps: int, warm_ns: 
     prot.nz_alpha_limit_g = float(s[S_NALIM])
     for m, t in enumerate(SENSOR_TOPICS):
         hold.stamp_ns[t.name] = int(stamps[m])
+    if est is not None:
+        compiled_estimator.unpack(est, est_t[0], est_t[2:9])
+    for m, f in enumerate(sens.faults):
+        if flt[6][m]:
+            sens._stuck[id(f)] = float(flt[5][m])
     return int(s[S_J])
+
+
+def _fault_arrays(sens, n_updates: int, k0: int) -> tuple:
+    """The sensor faults as arrays (``_update_faulted``) with the fault-noise draws they will use,
+    taken from the suite's fault generator in the order the Python path draws them."""
+    from f16_plant.sensors import FAULT_KINDS
+
+    fs = sens.faults
+    stuck_val = np.array([sens._stuck.get(id(f), np.nan) for f in fs], dtype=float)
+    n_noise = sum(f.kind == "noise" for f in fs)
+    fnoise = sens._fault_rng.standard_normal(max(1, n_updates * n_noise))
+    return (np.array(sens._fault_ch, dtype=np.int64),
+            np.array([FAULT_KINDS.index(f.kind) for f in fs], dtype=np.int64),
+            np.array([f.start_s for f in fs], dtype=float), np.array([f.duration_s for f in fs], dtype=float),
+            np.array([f.value for f in fs], dtype=float), stuck_val,
+            np.array([id(f) in sens._stuck for f in fs], dtype=np.int64), fnoise, np.array([0.0, k0]))
 
 
 def _validated(fcs, hold, names: tuple[str, ...]) -> list[float]:

@@ -88,7 +88,7 @@ def run(sc: Scenario, schedule: GainSchedule | None = None, *, progress=None,
     t_grid = np.arange(0, n_steps, ratio) * dt
     arrays = pilot_arrays(sc, t_grid, tr.throttle)
     pilots = pilot_inputs(sc, t_grid, tr.throttle, arrays)
-    fast = compiled and compiled_loop.eligible(sc, est)
+    fast = compiled and compiled_loop.eligible(sc)
     n_rec = len(t_grid)
     rec_y = np.full((n_rec, len(OUTPUT_NAMES)), np.nan)
     rec_x = np.full((n_rec, len(STATE_NAMES)), np.nan)
@@ -114,8 +114,8 @@ def run(sc: Scenario, schedule: GainSchedule | None = None, *, progress=None,
             if progress is not None and j % 500 == 0:
                 progress(j / n_rec)
         if fast:
-            j = compiled_loop.fly(sim, fcs, hold, arrays, (rec_y, rec_x, rec_s, rec_e), j, n_steps, warm_ns,
-                                  progress)
+            j = compiled_loop.fly(sim, fcs, hold, est, arrays, (rec_y, rec_x, rec_s, rec_e), j, n_steps,
+                                  warm_ns, progress)
             break
         if not sim.advance():
             break
