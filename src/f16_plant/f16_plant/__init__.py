@@ -8,6 +8,11 @@ Quick start::
     x1, flags = plant.step(tr.x, tr.u, 0.01)
 """
 
+# ruff: noqa: E402
+from f16_plant import jit_cache
+
+jit_cache.check()                    # before any compiled kernel is loaded from numba's cache
+
 from f16_plant.linearize import Linearization, linearize
 from f16_plant.params import AircraftParams, nominal, russell_2003
 from f16_plant.plant import F16Plant, Outputs, TimeHistory
