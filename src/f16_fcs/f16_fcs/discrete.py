@@ -14,7 +14,13 @@ def zoh(a: np.ndarray, b: np.ndarray, dt_s: float) -> tuple[np.ndarray, np.ndarr
     """Exact zero-order-hold discretisation: (Phi, Gamma) = blocks of expm([[A, B], [0, 0]] dt)."""
     n, m = a.shape[0], b.shape[1]
     e = scipy.linalg.expm(np.block([[a, b], [np.zeros((m, n + m))]]) * dt_s)
-    return e[:n, :n], e[:n, n:]
+    return np.ascontiguousarray(e[:n, :n]), np.ascontiguousarray(e[:n, n:])
+
+
+def steady_state(phi: np.ndarray, gamma: np.ndarray, u: np.ndarray) -> np.ndarray:
+    """The equilibrium x = Phi x + Gamma u of a constant input u (``DiscreteLti.steady``; the
+    compiled loop calls it too, so both reschedule with the same bits)."""
+    return np.linalg.solve(np.eye(phi.shape[0]) - phi, gamma @ np.atleast_1d(np.asarray(u, float)))
 
 
 class DiscreteLti:
@@ -35,8 +41,7 @@ class DiscreteLti:
     def reschedule(self, a, b, c, d, *, hold_u=None) -> None:
         a, b = np.atleast_2d(np.asarray(a, float)), np.asarray(b, float).reshape(len(a), -1)
         x_ss_old = self.steady(hold_u) if hold_u is not None else None
-        phi, gamma = zoh(a, b, self.dt_s)
-        self.phi, self.gamma = np.ascontiguousarray(phi), np.ascontiguousarray(gamma)
+        self.phi, self.gamma = zoh(a, b, self.dt_s)
         self.c = np.ascontiguousarray(np.atleast_2d(np.asarray(c, float)))
         self.d = np.ascontiguousarray(np.atleast_2d(np.asarray(d, float)))
         if self.x.shape[0] != a.shape[0]:
@@ -46,8 +51,7 @@ class DiscreteLti:
 
     def steady(self, u) -> np.ndarray:
         """The equilibrium state of a constant input u."""
-        u = np.atleast_1d(np.asarray(u, float))
-        return np.linalg.solve(np.eye(self.x.shape[0]) - self.phi, self.gamma @ u)
+        return steady_state(self.phi, self.gamma, u)
 
     def output(self, u: np.ndarray) -> np.ndarray:
         """y_k for the input vector u (shape (m,))."""

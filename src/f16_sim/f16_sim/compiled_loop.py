@@ -3,9 +3,11 @@ supervisor frame and flight control system frame in one numba loop, flying the P
 own arrays in place, so it gives the same bits as the Python path (``f16_sim.runner``), which
 stays the reference.
 
+The gain reschedule (every ``reschedule_s``) is compiled too (``f16_fcs.compiled_schedule``: the
+interpolation, realisations and target filter of ``LongitudinalLaw._reschedule`` to the bit, the
+discretisation shared with ``DiscreteLti``); the law object's ``law`` / ``fields`` are not
+updated after a compiled flight (its blocks' matrices and states are).
 What the loop hands back to Python (an *event*; the loop resumes where it stopped):
-- a gain reschedule (every ``reschedule_s``): ``LongitudinalLaw._reschedule`` at the validated
-  static pressure and Mach of the frame about to fly, as the law would do inside that frame;
 - a scheduling-variable excursion (the FCS's log line, ``FlightControlSystem._track_excursions``);
 - progress every 500 frames, and the end (or an envelope abort, with the time and status bits).
 
@@ -34,12 +36,13 @@ from f16_plant.sensors import IS, IS_CH, update_channels
 from f16_plant.topic_contract import CHANNEL_INDEX, SENSOR_TOPICS
 from f16_plant.transport import MAX_INPUT_AGE_S
 from f16_plant.units import DEG, G0_MPS2
-from numba import njit
+from numba import njit, objmode
 
+from f16_fcs import compiled_schedule as csch
 from f16_plant import status
 from f16_sim import compiled_estimator
 
-EV_DONE, EV_RESCHEDULE, EV_EXCURSION, EV_PROGRESS, EV_ABORT, EV_STALE = range(6)
+EV_DONE, EV_EXCURSION, EV_PROGRESS, EV_ABORT, EV_STALE = range(5)
 PROGRESS_FRAMES = 500
 
 # the loop's scalar state (float64 vector ``s``)
@@ -52,7 +55,7 @@ PROGRESS_FRAMES = 500
  C_FPG, C_HAS_FORCE, C_SPEED_REF,
  C_LKP, C_LKPHI, C_LKR, C_LWO, C_LKBETA, C_LBANK, C_LQREF, C_LGSMAX, C_LLIMA, C_LLIMR,
  C_AKP, C_AKI, C_PALIM, C_PLEAD, C_PONSET, C_PGAIN, C_PNZMAX, C_PNZMIN, C_PMASS, C_PSW,
- C_XCG, C_WF, C_TWO, C_HAS_EST, N_C) = range(49)
+ C_XCG, C_WF, C_TWO, C_HAS_EST, C_TAU, N_C) = range(50)
 _INPUT_INDEX = np.array([IS[n] for n in INPUTS])
 _TOPIC_CH = np.full((len(SENSOR_TOPICS), max(len(v) for v in CHANNEL_INDEX.values())), -1, dtype=np.int64)
 for _i, _t in enumerate(SENSOR_TOPICS):
@@ -131,7 +134,49 @@ def _update_faulted(k, t_s, truth, sens, flt):
 
 
 @njit(cache=True)
-def loop(s, c, plant, sens, hold, fcs, lon, lon_k, pilot, rec, est, flt):
+def _reschedule(ps, mach, s, c, sched, lon, lon_k):
+    """``LongitudinalLaw._reschedule`` at the validated static pressure (Pa) and Mach."""
+    table, axes, lens, off, flat, gen_cols = sched
+    (_, _, _, _, _, g_phi, g_gam, g_c, g_d, _, t_phi, t_gam, t_c, t_d, t_x, w_phi, w_gam, w_c, w_d, _, _, _,
+     _) = lon
+    k_plant, k_shaping = lon_k
+    csch.interpolate(table, axes, lens, np.array([ps, mach, c[C_XCG], c[C_WF]]), flat)
+    k_plant[:] = flat[off[0]:off[0] + 4]
+    c[C_KED], c[C_KDD] = flat[off[1]], flat[off[2]]
+    k_shaping[:] = flat[off[3]:off[3] + 3]
+    c[C_KI] = flat[off[4]]
+    ag, bg, cg, dg = csch.realise(flat[off[7]:off[7] + 6 * gen_cols].copy().reshape((6, gen_cols)),
+                                  flat[off[8]:off[8] + gen_cols].copy())
+    aw, bw, cw, dw = csch.realise(flat[off[5]:off[5] + 4].copy().reshape((1, 4)),
+                                  flat[off[6]:off[6] + 4].copy())
+    num, den = csch.target_filter(flat[off[9]], flat[off[10]], c[C_TAU])
+    at, bt, ct, dt = csch.realise(num, den)
+    fdt, hold_u = c[C_FDT], np.array([s[S_NCLAST]])
+    with objmode(gp="float64[:, ::1]", gg="float64[:, ::1]", wp="float64[:, ::1]", wg="float64[:, ::1]",
+                 tp="float64[:, ::1]", tg="float64[:, ::1]", tx="float64[::1]"):
+        gp, gg, wp, wg, tp, tg, tx = _discretise(ag, bg, aw, bw, at, bt, t_phi, t_gam, t_x, hold_u, fdt)
+    g_phi[:], g_gam[:], g_c[:], g_d[:] = gp, gg, cg, dg
+    w_phi[:], w_gam[:], w_c[:], w_d[:] = wp, wg, cw, dw
+    t_phi[:], t_gam[:], t_c[:], t_d[:], t_x[:] = tp, tg, ct, dt, tx
+    c[C_ATRIM], c[C_ETRIM] = flat[off[11]], flat[off[12]]
+
+
+def _discretise(ag, bg, aw, bw, at, bt, t_phi, t_gam, t_x, hold_u, dt_s):
+    """The re-discretisation of ``DiscreteLti.reschedule`` for the generator, the shaping filter and
+    the target filter (kept at the equilibrium of ``hold_u``), with its own functions (scipy's
+    exponential, numpy's solve): called from the compiled loop in object mode."""
+    from f16_fcs.discrete import steady_state, zoh
+
+    gp, gg = zoh(ag, bg, dt_s)
+    wp, wg = zoh(aw, bw, dt_s)
+    x_old = steady_state(t_phi, t_gam, hold_u)
+    tp, tg = zoh(at, bt, dt_s)
+    tx = np.ascontiguousarray(steady_state(tp, tg, hold_u) + (t_x - x_old))
+    return gp, gg, wp, wg, tp, tg, tx
+
+
+@njit(cache=True)
+def loop(s, c, plant, sens, hold, fcs, lon, lon_k, pilot, rec, est, flt, sched):
     """Fly from the state ``s`` until the next event; returns the event code."""
     x, applied, y, prm, q_t, q_cmd, q2_t, q2_v, qi = plant
     src, lagged, alpha_f, bias, sigma, period, quantum, held, ring, lat, noise = sens
@@ -155,8 +200,6 @@ def loop(s, c, plant, sens, hold, fcs, lon, lon_k, pilot, rec, est, flt):
         t = i * dt
         if i % ratio == 0 and s[S_PHASE] == 0.0:
             # ---- the controller frame (runner: supervisor.frame -> FlightControlSystem.step)
-            if s[S_LT] - s[S_TSCHED] >= c[C_RESCHED] - 1e-9:
-                return EV_RESCHEDULE
             now = round(t * 1e9) + warm_ns
             lim = now - int(c[C_MAXAGE_NS])
             for m in range(stamps.shape[0]):
@@ -210,6 +253,9 @@ def loop(s, c, plant, sens, hold, fcs, lon, lon_k, pilot, rec, est, flt):
                 n_c, active = lo_g, G_MIN
             s[S_PROT], s[S_NZLIM] = active, n_c
             # the longitudinal law (f16_fcs.longitudinal.LongitudinalLaw.step / _demand)
+            if s[S_LT] - s[S_TSCHED] >= c[C_RESCHED] - 1e-9:
+                _reschedule(ps, mach, s, c, sched, lon, lon_k)
+                s[S_TSCHED] = s[S_LT]
             y5 = d[:5].copy()
             yf = lti_output(fl_c, fl_x, fl_d, y5)
             fl_x[:] = lti_next(fl_phi, fl_x, fl_gam, y5)
@@ -431,17 +477,13 @@ def fly(sim, fcs, hold, est, pilot: dict, rec: tuple, j: int, n_steps: int, warm
         est_t = (np.zeros(compiled_estimator.N_E), np.zeros(compiled_estimator.N_K), *(np.zeros(1),) * 11,
                  np.zeros(5))
     flt = _fault_arrays(sens, n_steps - sim.i, sens._k + 1)
+    sched = _schedule_arrays(fcs.schedule, lon)
+    c[C_TAU] = lon.law.delay_s
+    lon_t = _lon_arrays(lon)
     while True:
-        ev = loop(s, c, plant, sens_t, (hold.values, stamps), fcs_t, _lon_arrays(lon), lon_k, pil, rec, est_t,
-                  flt)
-        if ev == EV_RESCHEDULE:
-            lon.t, lon.n_c_last = float(s[S_LT]), float(s[S_NCLAST])
-            ps, mach = _validated(fcs, hold, ("ps_pa", "mach"))
-            lon._reschedule(ps, mach)
-            lon._t_sched = lon.t
-            s[S_TSCHED] = lon.t
-            lon_k = _lon_constants(c, lon)
-        elif ev == EV_EXCURSION:
+        ev = loop(s, c, plant, sens_t, (hold.values, stamps), fcs_t, lon_t, lon_k, pil, rec, est_t, flt,
+                  sched)
+        if ev == EV_EXCURSION:
             st.scheduling_clamped = [n for i, n in enumerate(names) if int(s[S_MASK_OLD]) >> i & 1]
             fcs._track_excursions((float(s[S_EV_PS]), float(s[S_EV_MACH]), lon.st.xcg, lon.st.weight_factor))
             if st.schedule_out_of_range != int(s[S_OUTMASK]):
@@ -478,6 +520,27 @@ def fly(sim, fcs, hold, est, pilot: dict, rec: tuple, j: int, n_steps: int, warm
     return int(s[S_J])
 
 
+def _schedule_arrays(gs, lon) -> tuple:
+    """The schedule's table for ``_reschedule``: (table, breakpoints, their lengths, offsets of
+    the fields it reads, a work vector, generator numerator columns)."""
+    gs.at(1.0, 0.5, 0.3, 1.0)                               # builds the flat table once
+    axes = [np.asarray(gs.breakpoints[n], dtype=float) for n in [n for n, _ in VARIABLES]]
+    offsets, k = {}, 0
+    for name, shp in gs._layout:
+        offsets[name] = k
+        k += int(np.prod(shp)) if shp else 1
+    names = ("k_plant", "k_elevator_dev", "k_delay_dev", "k_shaping", "k_integral", "shaping_num",
+             "shaping_den", "generator_num", "generator_den", "model_omega_rad_s", "model_zeta",
+             "alpha_trim_rad", "elevator_trim_rad")
+    gen_cols = int(np.asarray(lon.law.generator_num).shape[1])
+    den_len, sh_shape = np.asarray(lon.law.generator_den).shape[0], np.asarray(lon.law.shaping_num).shape
+    if den_len != gen_cols or sh_shape != (4,):
+        raise ValueError("compiled loop: the schedule's filter shapes are not the ones it flies")
+    return (np.ascontiguousarray(gs._flat, dtype=float), np.concatenate(axes),
+            np.array([len(a) for a in axes], dtype=np.int64),
+            np.array([offsets[n] for n in names], dtype=np.int64), np.zeros(k), gen_cols)
+
+
 def _fault_arrays(sens, n_updates: int, k0: int) -> tuple:
     """The sensor faults as arrays (``_update_faulted``) with the fault-noise draws they will use,
     taken from the suite's fault generator in the order the Python path draws them."""
@@ -492,17 +555,3 @@ def _fault_arrays(sens, n_updates: int, k0: int) -> tuple:
             np.array([f.start_s for f in fs], dtype=float), np.array([f.duration_s for f in fs], dtype=float),
             np.array([f.value for f in fs], dtype=float), stuck_val,
             np.array([id(f) in sens._stuck for f in fs], dtype=np.int64), fnoise, np.array([0.0, k0]))
-
-
-def _validated(fcs, hold, names: tuple[str, ...]) -> list[float]:
-    """What ``FlightControlSystem._validate`` will give for ``names`` from the held sample
-    (the value if inside its valid range, else the last good one), without changing the FCS."""
-    from f16_plant.sensors import assemble_sample
-
-    smp = assemble_sample(hold.values)
-    out = []
-    for n in names:
-        m = INPUTS.index(n)
-        v = smp[IS[n]]
-        out.append(float(v) if fcs._lo[m] <= v <= fcs._hi[m] else float(fcs.last_good[m]))
-    return out
