@@ -13,7 +13,10 @@ from numba import njit
 def zoh(a: np.ndarray, b: np.ndarray, dt_s: float) -> tuple[np.ndarray, np.ndarray]:
     """Exact zero-order-hold discretisation: (Phi, Gamma) = blocks of expm([[A, B], [0, 0]] dt)."""
     n, m = a.shape[0], b.shape[1]
-    e = scipy.linalg.expm(np.block([[a, b], [np.zeros((m, n + m))]]) * dt_s)
+    blk = np.zeros((n + m, n + m))          # [[A, B], [0, 0]], built without np.block's overhead
+    blk[:n, :n] = a
+    blk[:n, n:] = b
+    e = scipy.linalg.expm(blk * dt_s)
     return np.ascontiguousarray(e[:n, :n]), np.ascontiguousarray(e[:n, n:])
 
 

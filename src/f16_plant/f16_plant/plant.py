@@ -163,6 +163,14 @@ def rk4_step(x, u, prm, dt_s, thrust_override_n):
     """One classical RK4 step with the controls held; quaternion renormalised after the step.
     Returns (x_new, flags); on a hard status bit x is returned unchanged."""
     k1, f1, _ = evaluate(x, u, prm, thrust_override_n)
+    return rk4_step_from(x, u, k1, f1, prm, dt_s, thrust_override_n)
+
+
+@njit(cache=True)
+def rk4_step_from(x, u, k1, f1, prm, dt_s, thrust_override_n):
+    """``rk4_step`` given its first stage k1, f1 = evaluate(x, u)[:2] (the closed loop has it from
+    the outputs of the previous step when the controls did not change: the same bits, one
+    evaluation fewer)."""
     if f1 & status.HARD:
         return x.copy(), f1
     k2, f2, _ = evaluate(x + 0.5 * dt_s * k1, u, prm, thrust_override_n)

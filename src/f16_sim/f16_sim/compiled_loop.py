@@ -31,7 +31,7 @@ from f16_fcs.schedule import VARIABLES
 from f16_plant.actuators import lef_command
 from f16_plant.aero import coefficients
 from f16_plant.atmosphere import GAMMA_AIR
-from f16_plant.plant import evaluate, rk4_step
+from f16_plant.plant import evaluate, rk4_step_from
 from f16_plant.sensors import IS, IS_CH, update_channels
 from f16_plant.topic_contract import CHANNEL_INDEX, SENSOR_TOPICS
 from f16_plant.transport import MAX_INPUT_AGE_S
@@ -151,28 +151,43 @@ def _reschedule(ps, mach, s, c, sched, lon, lon_k):
                                   flat[off[6]:off[6] + 4].copy())
     num, den = csch.target_filter(flat[off[9]], flat[off[10]], c[C_TAU])
     at, bt, ct, dt = csch.realise(num, den)
-    fdt, hold_u = c[C_FDT], np.array([s[S_NCLAST]])
-    with objmode(gp="float64[:, ::1]", gg="float64[:, ::1]", wp="float64[:, ::1]", wg="float64[:, ::1]",
-                 tp="float64[:, ::1]", tg="float64[:, ::1]", tx="float64[::1]"):
-        gp, gg, wp, wg, tp, tg, tx = _discretise(ag, bg, aw, bw, at, bt, t_phi, t_gam, t_x, hold_u, fdt)
-    g_phi[:], g_gam[:], g_c[:], g_d[:] = gp, gg, cg, dg
-    w_phi[:], w_gam[:], w_c[:], w_d[:] = wp, wg, cw, dw
-    t_phi[:], t_gam[:], t_c[:], t_d[:], t_x[:] = tp, tg, ct, dt, tx
+    ng, nw, nt = ag.shape[0], aw.shape[0], at.shape[0]
+    buf = np.concatenate((ag.ravel(), bg.ravel(), aw.ravel(), bw.ravel(), at.ravel(), bt.ravel(),
+                          t_phi.ravel(), t_gam.ravel(), t_x, np.array([s[S_NCLAST], c[C_FDT], ng, nw, nt])))
+    with objmode(out="float64[::1]"):                         # one array each way: boxing is the cost
+        out = _discretise(buf)
+    k = 0
+    for mat, n in ((g_phi, ng * ng), (g_gam, ng), (w_phi, nw * nw), (w_gam, nw), (t_phi, nt * nt),
+                   (t_gam, nt)):
+        mat[:] = out[k:k + n].reshape(mat.shape)
+        k += n
+    t_x[:] = out[k:k + nt]
+    g_c[:], g_d[:], w_c[:], w_d[:], t_c[:], t_d[:] = cg, dg, cw, dw, ct, dt
     c[C_ATRIM], c[C_ETRIM] = flat[off[11]], flat[off[12]]
 
 
-def _discretise(ag, bg, aw, bw, at, bt, t_phi, t_gam, t_x, hold_u, dt_s):
+def _discretise(buf: np.ndarray) -> np.ndarray:
     """The re-discretisation of ``DiscreteLti.reschedule`` for the generator, the shaping filter and
-    the target filter (kept at the equilibrium of ``hold_u``), with its own functions (scipy's
-    exponential, numpy's solve): called from the compiled loop in object mode."""
+    the target filter (kept at the equilibrium of the command it flies), with its own functions
+    (scipy's exponential, numpy's solve); called from the compiled loop in object mode. ``buf``:
+    A_g, B_g, A_w, B_w, A_t, B_t, the target's Phi, Gamma and x, then [n_c, dt, n_g, n_w, n_t];
+    returns Phi_g, Gamma_g, Phi_w, Gamma_w, Phi_t, Gamma_t, x_t, flattened."""
     from f16_fcs.discrete import steady_state, zoh
 
+    hold_u, dt_s = buf[-5:-4], float(buf[-4])
+    ng, nw, nt = int(buf[-3]), int(buf[-2]), int(buf[-1])
+    parts, k = [], 0
+    for rows, cols in ((ng, ng), (ng, 1), (nw, nw), (nw, 1), (nt, nt), (nt, 1), (nt, nt), (nt, 1)):
+        parts.append(buf[k:k + rows * cols].reshape(rows, cols))
+        k += rows * cols
+    ag, bg, aw, bw, at, bt, t_phi, t_gam = parts
+    t_x = buf[k:k + nt]
     gp, gg = zoh(ag, bg, dt_s)
     wp, wg = zoh(aw, bw, dt_s)
     x_old = steady_state(t_phi, t_gam, hold_u)
     tp, tg = zoh(at, bt, dt_s)
-    tx = np.ascontiguousarray(steady_state(tp, tg, hold_u) + (t_x - x_old))
-    return gp, gg, wp, wg, tp, tg, tx
+    tx = steady_state(tp, tg, hold_u) + (t_x - x_old)
+    return np.concatenate([gp.ravel(), gg.ravel(), wp.ravel(), wg.ravel(), tp.ravel(), tg.ravel(), tx])
 
 
 @njit(cache=True)
@@ -193,6 +208,8 @@ def loop(s, c, plant, sens, hold, fcs, lon, lon_k, pilot, rec, est, flt, sched):
     sample = np.empty(len(_CH_POS) + 1)
     d = np.empty(len(_INPUT_INDEX))
     zero1 = np.zeros(1)
+    have_k1 = False
+    k1, f1 = np.zeros(x.shape[0]), 0
     while True:
         i = int(s[S_STEP])
         if i >= n_steps:
@@ -354,6 +371,7 @@ def loop(s, c, plant, sens, hold, fcs, lon, lon_k, pilot, rec, est, flt, sched):
             if (j + 1) % PROGRESS_FRAMES == 0:
                 return EV_PROGRESS
         # ---- the plant step (f16_plant.simulation.PlantSimulation.advance)
+        u_prev0, u_prev1, u_prev2, u_prev3 = applied[0], applied[1], applied[2], applied[3]
         while qi[1] > 0 and q_t[int(qi[0])] <= t:
             hd = int(qi[0])
             de = applied[1]
@@ -364,13 +382,20 @@ def loop(s, c, plant, sens, hold, fcs, lon, lon_k, pilot, rec, est, flt, sched):
             hd2 = int(qi[2])
             applied[1] = q2_v[hd2]
             qi[2], qi[3] = (hd2 + 1) % cap, qi[3] - 1
-        x_new, flags = rk4_step(x, applied, prm, dt, np.nan)
+        if have_k1 and (applied[0] == u_prev0 and applied[1] == u_prev1 and applied[2] == u_prev2
+                        and applied[3] == u_prev3):
+            x_new, flags = rk4_step_from(x, applied, k1, f1, prm, dt, np.nan)   # controls unchanged
+        else:
+            k1, f1, _ = evaluate(x, applied, prm, np.nan)
+            x_new, flags = rk4_step_from(x, applied, k1, f1, prm, dt, np.nan)
         if flags & status.HARD:
             s[S_ABORT_T], s[S_ABORT_FLAGS] = t, flags
             return EV_ABORT
         x[:] = x_new
         s[S_FLAGS] = int(s[S_FLAGS]) | flags
-        y[:] = evaluate(x, applied, prm, np.nan)[2]
+        k1, f1, y_new = evaluate(x, applied, prm, np.nan)     # outputs, and the next step's k1
+        y[:] = y_new
+        have_k1 = True
         k = int(s[S_K]) + 1
         s[S_K] = k
         if flt[0].shape[0] == 0:
