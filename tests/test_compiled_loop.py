@@ -70,6 +70,15 @@ def test_stick_force_autothrottle_gain_hook_and_dispersion_fly_the_same_bits():
     assert np.nanmax(a["autothrottle_on"]) == 1.0 and np.ptp(a["throttle_cmd"]) > 0.01
 
 
+def test_a_long_added_delay_flies_the_same_bits():
+    """0.7 s of added elevator delay (beyond the 0.63 s the delay-margin test flies): about 75
+    commands in transport at once."""
+    sc = _scenario("delay", 3.0, [{"channel": "nz_cmd_g", "kind": "pulse", "start_s": 0.2, "duration_s": 1.0,
+                                   "amplitude": 0.5}], test={"extra_delay_s": 0.7})
+    a, b, differ = _same(sc)
+    assert differ == []
+
+
 def test_an_envelope_abort_stops_both_paths_at_the_same_step_with_the_same_message():
     """Aft CG (0.38, unstable) with the feedback at 1 % (gain hook 0.01): alpha diverges past the
     database's 90 deg at about 13 s (measured 13.19 s) and the flight stops there."""

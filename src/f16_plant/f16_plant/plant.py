@@ -80,6 +80,18 @@ def evaluate(x, u, prm, thrust_override_n):
     f_acc = F/m + omega_dot x r + omega x (omega x r); n = f / g0, nz positive up (1 in level
     flight).
     """
+    return _evaluate(x, u, prm, thrust_override_n, True)
+
+
+@njit(cache=True)
+def derivative(x, u, prm, thrust_override_n):
+    """``evaluate`` without the measured outputs (y is zeros): the same xdot and flags, for the
+    integrator's inner stages."""
+    return _evaluate(x, u, prm, thrust_override_n, False)
+
+
+@njit(cache=True)
+def _evaluate(x, u, prm, thrust_override_n, outputs):
     xdot = np.zeros(N_STATE)
     y = np.zeros(N_OUTPUT)
     flags = 0
@@ -140,18 +152,18 @@ def evaluate(x, u, prm, thrust_override_n):
     rb, wdot = rigid_body_derivative(x, force, moment, g, prm)
     xdot[0:13] = rb
 
-    # measured outputs
-    w = x[10:13]
-    r = np.array([prm[P_ACC_X], prm[P_ACC_Y], prm[P_ACC_Z]])
-    f_acc = force / prm[P_MASS_KG] + np.cross(wdot, r) + np.cross(w, np.cross(w, r))
-    phi, theta, psi = euler_from_quat(x[6:10] / math.sqrt(np.sum(x[6:10] ** 2)))
-    y[0], y[1], y[2], y[3], y[4], y[5], y[6] = vt, alpha, beta, mach, qbar, ps, h_m
-    y[7], y[8], y[9] = w[0], w[1], w[2]
-    y[10], y[11], y[12] = phi, theta, psi
-    y[13], y[14], y[15] = f_acc[0], f_acc[1], f_acc[2]
-    y[16], y[17], y[18] = f_acc[0] / G0_MPS2, f_acc[1] / G0_MPS2, -f_acc[2] / G0_MPS2
-    y[19], y[20], y[21] = thrust_n, lef_cmd, g
-    y[22], y[23] = x[14], x[17]                  # surface positions (position transducers)
+    if outputs:                                  # measured outputs
+        w = x[10:13]
+        r = np.array([prm[P_ACC_X], prm[P_ACC_Y], prm[P_ACC_Z]])
+        f_acc = force / prm[P_MASS_KG] + np.cross(wdot, r) + np.cross(w, np.cross(w, r))
+        phi, theta, psi = euler_from_quat(x[6:10] / math.sqrt(np.sum(x[6:10] ** 2)))
+        y[0], y[1], y[2], y[3], y[4], y[5], y[6] = vt, alpha, beta, mach, qbar, ps, h_m
+        y[7], y[8], y[9] = w[0], w[1], w[2]
+        y[10], y[11], y[12] = phi, theta, psi
+        y[13], y[14], y[15] = f_acc[0], f_acc[1], f_acc[2]
+        y[16], y[17], y[18] = f_acc[0] / G0_MPS2, f_acc[1] / G0_MPS2, -f_acc[2] / G0_MPS2
+        y[19], y[20], y[21] = thrust_n, lef_cmd, g
+        y[22], y[23] = x[14], x[17]              # surface positions (position transducers)
     for i in range(N_STATE):
         if not math.isfinite(xdot[i]):
             flags |= status.NONFINITE
@@ -162,7 +174,7 @@ def evaluate(x, u, prm, thrust_override_n):
 def rk4_step(x, u, prm, dt_s, thrust_override_n):
     """One classical RK4 step with the controls held; quaternion renormalised after the step.
     Returns (x_new, flags); on a hard status bit x is returned unchanged."""
-    k1, f1, _ = evaluate(x, u, prm, thrust_override_n)
+    k1, f1, _ = derivative(x, u, prm, thrust_override_n)
     return rk4_step_from(x, u, k1, f1, prm, dt_s, thrust_override_n)
 
 
@@ -173,13 +185,13 @@ def rk4_step_from(x, u, k1, f1, prm, dt_s, thrust_override_n):
     evaluation fewer)."""
     if f1 & status.HARD:
         return x.copy(), f1
-    k2, f2, _ = evaluate(x + 0.5 * dt_s * k1, u, prm, thrust_override_n)
+    k2, f2, _ = derivative(x + 0.5 * dt_s * k1, u, prm, thrust_override_n)
     if f2 & status.HARD:
         return x.copy(), f1 | f2
-    k3, f3, _ = evaluate(x + 0.5 * dt_s * k2, u, prm, thrust_override_n)
+    k3, f3, _ = derivative(x + 0.5 * dt_s * k2, u, prm, thrust_override_n)
     if f3 & status.HARD:
         return x.copy(), f1 | f2 | f3
-    k4, f4, _ = evaluate(x + dt_s * k3, u, prm, thrust_override_n)
+    k4, f4, _ = derivative(x + dt_s * k3, u, prm, thrust_override_n)
     flags = f1 | f2 | f3 | f4
     if flags & status.HARD:
         return x.copy(), flags

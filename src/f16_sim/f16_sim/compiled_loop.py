@@ -31,7 +31,7 @@ from f16_fcs.schedule import VARIABLES
 from f16_plant.actuators import lef_command
 from f16_plant.aero import coefficients
 from f16_plant.atmosphere import GAMMA_AIR
-from f16_plant.plant import evaluate, rk4_step_from
+from f16_plant.plant import derivative, evaluate, rk4_step_from
 from f16_plant.sensors import IS, IS_CH, update_channels
 from f16_plant.topic_contract import CHANNEL_INDEX, SENSOR_TOPICS
 from f16_plant.transport import MAX_INPUT_AGE_S
@@ -342,6 +342,8 @@ def loop(s, c, plant, sens, hold, fcs, lon, lon_k, pilot, rec, est, flt, sched):
             s[S_OUTMASK] = mask
             # the runner: command to the plant's transport queue, the frame's record
             hd, cnt = int(qi[0]), int(qi[1])
+            if cnt >= cap or qi[3] >= cap:
+                return EV_STALE + 1                     # the command queue would wrap (a bug: raise)
             slot = (hd + cnt) % cap
             q_t[slot] = t + c[C_DELAY] - 1e-9
             q_cmd[slot, 0], q_cmd[slot, 1], q_cmd[slot, 2], q_cmd[slot, 3] = s[S_THR], limited, da, dr
@@ -386,7 +388,7 @@ def loop(s, c, plant, sens, hold, fcs, lon, lon_k, pilot, rec, est, flt, sched):
                         and applied[3] == u_prev3):
             x_new, flags = rk4_step_from(x, applied, k1, f1, prm, dt, np.nan)   # controls unchanged
         else:
-            k1, f1, _ = evaluate(x, applied, prm, np.nan)
+            k1, f1, _ = derivative(x, applied, prm, np.nan)
             x_new, flags = rk4_step_from(x, applied, k1, f1, prm, dt, np.nan)
         if flags & status.HARD:
             s[S_ABORT_T], s[S_ABORT_FLAGS] = t, flags
@@ -472,7 +474,7 @@ def fly(sim, fcs, hold, est, pilot: dict, rec: tuple, j: int, n_steps: int, warm
                                                        p.alpha_gain_g_per_rad)
     c[C_PNZMAX], c[C_PNZMIN], c[C_PMASS], c[C_PSW] = prot.nz_max_g, prot.nz_min_g, prot.mass_kg, prot.s_m2
     c[C_XCG], c[C_WF], c[C_TWO] = lon.st.xcg, lon.st.weight_factor, 2.0
-    cap = 64
+    cap = int(math.ceil((sim._delay + sim._extra) / sim.frame_s)) + 4   # commands in flight at most
     q_t, q_cmd, q2_t, q2_v = np.zeros(cap), np.zeros((cap, 4)), np.zeros(cap), np.zeros(cap)
     for k, (tq, cmd) in enumerate(sim._queue):
         q_t[k], q_cmd[k] = tq, cmd
@@ -521,6 +523,8 @@ def fly(sim, fcs, hold, est, pilot: dict, rec: tuple, j: int, n_steps: int, warm
             break
         elif ev == EV_STALE:
             raise RuntimeError("compiled loop: a sensor topic went stale without a transport fault")
+        elif ev == EV_STALE + 1:
+            raise RuntimeError("compiled loop: more commands in transport than its queue holds")
         else:
             break
     # the objects' scalars as the Python path leaves them
