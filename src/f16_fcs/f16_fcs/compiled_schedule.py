@@ -3,9 +3,9 @@ realisations, the target filter and the zero-order-hold discretisation, as the f
 redoes them every ``reschedule_s`` (issue 14, item 5: in Python they cost about 300 us, 150
 times in a 30-s flight).
 
-``interpolate``, ``realise`` and ``target_filter`` repeat ``GainSchedule.at``,
-``law_linear.realise_matrices`` and ``law_linear.target_filter_tf`` operation for operation (the
-same bits; ``test_compiled_schedule`` compares them). The discretisation itself stays
+``interpolate``, ``realise`` and ``target_filter`` are the arithmetic of ``GainSchedule.at``,
+``law_linear.realise_matrices`` and ``law_linear.target_filter_tf``, which call them, so the
+Python law and the compiled loop share one implementation. The discretisation itself stays
 ``f16_fcs.discrete.zoh`` (scipy.linalg.expm) and ``steady_state`` (numpy.linalg.solve), which the
 compiled loop calls in object mode: a compiled Pade exponential (Higham 2005) was measured to move
 the flights by up to 1e-8 m/s of airspeed over 120 s against the Python law (rounding in 150
@@ -52,7 +52,8 @@ def interpolate(table, axes, axis_len, x, out):
 
 @njit(cache=True)
 def realise(num, den):
-    """``law_linear.realise_matrices`` for a proper num (rows, <= n + 1 columns) and den (n + 1)."""
+    """The arithmetic of ``law_linear.realise_matrices`` (which checks and trims its input and
+    calls this) for a proper num (rows, <= n + 1 columns) and den (n + 1, n >= 1)."""
     den = den / den[0]
     n = den.shape[0] - 1
     rows, cols = num.shape
@@ -72,7 +73,8 @@ def realise(num, den):
 
 @njit(cache=True)
 def target_filter(w, z, tau):
-    """``law_linear.target_filter_tf``: (num, den) of P(s) M(s)."""
+    """(num (1, 2), den (4,)) of P(s) M(s) = w^2 (h - s) / ((s^2 + 2 z w s + w^2)(s + h)), h = 2 / tau
+    (the first-order Pade of the delay): ``law_linear.target_filter_tf``'s numbers."""
     h = 2.0 / tau
     num = np.array([[w * w * -1.0, w * w * h]])
     a0, a1, a2 = 1.0, 2 * z * w, w * w

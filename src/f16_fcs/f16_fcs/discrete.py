@@ -104,7 +104,9 @@ def input_filters(specs: list[tuple[str, float, float]], dt_s: float) -> Discret
     return DiscreteLti(*(scipy.linalg.block_diag(*[m[i] for m in mats]) for i in range(4)), dt_s)
 
 
+@njit(cache=True)
 def rate_limit(previous: float, command: float, lo: float, hi: float, rate: float, dt_s: float) -> float:
-    """Position- and rate-limited command (the controller's copy of the actuator limits)."""
+    """Position- and rate-limited command (the controller's copy of the actuator limits);
+    compiled, so the Python law and the compiled loop share it."""
     step = rate * dt_s
     return min(max(command, lo, previous - step), hi, previous + step) if math.isfinite(command) else previous

@@ -32,6 +32,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from f16_fcs import compiled_schedule
 from f16_fcs.schedule import MEASUREMENTS
 
 FEEDBACK_STATES = ("elevator_dev_rad", "delay_dev", "w1", "w2", "w3", "integral")
@@ -42,26 +43,19 @@ def realise_matrices(num, den) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.n
     the schedule's gains on filter states refer to), built directly: for den = [1, a1..an] and
     num padded to n + 1 columns, A has first row -a and ones below the diagonal, B = e1,
     D = num[:, 0], C = num[:, 1:] - D a. The flight computer rebuilds it several times a second;
-    ``test_law_linear`` checks it equals tf2ss."""
-    den = np.asarray(den, dtype=float)
+    ``test_law_linear`` checks it equals tf2ss. The arithmetic is ``compiled_schedule.realise``,
+    which the compiled loop calls too."""
+    den = np.ascontiguousarray(den, dtype=float)
     num = np.atleast_2d(np.asarray(num, dtype=float))
-    den = den / den[0]
     n = len(den) - 1
     if num.shape[1] > n + 1:
         if np.any(num[:, :num.shape[1] - n - 1]):
             raise ValueError("improper transfer function: numerator degree above denominator degree")
         num = num[:, num.shape[1] - n - 1:]
-    num = np.hstack([np.zeros((num.shape[0], n + 1 - num.shape[1])), num]) / 1.0
     if n == 0:
-        return np.zeros((0, 0)), np.zeros((0, 1)), np.zeros((num.shape[0], 0)), num[:, :1]
-    a = np.zeros((n, n))
-    a[0] = -den[1:]
-    a[np.arange(1, n), np.arange(n - 1)] = 1.0
-    b = np.zeros((n, 1))
-    b[0, 0] = 1.0
-    d = num[:, :1].copy()
-    c = num[:, 1:] - d * den[1:]
-    return a, b, c, d
+        full = np.hstack([np.zeros((num.shape[0], 1 - num.shape[1])), num]) / 1.0
+        return np.zeros((0, 0)), np.zeros((0, 1)), np.zeros((num.shape[0], 0)), full[:, :1]
+    return compiled_schedule.realise(np.ascontiguousarray(num), den)
 
 
 @dataclass(frozen=True)
@@ -121,9 +115,8 @@ def target_filter_tf(p: LawPoint) -> tuple[np.ndarray, np.ndarray]:
     N_e factors cancelled. Its coefficients depend on the command model and the delay only, so
     the flight computer realises it on its own and its target does not move when the plant-
     dependent rows are re-interpolated."""
-    w, z, tau = p.model_omega_rad_s, p.model_zeta, p.delay_s
-    h = 2.0 / tau                           # monic: P(s) = (h - s) / (h + s)
-    return w * w * np.array([-1.0, h]), np.polymul([1.0, 2 * z * w, w * w], [1.0, h])
+    num, den = compiled_schedule.target_filter(p.model_omega_rad_s, p.model_zeta, p.delay_s)
+    return num[0], den
 
 
 def linear_controller(p: LawPoint) -> Controller:

@@ -26,6 +26,8 @@ import yaml
 from f16_plant.loading import InputError, Strict, check, read_yaml
 from pydantic import Field as PydField
 
+from f16_fcs import compiled_schedule
+
 SCHEMA = "f16_gain_schedule"
 SCHEMA_VERSION = 3            # 2: theta washout constant; 3: no theta washout
 DEFAULT_SCHEDULE = Path(__file__).resolve().parent / "config" / "gain_schedule.yaml"
@@ -163,8 +165,11 @@ class GainSchedule:
     # -- interpolation -------------------------------------------------------------------
     def _build(self) -> None:
         gs = self.grid_shape
-        self._flat = np.concatenate([self.fields[n].reshape(gs + (-1,)) for n in POINT_FIELDS], axis=-1)
-        self._axes = [self.breakpoints[v] for v, _ in VARIABLES]
+        self._flat = np.ascontiguousarray(
+            np.concatenate([self.fields[n].reshape(gs + (-1,)) for n in POINT_FIELDS], axis=-1), dtype=float)
+        self._axes = [np.asarray(self.breakpoints[v], dtype=float) for v, _ in VARIABLES]
+        self._axes_flat = np.concatenate(self._axes)
+        self._axis_len = np.array([len(a) for a in self._axes], dtype=np.int64)
         self._layout = [(n, self.fields[n].shape[4:]) for n in POINT_FIELDS]
 
     def at(self, static_pressure_pa: float, mach: float, xcg: float, weight_factor: float
@@ -172,32 +177,16 @@ class GainSchedule:
         """Every point field interpolated multilinearly at the flight condition (the edge value
         is held outside the grid). Same result as ``scipy.interpolate.RegularGridInterpolator``
         (method 'linear'; the unit test compares them), without its per-call overhead: the law
-        re-interpolates ten times a second."""
+        re-interpolates ten times a second. The arithmetic is ``compiled_schedule.interpolate``,
+        which the compiled loop calls too."""
         x = (static_pressure_pa, mach, xcg, weight_factor)
         if not all(math.isfinite(v) for v in x):
             raise ValueError(f"scheduling variables must be finite, got {list(x)}")
         if self._flat is None:
             self._build()
-        idx, wts = [], []
-        for v, ax in zip(x, self._axes):
-            if len(ax) == 1:
-                idx.append((0, 0))
-                wts.append(0.0)
-                continue
-            v = min(max(v, ax[0]), ax[-1])
-            i = min(int(np.searchsorted(ax, v, side="right")) - 1, len(ax) - 2)
-            idx.append((i, i + 1))
-            wts.append((v - ax[i]) / (ax[i + 1] - ax[i]))
-        flat = np.zeros(self._flat.shape[-1])
-        for corner in range(16):
-            w = 1.0
-            sel = []
-            for d in range(4):
-                hi = corner >> d & 1
-                w *= wts[d] if hi else 1.0 - wts[d]
-                sel.append(idx[d][hi])
-            if w != 0.0:
-                flat += w * self._flat[tuple(sel)]
+        flat = np.empty(self._flat.shape[-1])
+        compiled_schedule.interpolate(self._flat, self._axes_flat, self._axis_len,
+                                      np.array(x, dtype=float), flat)
         out, i = {}, 0
         for name, shp in self._layout:
             n = int(np.prod(shp)) if shp else 1

@@ -1,37 +1,33 @@
-"""The compiled rescheduling (``f16_fcs.compiled_schedule``) repeats the Python law's numbers: the
-interpolation, the realisations and the target filter, to the bit."""
+"""The compiled rescheduling arithmetic (``f16_fcs.compiled_schedule``, which ``GainSchedule.at``,
+``realise_matrices`` and ``target_filter_tf`` call and the compiled loop flies) against
+independent references: the target filter's hand-written product equals ``np.polymul`` to the
+bit, and the interpolation holds the edge value outside the grid. ``test_law`` compares the
+realisation with scipy.signal.tf2ss and ``test_schedule`` the interpolation with scipy's
+RegularGridInterpolator."""
 
 import numpy as np
-from f16_fcs.law_linear import LawPoint, realise_matrices, target_filter_tf
 from f16_fcs.schedule import VARIABLES, load_schedule
 
 from f16_fcs import compiled_schedule as cs
 
 
-def _table(gs):
-    gs.at(50000.0, 0.4, 0.3, 1.0)                       # builds the flat table
-    axes = [np.asarray(gs.breakpoints[n], dtype=float) for n, _ in VARIABLES]
-    return (np.ascontiguousarray(gs._flat), np.concatenate(axes), np.array([len(a) for a in axes]))
-
-
-def test_interpolation_realisations_and_target_filter_equal_the_python_law_bit_for_bit():
-    gs = load_schedule()
-    table, axes, lens = _table(gs)
+def test_target_filter_coefficients_equal_numpy_polymul_bit_for_bit():
     rng = np.random.default_rng(4)
-    out = np.empty(table.shape[-1])
-    for _ in range(200):                                # inside, on and outside the grid
-        x = (rng.uniform(15000.0, 90000.0), rng.uniform(0.15, 0.65), rng.uniform(0.22, 0.40),
-             rng.uniform(0.85, 1.25))
-        f = gs.at(*x)
-        cs.interpolate(table, axes, lens, np.array(x), out)
-        ref = np.concatenate([np.atleast_1d(np.asarray(f[n], dtype=float)).ravel() for n, _ in gs._layout])
-        assert np.array_equal(out, ref)
-        law = LawPoint.from_schedule(f, gs.constants)
-        for num, den in ((law.generator_num, law.generator_den), (law.shaping_num, law.shaping_den),
-                         target_filter_tf(law)):
-            py = realise_matrices(num, den)
-            nb = cs.realise(np.atleast_2d(np.asarray(num, dtype=float)), np.asarray(den, dtype=float))
-            assert all(np.array_equal(p, q) for p, q in zip(py, nb))
-        t_num, t_den = target_filter_tf(law)
-        nb_num, nb_den = cs.target_filter(law.model_omega_rad_s, law.model_zeta, law.delay_s)
-        assert np.array_equal(np.atleast_2d(t_num), nb_num) and np.array_equal(t_den, nb_den)
+    for _ in range(500):
+        w, z, tau = rng.uniform(0.5, 10.0), rng.uniform(0.3, 1.2), rng.uniform(0.02, 0.2)
+        num, den = cs.target_filter(w, z, tau)
+        h = 2.0 / tau
+        assert np.array_equal(num[0], w * w * np.array([-1.0, h]))
+        assert np.array_equal(den, np.polymul([1.0, 2 * z * w, w * w], [1.0, h]))
+
+
+def test_interpolation_outside_the_grid_is_the_edge_value():
+    gs = load_schedule()
+    bp = [np.asarray(gs.breakpoints[n], dtype=float) for n, _ in VARIABLES]
+    inside = [b[0] for b in bp]
+    for k in range(4):                                   # each variable past either end
+        for edge, past in ((bp[k][0], bp[k][0] - 0.3 * abs(bp[k][0])), (bp[k][-1], bp[k][-1] * 1.3)):
+            at_edge, beyond = list(inside), list(inside)
+            at_edge[k], beyond[k] = edge, past
+            a, b = gs.at(*at_edge), gs.at(*beyond)
+            assert all(np.array_equal(a[n], b[n]) for n in a)

@@ -11,6 +11,7 @@ from collections import deque
 import numpy as np
 from f16_estimator.estimator import NEEDED
 from f16_estimator.filter import filter_next
+from f16_estimator.kinematics import alpha_rate, cg_specific_force
 from f16_estimator.model_aoa import solve_model_aoa
 from f16_plant.sensors import IS
 from f16_plant.units import G0_MPS2
@@ -26,11 +27,6 @@ CAUSES = ("", "dropout", "residual", "range", "rate", "stuck")
 _NEEDED_IX = np.array([IS[n] for n in NEEDED])
 (_P, _Q, _R, _FX, _FY, _FZ, _VT, _QBAR, _BETA, _PHI, _THETA, _ELEV, _LEF) = range(13)
 _ALPHA = IS["alpha_rad"]
-
-
-@njit(cache=True)
-def _cross(a0, a1, a2, b0, b1, b2):
-    return a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0
 
 
 @njit(cache=True)
@@ -61,25 +57,17 @@ def step(sample, e, k, good, om_prev, om_dot, fx, hist, vbuf, ebuf, phi, gamma, 
         om_dot[2] += kk * ((om2 - om_prev[2]) / dt - om_dot[2])
     om_prev[0], om_prev[1], om_prev[2] = om0, om1, om2
     e[E_HAS_PREV] = 1.0
-    # accelerometer to the CG (f16_estimator.kinematics.cg_specific_force)
-    c0 = _cross(om_dot[0], om_dot[1], om_dot[2], r_acc[0], r_acc[1], r_acc[2])
-    c1 = _cross(om0, om1, om2, r_acc[0], r_acc[1], r_acc[2])
-    c2 = _cross(om0, om1, om2, c1[0], c1[1], c1[2])
-    f_x = good[_FX] - (c0[0] + c2[0])
-    f_z = good[_FZ] - (c0[2] + c2[2])
+    f_cg = cg_specific_force(np.array([good[_FX], good[_FY], good[_FZ]]), np.array([om0, om1, om2]), om_dot,
+                             r_acc)
+    f_x, f_z = f_cg[0], f_cg[2]
     init = e[E_INIT] != 0.0
     guess = fx[0] if init else sample[_ALPHA]
     a_m, ok = solve_model_aoa(f_z, good[_QBAR], good[_VT], good[_BETA], good[_ELEV], good[_LEF], good[_Q],
                               guess, e[E_LAST], k[K_MASS], k[K_S], k[K_CZ], prm)
     e[E_LAST] = a_m
     a_prev = fx[0] if init else (a_m - e[E_BIAS])
-    # kinematic AoA rate (f16_estimator.kinematics.alpha_rate)
-    ca, sa = math.cos(a_prev), math.sin(a_prev)
-    beta, vt = good[_BETA], good[_VT]
-    a_dot = (good[_Q] - math.tan(beta) * (good[_P] * ca + good[_R] * sa)
-             + (ca * (f_z + G0_MPS2 * math.cos(good[_PHI]) * math.cos(good[_THETA]))
-                - sa * (f_x - G0_MPS2 * math.sin(good[_THETA])))
-             / (vt * math.cos(beta)))
+    a_dot = alpha_rate(a_prev, good[_BETA], good[_P], good[_Q], good[_R], f_x, f_z, good[_THETA], good[_PHI],
+                       good[_VT], G0_MPS2)
     # complementary filter (f16_estimator.filter.ComplementaryFilter.step)
     am_in = a_m - e[E_BIAS] if ok else math.nan
     if not init:

@@ -24,7 +24,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from f16_fcs.discrete import lti_next, lti_output
+from f16_fcs.discrete import lti_next, lti_output, rate_limit
 from f16_fcs.fcs import ENGAGE_FADE_S, EXCURSION_HYSTERESIS, INPUTS
 from f16_fcs.protection import AOA_LIMIT, G_MAX, G_MIN
 from f16_fcs.schedule import VARIABLES
@@ -42,7 +42,7 @@ from f16_fcs import compiled_schedule as csch
 from f16_plant import status
 from f16_sim import compiled_estimator
 
-EV_DONE, EV_EXCURSION, EV_PROGRESS, EV_ABORT, EV_STALE = range(5)
+EV_DONE, EV_EXCURSION, EV_PROGRESS, EV_ABORT, EV_STALE, EV_QUEUE_FULL = range(6)
 PROGRESS_FRAMES = 500
 
 # the loop's scalar state (float64 vector ``s``)
@@ -57,9 +57,9 @@ PROGRESS_FRAMES = 500
  C_AKP, C_AKI, C_PALIM, C_PLEAD, C_PONSET, C_PGAIN, C_PNZMAX, C_PNZMIN, C_PMASS, C_PSW,
  C_XCG, C_WF, C_TWO, C_HAS_EST, C_TAU, N_C) = range(50)
 _INPUT_INDEX = np.array([IS[n] for n in INPUTS])
-_TOPIC_CH = np.full((len(SENSOR_TOPICS), max(len(v) for v in CHANNEL_INDEX.values())), -1, dtype=np.int64)
-for _i, _t in enumerate(SENSOR_TOPICS):
-    _TOPIC_CH[_i, :len(CHANNEL_INDEX[_t.name])] = CHANNEL_INDEX[_t.name]
+_WIDTH = max(len(v) for v in CHANNEL_INDEX.values())
+_TOPIC_CH = np.array([np.pad(ix, (0, _WIDTH - len(ix)), constant_values=-1)     # each topic's channels,
+                      for ix in (CHANNEL_INDEX[t.name] for t in SENSOR_TOPICS)], dtype=np.int64)   # -1 padded
 _CH_POS = np.array([IS[n] for n in IS_CH])
 _NZ, _FZ, _ALPHA_S = IS["nz_g"], IS_CH["fz_mps2"], IS["alpha_rad"]
 # INPUTS positions of the FCS's named inputs
@@ -88,14 +88,6 @@ def _assemble(vals, out):
     for j in range(vals.shape[0]):
         out[_CH_POS[j]] = vals[j]
     out[_NZ] = -vals[_FZ] / G0_MPS2
-
-
-@njit(cache=True)
-def _rate_limit(previous, command, lo, hi, rate, dt):
-    step = rate * dt
-    if not math.isfinite(command):
-        return previous
-    return min(max(command, lo, previous - step), hi, previous + step)
 
 
 @njit(cache=True)
@@ -293,7 +285,7 @@ def loop(s, c, plant, sens, hold, fcs, lon, lon_k, pilot, rec, est, flt, sched):
             s[S_NCLAST] = n_c
             trim = c[C_ETRIM]
             demand = trim + u
-            limited = _rate_limit(s[S_CMD], demand, c[C_DEMIN], c[C_DEMAX], c[C_DERATE], fdt)
+            limited = rate_limit(s[S_CMD], demand, c[C_DEMIN], c[C_DEMAX], c[C_DERATE], fdt)
             sat = abs(limited - demand) > 1e-12
             du_i = fdt * c[C_KI] * w
             if not (sat and (-du_i) * (demand - limited) > 0):
@@ -343,7 +335,7 @@ def loop(s, c, plant, sens, hold, fcs, lon, lon_k, pilot, rec, est, flt, sched):
             # the runner: command to the plant's transport queue, the frame's record
             hd, cnt = int(qi[0]), int(qi[1])
             if cnt >= cap or qi[3] >= cap:
-                return EV_STALE + 1                     # the command queue would wrap (a bug: raise)
+                return EV_QUEUE_FULL                    # the command queue would wrap (a bug: raise)
             slot = (hd + cnt) % cap
             q_t[slot] = t + c[C_DELAY] - 1e-9
             q_cmd[slot, 0], q_cmd[slot, 1], q_cmd[slot, 2], q_cmd[slot, 3] = s[S_THR], limited, da, dr
@@ -523,7 +515,7 @@ def fly(sim, fcs, hold, est, pilot: dict, rec: tuple, j: int, n_steps: int, warm
             break
         elif ev == EV_STALE:
             raise RuntimeError("compiled loop: a sensor topic went stale without a transport fault")
-        elif ev == EV_STALE + 1:
+        elif ev == EV_QUEUE_FULL:
             raise RuntimeError("compiled loop: more commands in transport than its queue holds")
         else:
             break
@@ -553,7 +545,6 @@ def _schedule_arrays(gs, lon) -> tuple:
     """The schedule's table for ``_reschedule``: (table, breakpoints, their lengths, offsets of
     the fields it reads, a work vector, generator numerator columns)."""
     gs.at(1.0, 0.5, 0.3, 1.0)                               # builds the flat table once
-    axes = [np.asarray(gs.breakpoints[n], dtype=float) for n in [n for n, _ in VARIABLES]]
     offsets, k = {}, 0
     for name, shp in gs._layout:
         offsets[name] = k
@@ -565,9 +556,8 @@ def _schedule_arrays(gs, lon) -> tuple:
     den_len, sh_shape = np.asarray(lon.law.generator_den).shape[0], np.asarray(lon.law.shaping_num).shape
     if den_len != gen_cols or sh_shape != (4,):
         raise ValueError("compiled loop: the schedule's filter shapes are not the ones it flies")
-    return (np.ascontiguousarray(gs._flat, dtype=float), np.concatenate(axes),
-            np.array([len(a) for a in axes], dtype=np.int64),
-            np.array([offsets[n] for n in names], dtype=np.int64), np.zeros(k), gen_cols)
+    return (gs._flat, gs._axes_flat, gs._axis_len, np.array([offsets[n] for n in names], dtype=np.int64),
+            np.zeros(k), gen_cols)
 
 
 def _fault_arrays(sens, n_updates: int, k0: int) -> tuple:
