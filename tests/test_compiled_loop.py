@@ -116,3 +116,19 @@ def test_flights_with_transport_faults_fly_the_python_path():
     lossy = _scenario("loss", 1.0, [], transport={"loss": {"topics": ["/sensors/imu"], "probability": 0.5,
                                                            "start_s": 0.2, "end_s": 0.5}})
     assert not compiled_loop.eligible(lossy)
+
+
+def test_the_reschedule_flies_the_compiled_discretisation_and_the_fallback_gives_the_same_bits(monkeypatch):
+    """With NumPy's LAPACK found the reschedule never enters object mode; forced onto the
+    object-mode ``_discretise`` (``AVAILABLE`` False) it does so at every reschedule (0.2 s) and
+    the flight has the same bits."""
+    sc = load_scenario("nz_step_15kft_500fps")
+    calls = []
+    real = compiled_loop._discretise
+    monkeypatch.setattr(compiled_loop, "_discretise", lambda buf: calls.append(1) or real(buf))
+    a = run(sc)
+    assert calls == []
+    monkeypatch.setattr(compiled_loop.cdisc, "AVAILABLE", False)
+    b = run(sc)
+    assert [k for k in a.signals if not np.array_equal(a[k], b[k], equal_nan=True)] == []
+    assert len(calls) >= round(sc.duration_s / 0.2) - 2

@@ -5,11 +5,12 @@ times in a 30-s flight).
 
 ``interpolate``, ``realise`` and ``target_filter`` are the arithmetic of ``GainSchedule.at``,
 ``law_linear.realise_matrices`` and ``law_linear.target_filter_tf``, which call them, so the
-Python law and the compiled loop share one implementation. The discretisation itself stays
-``f16_fcs.discrete.zoh`` (scipy.linalg.expm) and ``steady_state`` (numpy.linalg.solve), which the
-compiled loop calls in object mode: a compiled Pade exponential (Higham 2005) was measured to move
-the flights by up to 1e-8 m/s of airspeed over 120 s against the Python law (rounding in 150
-re-discretisations, carried by the slow modes), above the 1e-12 that issue 14 allows.
+Python law and the compiled loop share one implementation. The discretisation is
+``f16_fcs.compiled_discrete`` in the compiled loop: scipy.linalg.expm's and numpy.linalg.solve's
+steps on their own BLAS / LAPACK, so the bits are those of ``f16_fcs.discrete.zoh`` /
+``steady_state`` that the Python law calls. A different algorithm does not do: a compiled Pade
+exponential (Higham 2005) was measured to move the flights by up to 1e-8 m/s of airspeed over 120 s
+(rounding in 600 re-discretisations, carried by the slow modes), above the 1e-12 issue 14 allows.
 """
 
 from __future__ import annotations

@@ -4,9 +4,11 @@ own arrays in place, so it gives the same bits as the Python path (``f16_sim.run
 stays the reference.
 
 The gain reschedule (every ``reschedule_s``) is compiled too (``f16_fcs.compiled_schedule``: the
-interpolation, realisations and target filter of ``LongitudinalLaw._reschedule`` to the bit, the
-discretisation shared with ``DiscreteLti``); the law object's ``law`` / ``fields`` are not
-updated after a compiled flight (its blocks' matrices and states are).
+interpolation, realisations and target filter of ``LongitudinalLaw._reschedule`` to the bit;
+``f16_fcs.compiled_discrete``: the discretisation with ``DiscreteLti``'s bits, or, where that module
+does not cover a case or NumPy's LAPACK is not found, ``_discretise`` in object mode); the law
+object's ``law`` / ``fields`` are not updated after a compiled flight (its blocks' matrices and
+states are).
 What the loop hands back to Python (an *event*; the loop resumes where it stopped):
 - a scheduling-variable excursion (the FCS's log line, ``FlightControlSystem._track_excursions``);
 - progress every 500 frames, and the end (or an envelope abort, with the time and status bits).
@@ -38,6 +40,7 @@ from f16_plant.transport import MAX_INPUT_AGE_S
 from f16_plant.units import DEG, G0_MPS2
 from numba import njit, objmode
 
+from f16_fcs import compiled_discrete as cdisc
 from f16_fcs import compiled_schedule as csch
 from f16_plant import status
 from f16_sim import compiled_estimator
@@ -55,7 +58,7 @@ PROGRESS_FRAMES = 500
  C_FPG, C_HAS_FORCE, C_SPEED_REF,
  C_LKP, C_LKPHI, C_LKR, C_LWO, C_LKBETA, C_LBANK, C_LQREF, C_LGSMAX, C_LLIMA, C_LLIMR,
  C_AKP, C_AKI, C_PALIM, C_PLEAD, C_PONSET, C_PGAIN, C_PNZMAX, C_PNZMIN, C_PMASS, C_PSW,
- C_XCG, C_WF, C_TWO, C_HAS_EST, C_TAU, N_C) = range(50)
+ C_XCG, C_WF, C_TWO, C_HAS_EST, C_TAU, C_CDISC, N_C) = range(51)
 _INPUT_INDEX = np.array([IS[n] for n in INPUTS])
 _WIDTH = max(len(v) for v in CHANNEL_INDEX.values())
 _TOPIC_CH = np.array([np.pad(ix, (0, _WIDTH - len(ix)), constant_values=-1)     # each topic's channels,
@@ -143,19 +146,41 @@ def _reschedule(ps, mach, s, c, sched, lon, lon_k):
                                   flat[off[6]:off[6] + 4].copy())
     num, den = csch.target_filter(flat[off[9]], flat[off[10]], c[C_TAU])
     at, bt, ct, dt = csch.realise(num, den)
-    ng, nw, nt = ag.shape[0], aw.shape[0], at.shape[0]
-    buf = np.concatenate((ag.ravel(), bg.ravel(), aw.ravel(), bw.ravel(), at.ravel(), bt.ravel(),
-                          t_phi.ravel(), t_gam.ravel(), t_x, np.array([s[S_NCLAST], c[C_FDT], ng, nw, nt])))
-    with objmode(out="float64[::1]"):                         # one array each way: boxing is the cost
-        out = _discretise(buf)
-    k = 0
-    for mat, n in ((g_phi, ng * ng), (g_gam, ng), (w_phi, nw * nw), (w_gam, nw), (t_phi, nt * nt),
-                   (t_gam, nt)):
-        mat[:] = out[k:k + n].reshape(mat.shape)
-        k += n
-    t_x[:] = out[k:k + nt]
+    if not (c[C_CDISC] != 0.0 and _discretise_compiled(ag, bg, aw, bw, at, bt, s[S_NCLAST], c[C_FDT], lon)):
+        ng, nw, nt = ag.shape[0], aw.shape[0], at.shape[0]
+        tail = np.array([s[S_NCLAST], c[C_FDT], ng, nw, nt])
+        buf = np.concatenate((ag.ravel(), bg.ravel(), aw.ravel(), bw.ravel(), at.ravel(), bt.ravel(),
+                              t_phi.ravel(), t_gam.ravel(), t_x, tail))
+        with objmode(out="float64[::1]"):                     # one array each way: boxing is the cost
+            out = _discretise(buf)
+        k = 0
+        for mat, n in ((g_phi, ng * ng), (g_gam, ng), (w_phi, nw * nw), (w_gam, nw), (t_phi, nt * nt),
+                       (t_gam, nt)):
+            mat[:] = out[k:k + n].reshape(mat.shape)
+            k += n
+        t_x[:] = out[k:k + nt]
     g_c[:], g_d[:], w_c[:], w_d[:], t_c[:], t_d[:] = cg, dg, cw, dw, ct, dt
     c[C_ATRIM], c[C_ETRIM] = flat[off[11]], flat[off[12]]
+
+
+@njit(cache=True)
+def _discretise_compiled(ag, bg, aw, bw, at, bt, hold, dt_s, lon):
+    """``_discretise`` compiled (``f16_fcs.compiled_discrete``, same bits) into the law's blocks;
+    False, with nothing written, where a step is not covered (the caller then uses ``_discretise``)."""
+    (_, _, _, _, _, g_phi, g_gam, _, _, _, t_phi, t_gam, _, _, t_x, w_phi, w_gam, _, _, _, _, _, _) = lon
+    hold_u = np.array([hold])
+    ok_g, gp, gg = cdisc.zoh(ag, bg, dt_s)
+    ok_w, wp, wg = cdisc.zoh(aw, bw, dt_s)
+    ok_o, x_old = cdisc.steady_state(t_phi, t_gam, hold_u)
+    ok_t, tp, tg = cdisc.zoh(at, bt, dt_s)
+    if not (ok_g and ok_w and ok_o and ok_t):
+        return False
+    ok_n, x_new = cdisc.steady_state(tp, tg, hold_u)
+    if not ok_n:
+        return False
+    g_phi[:], g_gam[:], w_phi[:], w_gam[:], t_phi[:], t_gam[:] = gp, gg, wp, wg, tp, tg
+    t_x[:] = x_new + (t_x - x_old)
+    return True
 
 
 def _discretise(buf: np.ndarray) -> np.ndarray:
@@ -498,6 +523,7 @@ def fly(sim, fcs, hold, est, pilot: dict, rec: tuple, j: int, n_steps: int, warm
     flt = _fault_arrays(sens, n_steps - sim.i, sens._k + 1)
     sched = _schedule_arrays(fcs.schedule, lon)
     c[C_TAU] = lon.law.delay_s
+    c[C_CDISC] = cdisc.AVAILABLE
     lon_t = _lon_arrays(lon)
     while True:
         ev = loop(s, c, plant, sens_t, (hold.values, stamps), fcs_t, lon_t, lon_k, pil, rec, est_t, flt,
