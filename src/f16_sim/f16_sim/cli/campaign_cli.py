@@ -101,7 +101,8 @@ def fly(c, out: Path, args) -> int:
     for k, v in s["criteria"].items():
         if v["applies"]:
             w = v["worst"]
-            print(f"  {k:18s} {v['pass']:5d}/{v['applies']:<5d} pass; worst {w['value']:.4g} {v['unit']} "
+            worst = "worst deficit" if v["what"].startswith("deficit") else "worst"   # linear: limit - value
+            print(f"  {k:18s} {v['pass']:5d}/{v['applies']:<5d} pass; {worst} {w['value']:.4g} {v['unit']} "
                   f"(run {w['run_id']}, {w['scenario']})")
     for wc in wcs:
         print(f"  worst-case search: {wc['criterion']} - limit = {wc['violation']:+.4g} after "
