@@ -5,11 +5,14 @@ Each frame (``step``), from the sensor sample (``f16_plant.sensors.SAMPLE_NAMES`
 1. pitch acceleration from the differentiated gyro (first-order filtered, ``rate_filter_s``), the
    accelerometer moved to the CG (lever arm), the model AoA from the Z force, the kinematic rate;
 2. alpha_hat = complementary filter of (model AoA - learned bias) and the kinematic rate;
-3. the monitor checks the vane against alpha_hat; while the vane is healthy the model bias
-   b = LPF_{bias_time_s}(alpha_model - vane) is learned, and frozen once the vane fails;
-4. alpha_used, for the control law: the vane while healthy; after a fault alpha_hat + D
-   exp(-(t - t_fault) / fade_s), with D the vane-minus-estimate difference ``lookback_s`` before
-   the declaration (the last value believed good), so the switch does not jump.
+3. the monitor checks the vane against alpha_hat; while the vane is healthy (neither declared
+   failed nor suspect) the model bias b = LPF_{bias_time_s}(alpha_model - vane) is learned, and
+   frozen otherwise;
+4. alpha_used, for the control law: the vane while healthy; from the first frame the vane is
+   suspect (its residual over ``suspect_threshold``) or declared failed, alpha_hat + D
+   exp(-(t - t_off) / fade_s), with D the vane-minus-estimate difference ``lookback_s`` before
+   (the last value believed good), so the switch does not jump; back on the vane if the suspicion
+   clears before a declaration.
 Inputs are validated: a NaN / Inf in a channel the estimate needs holds its last good value.
 """
 
@@ -89,6 +92,7 @@ class AoaEstimator:
         self._omega_dot = np.zeros(3)
         self._hist = deque(maxlen=max(1, int(round(settings.lookback_s / dt_s))) + 1)
         self._delta = 0.0
+        self._t_off = math.nan               # when the law left the vane (s), NaN while it flies it
         self.t = 0.0
 
     def step(self, sample: np.ndarray) -> EstimatorOutput:
@@ -113,18 +117,19 @@ class AoaEstimator:
                            g["theta_rad"], g["phi_rad"], g["vt_mps"], G0_MPS2)
         a_hat = self.filter.step(a_m - self.bias if ok else math.nan, a_dot)
         vane = float(s[IS["alpha_rad"]])
-        was_failed = self.monitor.failed
         failed = self.monitor.update(self.t, vane, a_hat)
         resid = vane - a_hat if math.isfinite(vane) else math.nan
-        if not failed:
+        if not failed and not self.monitor.suspect:
             if ok and math.isfinite(vane):
                 self.bias += self.dt / self.st.bias_time_s * ((a_m - vane) - self.bias)
             self._hist.append(resid)
+            self._t_off = math.nan
             used = vane
-        else:
-            if not was_failed:
+        else:                                 # off the vane: declared, or its residual over the threshold
+            if math.isnan(self._t_off):
                 good = [x for x in self._hist if math.isfinite(x)]
                 self._delta = good[0] if good else 0.0        # the oldest value in the buffer
-            used = a_hat + self._delta * math.exp(-(self.t - self.monitor.t_fail) / self.st.fade_s)
+                self._t_off = self.t
+            used = a_hat + self._delta * math.exp(-(self.t - self._t_off) / self.st.fade_s)
         self.t += self.dt
         return EstimatorOutput(used, a_hat, a_m, resid, failed, self.monitor.cause, ok)

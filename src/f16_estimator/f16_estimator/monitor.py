@@ -9,7 +9,10 @@ never uses the vane. A fault is declared when any check holds:
   more than ``stuck_motion_rad`` (a live vane always shows its noise);
 - dropout: ``dropout_samples`` consecutive NaN / Inf samples.
 The fault is latched (recovery rule: none in flight; ``reset()`` is the ground / pilot reset), and
-its first cause is kept.
+its first cause is kept. Before that, ``suspect`` says the residual is over ``suspect_threshold_rad``
+(with hysteresis down to ``suspect_clear_rad``): the estimator then feeds the law the estimate at
+once, so the law does not fly a failing vane through the persistence time (issue 11: a 10 deg
+bias flown for the 0.12 s to its declaration gave a 0.59 g switchover transient).
 """
 
 from __future__ import annotations
@@ -24,6 +27,8 @@ import numpy as np
 @dataclass(frozen=True)
 class MonitorSettings:
     residual_threshold_rad: float = math.radians(3.0)
+    suspect_threshold_rad: float = math.radians(2.0)
+    suspect_clear_rad: float = math.radians(1.5)
     persistence_s: float = 0.10
     range_min_rad: float = math.radians(-20.0)
     range_max_rad: float = math.radians(90.0)
@@ -47,11 +52,18 @@ class VaneMonitor:
         self.cause = ""
         self.t_fail = math.nan
         self._over = 0
+        self._suspect = False
         self._fast = 0
         self._nan = 0
         self._prev = math.nan
         self._vane.clear()
         self._est.clear()
+
+    @property
+    def suspect(self) -> bool:
+        """Not declared, but the residual went over ``suspect_threshold_rad`` and has not come
+        back below ``suspect_clear_rad`` (hysteresis)."""
+        return not self.failed and self._suspect
 
     def update(self, t_s: float, vane: float, alpha_hat: float) -> bool:
         """Feed one frame; returns True while the vane is failed (latched)."""
@@ -66,6 +78,10 @@ class VaneMonitor:
         else:
             self._nan = 0
             r = vane - alpha_hat
+            if abs(r) > s.suspect_threshold_rad:
+                self._suspect = True
+            elif abs(r) <= s.suspect_clear_rad:
+                self._suspect = False
             self._over = self._over + 1 if abs(r) > s.residual_threshold_rad else 0
             if self._over * self.dt >= s.persistence_s - 1e-9:
                 cause = "residual"

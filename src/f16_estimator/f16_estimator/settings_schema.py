@@ -29,6 +29,8 @@ class EstimatorOverrides(Strict):
 
 class MonitorFile(Strict):
     residual_threshold_deg: float = Field(gt=0.0, le=30.0)
+    suspect_threshold_deg: float = Field(gt=0.0, le=30.0)
+    suspect_clear_deg: float = Field(ge=0.0, le=30.0)
     persistence_s: float = Field(gt=0.0, le=10.0)
     range_min_deg: float = Field(ge=-90.0, le=90.0)
     range_max_deg: float = Field(ge=-90.0, le=180.0)
@@ -43,6 +45,10 @@ class MonitorFile(Strict):
         if not self.range_min_deg < self.range_max_deg:
             raise ValueError(f"range_min_deg ({self.range_min_deg}) must be below range_max_deg "
                              f"({self.range_max_deg})")
+        if not self.suspect_clear_deg <= self.suspect_threshold_deg <= self.residual_threshold_deg:
+            raise ValueError(f"need suspect_clear_deg ({self.suspect_clear_deg}) <= suspect_threshold_deg "
+                             f"({self.suspect_threshold_deg}) <= residual_threshold_deg "
+                             f"({self.residual_threshold_deg})")
         return self
 
 

@@ -20,10 +20,10 @@ from numba import njit
 CAUSES = ("", "dropout", "residual", "range", "rate", "stuck")
 # scalar state
 (E_BIAS, E_DELTA, E_T, E_INIT, E_LAST, E_HAS_PREV, E_FAILED, E_CAUSE, E_TFAIL, E_OVER, E_FAST, E_NAN,
- E_PREV, E_HCOUNT, E_HHEAD, E_MCOUNT, E_MHEAD, N_E) = range(18)
+ E_PREV, E_HCOUNT, E_HHEAD, E_MCOUNT, E_MHEAD, E_SUSPECT, E_TOFF, N_E) = range(20)
 # constants
 (K_DT, K_RATE_TAU, K_BIAS_TAU, K_FADE, K_ORDER, K_THR, K_PERSIST, K_RMIN, K_RMAX, K_RATEMAX, K_SPREAD,
- K_MOTION, K_DROPOUT, K_MASS, K_S, K_CZ, N_K) = range(17)
+ K_MOTION, K_DROPOUT, K_MASS, K_S, K_CZ, K_SUSPECT, K_CLEAR, N_K) = range(19)
 _NEEDED_IX = np.array([IS[n] for n in NEEDED])
 (_P, _Q, _R, _FX, _FY, _FZ, _VT, _QBAR, _BETA, _PHI, _THETA, _ELEV, _LEF) = range(13)
 _ALPHA = IS["alpha_rad"]
@@ -96,6 +96,10 @@ def step(sample, e, k, good, om_prev, om_dot, fx, hist, vbuf, ebuf, phi, gamma, 
         else:
             e[E_NAN] = 0
             r = vane - a_hat
+            if abs(r) > k[K_SUSPECT]:
+                e[E_SUSPECT] = 1.0
+            elif abs(r) <= k[K_CLEAR]:
+                e[E_SUSPECT] = 0.0
             e[E_OVER] = e[E_OVER] + 1 if abs(r) > k[K_THR] else 0
             if e[E_OVER] * dt >= k[K_PERSIST] - 1e-9:
                 cause = 2
@@ -122,7 +126,7 @@ def step(sample, e, k, good, om_prev, om_dot, fx, hist, vbuf, ebuf, phi, gamma, 
     failed = e[E_FAILED] != 0.0
     resid = vane - a_hat if math.isfinite(vane) else math.nan
     nh = hist.shape[0]
-    if not failed:
+    if not failed and e[E_SUSPECT] == 0.0:
         if ok and math.isfinite(vane):
             e[E_BIAS] += dt / k[K_BIAS_TAU] * ((a_m - vane) - e[E_BIAS])
         slot = (int(e[E_HHEAD]) + int(e[E_HCOUNT])) % nh
@@ -131,16 +135,18 @@ def step(sample, e, k, good, om_prev, om_dot, fx, hist, vbuf, ebuf, phi, gamma, 
         else:
             e[E_HHEAD] = (e[E_HHEAD] + 1) % nh
         hist[slot] = resid
+        e[E_TOFF] = math.nan
         used = vane
-    else:
-        if not was_failed:
+    else:                                               # off the vane: declared or suspect
+        if math.isnan(e[E_TOFF]):
             e[E_DELTA] = 0.0
             for m in range(int(e[E_HCOUNT])):                 # the oldest finite value in the buffer
                 v = hist[(int(e[E_HHEAD]) + m) % nh]
                 if math.isfinite(v):
                     e[E_DELTA] = v
                     break
-        used = a_hat + e[E_DELTA] * math.exp(-(e[E_T] - e[E_TFAIL]) / k[K_FADE])
+            e[E_TOFF] = e[E_T]
+        used = a_hat + e[E_DELTA] * math.exp(-(e[E_T] - e[E_TOFF]) / k[K_FADE])
     e[E_T] += dt
     out[0], out[1], out[2], out[3], out[4] = used, a_hat, a_m, resid, 1.0 if failed else 0.0
 
@@ -159,6 +165,7 @@ def pack(est) -> tuple:
     e[E_LAST], e[E_HAS_PREV] = est.model.last, est._omega_prev is not None
     e[E_FAILED], e[E_CAUSE], e[E_TFAIL] = mon.failed, CAUSES.index(mon.cause), mon.t_fail
     e[E_OVER], e[E_FAST], e[E_NAN], e[E_PREV] = mon._over, mon._fast, mon._nan, mon._prev
+    e[E_SUSPECT], e[E_TOFF] = mon._suspect, est._t_off
     hist, e[E_HCOUNT] = _ring(est._hist)
     vbuf, e[E_MCOUNT] = _ring(mon._vane)
     ebuf, _ = _ring(mon._est)
@@ -168,6 +175,7 @@ def pack(est) -> tuple:
     k[K_RMIN], k[K_RMAX], k[K_RATEMAX] = ms.range_min_rad, ms.range_max_rad, ms.rate_max_rad_s
     k[K_SPREAD], k[K_MOTION], k[K_DROPOUT] = ms.stuck_spread_rad, ms.stuck_motion_rad, ms.dropout_samples
     k[K_MASS], k[K_S], k[K_CZ] = est.model.mass, est.model.s, est.model.cz_scale
+    k[K_SUSPECT], k[K_CLEAR] = ms.suspect_threshold_rad, ms.suspect_clear_rad
     good = np.array([est._good[n] for n in NEEDED])
     om_prev = np.array(est._omega_prev if est._omega_prev is not None else np.full(3, np.nan), dtype=float)
     arrays = (good, om_prev, np.array(est._omega_dot, dtype=float), np.array(est.filter.x, dtype=float),
@@ -189,6 +197,7 @@ def unpack(est, e: np.ndarray, arrays: tuple) -> None:
     mon.failed, mon.cause, mon.t_fail = bool(e[E_FAILED]), CAUSES[int(e[E_CAUSE])], float(e[E_TFAIL])
     mon._over, mon._fast, mon._nan = int(e[E_OVER]), int(e[E_FAST]), int(e[E_NAN])
     mon._prev = float(e[E_PREV])
+    mon._suspect, est._t_off = bool(e[E_SUSPECT]), float(e[E_TOFF])
     for d, buf, n, head in ((est._hist, hist, int(e[E_HCOUNT]), int(e[E_HHEAD])),
                             (mon._vane, vbuf, int(e[E_MCOUNT]), int(e[E_MHEAD])),
                             (mon._est, ebuf, int(e[E_MCOUNT]), int(e[E_MHEAD]))):

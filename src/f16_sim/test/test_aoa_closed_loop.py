@@ -35,12 +35,7 @@ def test_estimate_through_a_vane_failure_in_the_pullup(gs, pullup):
     assert m["used_peak_after_detection_deg"] <= 1.5, m
 
 
-_REGRESSED = pytest.mark.xfail(strict=True, reason="issue 11 regression: with the weight-0.9..1.2 schedule "
-                               "the switchover transient is 0.59 g (bias) and 0.55 g (runaway), above 0.3 g")
-
-
-@pytest.mark.parametrize("kind", [pytest.param(k, marks=_REGRESSED) if k in ("bias", "runaway") else k
-                                  for k in FAULTS])
+@pytest.mark.parametrize("kind", FAULTS)
 def test_each_fault_is_detected_within_half_a_second(gs, pullup, kind):
     """Detection latency from the injection (4 s, during the g ramp); Nz transient at the
     switchover, against the same flight without fault, below 0.3 g."""
@@ -96,15 +91,22 @@ def test_the_recorded_vane_is_the_vane_after_a_fault(gs, pullup):
 
 @pytest.mark.parametrize("kind", ["stuck", "bias"])
 def test_the_switchover_fades_the_last_good_difference(gs, pullup, kind):
-    """Design-reference 6.4 / ``f16_estimator.estimator`` step 4: at the declaration the law's
-    alpha becomes alpha_hat + D, D = vane - alpha_hat ``lookback_s`` before (the last value
-    believed good), and D decays with ``fade_s``. Checked to 1e-9 rad and 1 % of the decay; removing
-    the fade (issue 13: it passed the suite) leaves used - alpha_hat = 0."""
+    """Design-reference 6.4 / ``f16_estimator.estimator`` step 4: from the first frame off the vane
+    (its residual over the suspect threshold, or the declaration, whichever comes first) the law's
+    alpha is alpha_hat + D, D = vane - alpha_hat ``lookback_s`` before (the last value believed
+    good), and D decays with ``fade_s``. Checked to 1e-9 rad and 1 % of the decay; removing the fade
+    (issue 13: it passed the suite) leaves used - alpha_hat = 0. The 10 deg bias is off the vane 12
+    frames before its declaration (the persistence time), the stuck vane at its declaration."""
     from f16_estimator.estimator import load_estimator_settings
 
     st = load_estimator_settings(**pullup[0].estimator)
     r = run(with_fault(pullup[0], kind), gs)
-    k = int(np.argmax(r["vane_failed"] > 0))
+    k_fail = int(np.argmax(r["vane_failed"] > 0))
+    over = np.abs(r["aoa_residual_rad"]) > st.monitor.suspect_threshold_rad
+    over[r["t_s"] < 3.0] = False                                      # the filter's start-up
+    k = min(k_fail, int(np.argmax(over))) if over.any() else k_fail
+    assert (k < k_fail) == (kind == "bias")
+    assert np.array_equal(r["alpha_used_rad"][:k], r["meas_alpha_rad"][:k])
     d = r["alpha_used_rad"] - r["alpha_hat_rad"]
     last_good = (r["meas_alpha_rad"] - r["alpha_hat_rad"])[k - round(st.lookback_s / 0.01) - 1]
     assert abs(last_good) > math.radians(0.05)                       # a difference to fade

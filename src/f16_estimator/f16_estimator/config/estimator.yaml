@@ -12,6 +12,9 @@ lookback_s: 0.3           # that difference is taken this long before the declar
 rate_filter_s: 0.05       # first-order filter of the differentiated gyro (lever-arm term)
 monitor:
   residual_threshold_deg: 3.0
+  suspect_threshold_deg: 2.0  # residual over this (not yet declared): the law flies the estimate at once;
+  suspect_clear_deg: 1.5      # back on the vane below this. 1.5 deg bounds the nominal residual
+                              # (test_no_false_alarm_in_30_min_of_manoeuvring), so nominal flights keep the vane
   persistence_s: 0.10
   range_min_deg: -20.0
   range_max_deg: 90.0
