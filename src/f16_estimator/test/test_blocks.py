@@ -179,3 +179,32 @@ def test_the_filter_is_the_designed_transfer_function(order):
     num, den = ([w], [1.0, w]) if order == 1 else ([2 * st.zeta * w, w * w], [1.0, 2 * st.zeta * w, w * w])
     _, want = scipy.signal.step((num, den), T=dt * np.arange(3001))    # from t = 0
     np.testing.assert_allclose(got, want[1:], atol=1e-6)               # frame k: t = (k + 1) dt
+
+
+def test_a_residual_between_the_suspect_and_declaration_thresholds_is_suspect_with_hysteresis():
+    """Shipped thresholds 2 / 3 deg, clear at 1.5 deg: a 2.5 deg residual makes the vane suspect at
+    its first sample and is never declared; 1.8 deg keeps the suspicion, 1.4 deg clears it."""
+    from f16_estimator.estimator import load_estimator_settings
+
+    ms = load_estimator_settings().monitor
+    m = VaneMonitor(ms, 0.01)
+    deg = math.radians
+    for k, r in enumerate([0.0] * 50 + [2.5] * 100):
+        m.update(k * 0.01, 0.1 + deg(r), 0.1)
+        assert m.suspect == (k >= 50) and not m.failed
+    m.update(1.5, 0.1 + deg(1.8), 0.1)
+    assert m.suspect
+    m.update(1.51, 0.1 + deg(1.4), 0.1)
+    assert not m.suspect
+
+
+def test_the_monitor_file_orders_its_thresholds():
+    from f16_estimator.settings_schema import MonitorFile
+    from pydantic import ValidationError
+
+    good = {"residual_threshold_deg": 3.0, "suspect_threshold_deg": 2.0, "suspect_clear_deg": 1.5,
+            "persistence_s": 0.1, "range_min_deg": -20.0, "range_max_deg": 90.0, "rate_max_deg_s": 200.0,
+            "stuck_window_s": 0.4, "stuck_spread_deg": 0.005, "stuck_motion_deg": 1.0, "dropout_samples": 5}
+    MonitorFile(**good)
+    with pytest.raises(ValidationError, match="suspect_threshold_deg"):
+        MonitorFile(**(good | {"suspect_threshold_deg": 3.5}))
