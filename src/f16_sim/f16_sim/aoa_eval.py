@@ -1,7 +1,7 @@
 """Evaluation of the AoA estimator in the nonlinear closed loop (issue 5).
 
 The estimator runs with a 5 % error in its Z-force coefficient (``cz_scale`` 1.05) and the
-default sensor noise and biases. Manoeuvres: a 1 -> 5 g pull-up (3 000 m, 220 m/s), Nz steps and
+default sensor noise and biases. Manoeuvres: a 1 -> 5 g pull-up (3 000 m, 190 m/s, Mach 0.58), Nz steps and
 doublets, a 60-deg-bank turn, a speed sweep; vane faults (stuck, 10 deg bias step, 10 deg/s
 runaway, 3 deg noise burst, dropout) injected mid-manoeuvre, each paired with the same flight
 without the fault (for the Nz transient at the switchover). Metrics per run: RMS and peak of
@@ -46,9 +46,9 @@ def manoeuvres() -> dict[str, Scenario]:
     turn_nz = [{"channel": "nz_cmd_g", "kind": "pulse", "start_s": 2.5, "duration_s": 7.0, "amplitude": 1.0}]
     sweep = [{"channel": "throttle", "kind": "ramp", "start_s": 1.0, "duration_s": 20.0, "amplitude": 0.4}]
     return {
-        "pullup_1to5g": _sc("pullup_1to5g", "1 -> 5 g pull-up, 3 000 m, 220 m/s", 3000.0, 220.0, pull, 12.0),
+        "pullup_1to5g": _sc("pullup_1to5g", "1 -> 5 g pull-up, 3 000 m, 190 m/s", 3000.0, 190.0, pull, 12.0),
         "nz_steps": _sc("nz_steps", "1 g pulse and doublet, 4 572 m, 152 m/s", 4572.0, 152.4, steps, 12.0),
-        "turn_60deg": _sc("turn_60deg", "60 deg bank level turn, 3 000 m, 200 m/s", 3000.0, 200.0,
+        "turn_60deg": _sc("turn_60deg", "60 deg bank level turn, 3 000 m, 190 m/s", 3000.0, 190.0,
                           turn_nz, 14.0, roll=turn_roll),
         "speed_sweep": _sc("speed_sweep", "throttle ramp, 3 000 m from 150 m/s", 3000.0, 150.0, sweep, 25.0),
     }
@@ -64,7 +64,7 @@ def nominal_flights(total_s: float = 1800.0, each_s: float = 40.0) -> list[Scena
     holds the flight path, so without a pilot model one long flight drifts away in altitude):
     each a +-1 g doublet, a 30-deg-bank turn (Nz +0.155 g) and a 1 g pulse, at one of three
     conditions, with its own noise seed."""
-    conds = [(3000.0, 200.0), (4572.0, 180.0), (6096.0, 190.0)]
+    conds = [(3000.0, 190.0), (4572.0, 180.0), (6096.0, 185.0)]      # Mach 0.58, 0.56, 0.59 (TP-1538: < 0.6)
     out = []
     for k in range(int(total_s // each_s)):
         h, v = conds[k % 3]

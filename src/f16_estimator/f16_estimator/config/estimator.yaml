@@ -3,7 +3,8 @@ schema_version: 1
 order: 2                  # second-order complementary filter: removes a constant rate bias
 tau_s: 3.0                # blending time constant, from `f16-aoa-eval --tau-sweep`: least RMS error through
                           # the vane failure in the pull-up among the taus whose 2nd-order filter settles a
-                          # 0.2 deg/s rate bias below 0.2 deg within 10 s (3 s: 0.295 deg RMS, 6.1 s)
+                          # 0.2 deg/s rate bias below 0.2 deg within 10 s (3 s: 0.536 deg RMS, 6.1 s;
+                          # in the Mach 0.58 pull-up)
 zeta: 0.7
 cz_scale: 1.0             # model C_Z = cz_scale * database C_Z; the evaluation uses 1.05 (5 % model error)
 bias_time_s: 20.0         # model-bias learning while the vane is healthy (design-reference 6.3)
