@@ -79,7 +79,8 @@ def test_sensor_latency_in_the_bag_is_the_configured_latency(sil_default):
 def test_vane_failure_in_the_graph(sil_default):
     """The vane sticks at 8.8 s mid-pull-up: declared within 0.5 s (0.41 s measured; the monitor
     needs the vane to stop following the estimate by 3 deg for 0.1 s), the law then flies the
-    estimate within 1 deg of the true AoA (0.55 deg measured), and Nz stays within 0.2 g of the
+    estimate within 1 deg of the true AoA (0.55 deg measured; it flies it from 20 ms before, while
+    the vane is suspect, diagnostics WARN), and Nz stays within 0.2 g of the
     same flight without the fault (0.126 g measured; issue 5's switchover transient budget)."""
     s = sil_default["sig"]
     t, failed = s["t_s"], s["vane_failed"] > 0
@@ -97,7 +98,12 @@ def test_vane_failure_in_the_graph(sil_default):
     ]
     first_error = min(ns for ns, st in est if st.level == 2)  # DiagnosticStatus.ERROR
     assert (first_error - 100_000_000) * 1e-9 == pytest.approx(t_fail, abs=1e-9)  # flight time 0 = 0.1 s
-    assert all(st.level == 0 for ns, st in est if ns < first_error)
+    # before the declaration: OK, or WARN exactly at the frames the vane is suspect (the law on the
+    # estimate undeclared: 9.19-9.20 s here)
+    assert all(st.level in (0, 1) for ns, st in est if ns < first_error)
+    warn_t = {round((ns - 100_000_000) * 1e-9, 6) for ns, st in est if st.level == 1}
+    suspect_t = [round(x, 6) for x in t[s["vane_suspect"] > 0]]
+    assert suspect_t and suspect_t[0] in warn_t and warn_t <= set(suspect_t)
     healthy = run(replace(load_scenario("sil_default"), faults=()))
     assert not np.any(healthy["vane_failed"] > 0)
     assert np.max(np.abs(s["nz_g"] - healthy["nz_g"])) < 0.2

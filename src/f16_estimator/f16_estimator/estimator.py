@@ -75,6 +75,7 @@ class EstimatorOutput:
     vane_failed: bool
     cause: str
     model_ok: bool
+    vane_suspect: bool = False     # not declared, but the law flies the estimate (residual over 2 deg)
 
 
 class AoaEstimator:
@@ -132,4 +133,4 @@ class AoaEstimator:
                 self._t_off = self.t
             used = a_hat + self._delta * math.exp(-(self.t - self._t_off) / self.st.fade_s)
         self.t += self.dt
-        return EstimatorOutput(used, a_hat, a_m, resid, failed, self.monitor.cause, ok)
+        return EstimatorOutput(used, a_hat, a_m, resid, failed, self.monitor.cause, ok, self.monitor.suspect)

@@ -41,7 +41,8 @@ def _ptp(buf):
 
 @njit(cache=True)
 def step(sample, e, k, good, om_prev, om_dot, fx, hist, vbuf, ebuf, phi, gamma, r_acc, prm, out):
-    """One frame; ``out`` = [alpha_used, alpha_hat, alpha_model, residual, vane_failed] (rad)."""
+    """One frame; ``out`` = [alpha_used, alpha_hat, alpha_model, residual (rad), vane_failed,
+    vane_suspect]."""
     dt = k[K_DT]
     for i in range(_NEEDED_IX.shape[0]):
         v = sample[_NEEDED_IX[i]]
@@ -149,6 +150,7 @@ def step(sample, e, k, good, om_prev, om_dot, fx, hist, vbuf, ebuf, phi, gamma, 
         used = a_hat + e[E_DELTA] * math.exp(-(e[E_T] - e[E_TOFF]) / k[K_FADE])
     e[E_T] += dt
     out[0], out[1], out[2], out[3], out[4] = used, a_hat, a_m, resid, 1.0 if failed else 0.0
+    out[5] = 1.0 if not failed and e[E_SUSPECT] != 0.0 else 0.0
 
 
 def _ring(d: deque) -> tuple[np.ndarray, int]:

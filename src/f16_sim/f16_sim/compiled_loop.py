@@ -378,10 +378,10 @@ def loop(s, c, plant, sens, hold, fcs, lon, lon_k, pilot, rec, est, flt, sched):
             r[7], r[8], r[9], r[10], r[11], r[12] = faults, s[S_SAT], s[S_ATON], n_c, active, mask
             if c[C_HAS_EST] != 0.0:
                 o = est[-1]                             # runner.aoa_record's order
-                r[13], r[14], r[15], r[16], r[17] = o[1], o[0], o[2], o[3], o[4]
+                r[13], r[14], r[15], r[16], r[17], r[18] = o[1], o[0], o[2], o[3], o[4], o[5]
             else:
-                r[13:18] = np.nan
-            r[18] = 0.0
+                r[13:19] = np.nan
+            r[19] = 0.0
             s[S_J] = j + 1
             s[S_PHASE] = 1.0
             if mask != old:
@@ -516,10 +516,10 @@ def fly(sim, fcs, hold, est, pilot: dict, rec: tuple, j: int, n_steps: int, warm
     c[C_HAS_EST] = est is not None
     if est is not None:
         e_s, e_k, e_arrays = compiled_estimator.pack(est)
-        est_t = (e_s, e_k, *e_arrays, np.zeros(5))
+        est_t = (e_s, e_k, *e_arrays, np.zeros(6))
     else:
         est_t = (np.zeros(compiled_estimator.N_E), np.zeros(compiled_estimator.N_K), *(np.zeros(1),) * 11,
-                 np.zeros(5))
+                 np.zeros(6))
     flt = _fault_arrays(sens, n_steps - sim.i, sens._k + 1)
     sched = _schedule_arrays(fcs.schedule, lon)
     c[C_TAU] = lon.law.delay_s

@@ -30,7 +30,8 @@ __all__ = ["RECORD_EXTRA", "TRANSPORT_S", "RunResult", "run", "pilot_inputs"]
 RECORD_EXTRA = ("t_s", "nz_cmd_g", "nz_target_g", "throttle_cmd", "elevator_cmd_rad", "aileron_cmd_rad",
                 "rudder_cmd_rad", "input_faults", "elevator_saturated", "autothrottle_on", "nz_cmd_limited_g",
                 "protection_active", "schedule_out_of_range", "alpha_hat_rad",
-                "alpha_used_rad", "alpha_model_rad", "aoa_residual_rad", "vane_failed", "failsafe")
+                "alpha_used_rad", "alpha_model_rad", "aoa_residual_rad", "vane_failed", "vane_suspect",
+                "failsafe")
 
 
 @dataclass
@@ -163,5 +164,6 @@ def pilot_inputs(sc: Scenario, t_grid: np.ndarray, trim_throttle: float, arrays:
 def aoa_record(eo) -> tuple:
     """RECORD_EXTRA's estimator entries (NaN when the law flies the vane)."""
     if eo is None:
-        return (np.nan,) * 5
-    return eo.alpha_hat_rad, eo.alpha_used_rad, eo.alpha_model_rad, eo.residual_rad, eo.vane_failed
+        return (np.nan,) * 6
+    return (eo.alpha_hat_rad, eo.alpha_used_rad, eo.alpha_model_rad, eo.residual_rad, eo.vane_failed,
+            eo.vane_suspect)

@@ -110,6 +110,8 @@ def test_the_switchover_fades_the_last_good_difference(gs, pullup, kind):
     k = min(k_fail, int(np.argmax(over))) if over.any() else k_fail
     assert (k < k_fail) == (kind == "bias")
     assert np.array_equal(r["alpha_used_rad"][:k], r["meas_alpha_rad"][:k])
+    suspect = r["vane_suspect"] > 0                                   # recorded: on the estimate, undeclared
+    assert np.array_equal(np.flatnonzero(suspect), np.arange(k, k_fail))
     d = r["alpha_used_rad"] - r["alpha_hat_rad"]
     last_good = (r["meas_alpha_rad"] - r["alpha_hat_rad"])[k - round(st.lookback_s / 0.01) - 1]
     assert abs(last_good) > math.radians(0.05)                       # a difference to fade

@@ -144,6 +144,7 @@ def flight_signals(msgs: dict[str, list[Msg]]) -> dict[str, np.ndarray]:
         "alpha_model_rad": (aoa, "alpha_model_rad"),
         "aoa_residual_rad": (aoa, "residual_rad"),
         "vane_failed": (aoa, "vane_failed"),
+        "vane_suspect": (aoa, "vane_suspect"),
     }
     for k, (src, key) in pairs.items():
         sig[k] = [src.get(n, {}).get(key, nan) for n in tick_ns]

@@ -78,9 +78,10 @@ class EstimatorNode(FrameNode):
 
     def on_frame(self, now: int) -> None:
         o = self.est.step(self.asm.sample(self.asm.stale(now, self.max_age_s)))
-        v = (o.alpha_hat_rad, o.alpha_used_rad, o.alpha_model_rad, o.residual_rad, o.vane_failed, o.model_ok)
+        v = (o.alpha_hat_rad, o.alpha_used_rad, o.alpha_model_rad, o.residual_rad, o.vane_failed, o.model_ok,
+             o.vane_suspect)
         self.pub(AOA, typed(msg_class(AOA), now, AOA_NAMES, v, WIND_FRAME))
-        health = (o.vane_failed, o.cause)
+        health = (o.vane_failed, o.vane_suspect, o.cause)
         if health != self.last_health or (now - self.warm_ns) // self.frame_ns % 10 == 0:  # 10 Hz
             self._diagnose(now, o)
             self.last_health = health
@@ -92,6 +93,11 @@ class EstimatorNode(FrameNode):
             st.message = (
                 f"vane failed ({o.cause}) at t = {self.est.monitor.t_fail:.2f} s: flying the estimate"
             )
+        elif o.vane_suspect:
+            st.level = DiagnosticStatus.WARN
+            st.message = (f"vane suspect: residual {math.degrees(o.residual_rad):.2f} deg over the "
+                          f"{math.degrees(self.est.monitor.s.suspect_threshold_rad):.1f} deg threshold, "
+                          "not declared: flying the estimate")
         else:
             st.level, st.message = DiagnosticStatus.OK, "vane healthy"
         st.values = [

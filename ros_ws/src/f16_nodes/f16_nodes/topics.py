@@ -67,7 +67,8 @@ TRIM_NAMES = (
     "lockstep",
 )
 TRUTH_NAMES = tuple(OUTPUT_NAMES) + tuple("state_" + n for n in STATE_NAMES)
-AOA_NAMES = ("alpha_hat_rad", "alpha_used_rad", "alpha_model_rad", "residual_rad", "vane_failed", "model_ok")
+AOA_NAMES = ("alpha_hat_rad", "alpha_used_rad", "alpha_model_rad", "residual_rad", "vane_failed", "model_ok",
+             "vane_suspect")
 COMMAND_NAMES = ("throttle", "elevator_rad", "aileron_rad", "rudder_rad")
 STATUS_NAMES = (
     "nz_cmd_g",
