@@ -145,6 +145,13 @@ def _spin(iv, n, absa, work, k):
 
 
 @njit(cache=True)
+def _extra_scaling(t, norm_a, k, degree):
+    """Al-Mohy & Higham's extra scaling for the order of index k, from the spun |A|^(degree + 1)
+    1-norm t (0: the order needs none)."""
+    return max(int(math.ceil(math.log2(t / norm_a / _COEFF[k]) / degree)), 0)
+
+
+@njit(cache=True)
 def _order(am, n, iv):
     """Pade order m and scaling s for am[0] (SciPy's pick_pade_structure, n < 400), powers in
     am[1..4] (A^2, A^4, A^6, and A^8 from m = 7 on); m = -1 where SciPy would scale (s > 0)."""
@@ -162,24 +169,20 @@ def _order(am, n, iv):
     d4 = _norm1(am[2], n) ** 0.25
     d6 = _norm1(am[3], n) ** (1.0 / 6.0)
     eta1 = max(d4, d6)
-    t = _spin(iv, n, absa, work, 3)
-    lm = max(int(math.ceil(math.log2(t / norm_a / _COEFF[0]) / 6)), 0)
-    if eta1 < _THETA[0] and lm == 0:
+    t = _spin(iv, n, absa, work, 3)             # spun whatever the test: the spins accumulate
+    if eta1 < _THETA[0] and _extra_scaling(t, norm_a, 0, 6) == 0:
         return 3
-    t = _spin(iv, n, absa, work, 2)
-    lm = max(int(math.ceil(math.log2(t / norm_a / _COEFF[1]) / 10)), 0)
-    if eta1 < _THETA[1] and lm == 0:
+    t = _spin(iv, n, absa, work, 2)             # spun whatever the test: the spins accumulate
+    if eta1 < _THETA[1] and _extra_scaling(t, norm_a, 1, 10) == 0:
         return 5
     _gemm(iv, am[2], am[2], _at(_ONE_ZERO, 1), am[4])
     d8 = _norm1(am[4], n) ** 0.125
     eta2 = max(d6, d8)
-    t = _spin(iv, n, absa, work, 2)
-    lm = max(int(math.ceil(math.log2(t / norm_a / _COEFF[2]) / 14)), 0)
-    if eta2 < _THETA[2] and lm == 0:
+    t = _spin(iv, n, absa, work, 2)             # spun whatever the test: the spins accumulate
+    if eta2 < _THETA[2] and _extra_scaling(t, norm_a, 2, 14) == 0:
         return 7
-    t = _spin(iv, n, absa, work, 2)
-    lm = max(int(math.ceil(math.log2(t / norm_a / _COEFF[3]) / 18)), 0)
-    if eta2 < _THETA[3] and lm == 0:
+    t = _spin(iv, n, absa, work, 2)             # spun whatever the test: the spins accumulate
+    if eta2 < _THETA[3] and _extra_scaling(t, norm_a, 3, 18) == 0:
         return 9
     _gemm(iv, am[3], am[2], _at(_ONE_ZERO, 1), am[4])
     d10 = _norm1(am[4], n) ** 0.1
@@ -188,8 +191,7 @@ def _order(am, n, iv):
     if s != 0:
         return -1
     t = _spin(iv, n, absa, work, 4)
-    lm = max(int(math.ceil(math.log2(t / norm_a / _COEFF[4]) / 26.0)), 0)
-    return 13 if lm == 0 else -1
+    return 13 if _extra_scaling(t, norm_a, 4, 26.0) == 0 else -1
 
 
 @njit(cache=True)
@@ -206,28 +208,22 @@ def _pade(am, n, m, iv):
             am[1, i, i] += b[0]
     elif m == 5:
         b = _B5
-        for i in range(n):
+        for i in range(n):                              # U's factor in am[4], V in am[1]
             for j in range(n):
                 am[4, i, j] = am[2, i, j] + b[3] * am[1, i, j]
-                if i == j:
-                    am[4, i, j] += b[1]
-        _gemm(iv, am[4], am[0], _at(_ONE_ZERO, 1), am[3])
-        for i in range(n):
-            for j in range(n):
                 am[1, i, j] = b[4] * am[2, i, j] + b[2] * am[1, i, j]
                 if i == j:
+                    am[4, i, j] += b[1]
                     am[1, i, j] += b[0]
+        _gemm(iv, am[4], am[0], _at(_ONE_ZERO, 1), am[3])
     elif m == 7:
         b = _B7
-        for i in range(n):
+        for i in range(n):                              # element-wise, so one pass does both
             for j in range(n):
                 am[4, i, j] = am[3, i, j] + b[5] * am[2, i, j] + b[3] * am[1, i, j]
-                if i == j:
-                    am[4, i, j] += b[1]
-        for i in range(n):
-            for j in range(n):
                 am[1, i, j] = b[6] * am[3, i, j] + b[4] * am[2, i, j] + b[2] * am[1, i, j]
                 if i == j:
+                    am[4, i, j] += b[1]
                     am[1, i, j] += b[0]
         _gemm(iv, am[4], am[0], _at(_ONE_ZERO, 1), am[3])
     elif m == 9:
