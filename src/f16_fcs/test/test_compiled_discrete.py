@@ -40,6 +40,25 @@ def test_the_exponential_equals_scipys_bit_for_bit_over_every_pade_order():
     assert handled >= 2900                               # only scaled cases (s > 0) go to SciPy
 
 
+def test_strongly_non_normal_matrices_equal_scipys_or_are_handed_back():
+    """Where |A|'s powers outgrow A's (large off-diagonal terms), SciPy scales further even at
+    order 13 (Al-Mohy & Higham's extra scaling): those must go back to SciPy, the rest match."""
+    rng = np.random.default_rng(3)
+    handed_back = 0
+    for k in range(1500):
+        n = int(rng.integers(2, 7))
+        a = rng.normal(size=(n, n))
+        if k % 2 == 0:
+            a = np.triu(a) * 10 ** rng.uniform(0.0, 2.0)
+            np.fill_diagonal(a, rng.normal(size=n) * 0.5)
+        a *= rng.uniform(0.3, 3.0)
+        ok, e = cd.expm(a)
+        handed_back += not ok
+        if ok:
+            assert np.array_equal(e, scipy.linalg.expm(a)), k
+    assert handed_back > 0
+
+
 def test_scaled_diagonal_and_scalar_cases_are_handed_back_to_scipy():
     assert not cd.expm(np.array([[0.0, 50.0], [-50.0, 0.0]]))[0]     # needs scaling and squaring
     assert not cd.expm(np.diag([1.0, 2.0]))[0]
