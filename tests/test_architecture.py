@@ -20,6 +20,7 @@ ROS_IMPORTS = {
     "diagnostic_msgs",
     "rcl_interfaces",
     "builtin_interfaces",
+    "lifecycle_msgs",
     "geometry_msgs",
     "rosbags",
 }

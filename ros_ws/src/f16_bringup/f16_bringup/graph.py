@@ -11,12 +11,13 @@ from pathlib import Path
 import rclpy
 from f16_nodes.controller_node import ControllerNode
 from f16_nodes.estimator_node import EstimatorNode
-from f16_nodes.node_util import check_overrides, make_executor, network_safe_env
+from f16_nodes.node_util import NodeStartError, make_executor, network_safe_env
 from f16_nodes.plant_node import PlantNode
 from f16_nodes.scenario_node import ScenarioNode
 from rclpy.parameter import Parameter
 
 from f16_bringup.bringup import plan
+from f16_bringup.lifecycle import BringupError, bring_up
 from f16_bringup.recorder_node import RecorderNode
 
 
@@ -64,17 +65,21 @@ class InProcessGraph:
             for name, (cls, p) in spec.items():
                 self.nodes[name] = cls(
                     context=self.ctx,
-                    parameter_overrides=_overrides(p),
+                    parameter_overrides=_overrides(p | {"autostart": False}),
                     namespace=ns or None,
                 )
-                check_overrides(self.nodes[name])
                 if getattr(cls, "EXECUTOR", None) == "single" and executor != "single":
                     self.rec_executor = make_executor("single", self.ctx)  # its own, in a thread
                     self.rec_executor.add_node(self.nodes[name])
                     self._rec_thread = threading.Thread(target=self._spin_rec, daemon=True)
-                    self._rec_thread.start()
                 else:
                     self.executor.add_node(self.nodes[name])
+            try:
+                bring_up(self.nodes)        # configure all, activate in order, the plant last
+            except BringupError as e:
+                raise NodeStartError(str(e)) from None
+            if self._rec_thread is not None:
+                self._rec_thread.start()
         except Exception:
             self.close()
             raise
@@ -118,7 +123,7 @@ class InProcessGraph:
 
     def close(self) -> None:
         self._stop_rec = True
-        if self._rec_thread is not None:
+        if self._rec_thread is not None and self._rec_thread.is_alive():
             self._rec_thread.join(5.0)
         for n in self.nodes.values():
             n.close()

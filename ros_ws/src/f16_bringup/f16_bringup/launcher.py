@@ -99,6 +99,8 @@ class SilLaunch:
             cmd += ["-r", f"__ns:={self.namespace}"]
         for k, v in self.params[name].items():
             cmd += ["-p", f"{k}:={json.dumps(v) if isinstance(v, (bool, str)) else repr(v)}"]
+        if not self.restarts.get(name):  # the launcher configures and activates them (``fly``); a
+            cmd += ["-p", "autostart:=false"]  # node restarted mid-flight activates itself
         return cmd
 
     def start_node(self, name: str) -> None:
@@ -245,7 +247,10 @@ def fly(launch: SilLaunch, *, timeout_s: float = 900.0, progress: bool = True, h
             f"domain {launch.domain_id}, namespace '{launch.namespace or '/'}' already has a flight "
             f"({busy}); choose another --domain-id or --namespace"
         )
+    from f16_bringup.lifecycle import BringupError, LifecycleBringup
+
     launch.start()
+    bringup = LifecycleBringup(mon.node, list(launch.specs))
     bar = tqdm(
         total=None,
         unit="sim s",
@@ -257,6 +262,14 @@ def fly(launch: SilLaunch, *, timeout_s: float = 900.0, progress: bool = True, h
     try:
         while True:
             mon.spin(0.05)
+            try:
+                bringup.poll()
+            except BringupError as e:
+                error = str(e)
+                for n in launch.specs:
+                    if n in str(e):
+                        error += f":\n{launch.log_tail(n)}"
+                break
             if mon.duration_s is not None and bar.total is None:
                 bar.total = mon.duration_s
             if mon.t_s >= 0:

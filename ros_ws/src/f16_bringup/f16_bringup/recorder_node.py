@@ -21,9 +21,8 @@ import os
 from collections import Counter
 from pathlib import Path
 
-from f16_nodes.node_util import NodeStartError, declare, flight_topic, main
+from f16_nodes.node_util import ManagedNode, NodeStartError, declare, flight_topic, main
 from f16_nodes.topics import interface_definitions
-from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import deserialize_message
 from rosbags.interfaces import Qos, QosDurability, QosHistory, QosLiveliness, QosReliability, QosTime
@@ -45,11 +44,17 @@ def bag_qos(q: QoSProfile) -> Qos:
                bool(q.avoid_ros_namespace_conventions))
 
 
-class RecorderNode(Node):
+class RecorderNode(ManagedNode):
+    """Configure opens the bag and starts the topic discovery; messages are written while the
+    node is active (a deactivated recorder pauses); the bag is closed when the node closes."""
+
     EXECUTOR = "single"  # message-info callbacks (source timestamps): not in the EventsExecutor
 
     def __init__(self, **kw):
+        self.writer, self.counts_file = None, ""
         super().__init__("recorder", **kw)
+
+    def configure_node(self) -> None:
         bag = declare(self, "bag_dir", "", "rosbag2 directory to create (must not exist)")
         self.counts_file = declare(self, "counts_file", "", "JSON file for the per-topic message counts")
         poll = declare(self, "poll_s", 0.2, "topic discovery period (wall s)", lo=0.01, hi=10.0)
@@ -124,6 +129,8 @@ class RecorderNode(Node):
         return getattr(importlib.import_module(f"{pkg}.msg"), name)
 
     def _take(self, topic: str, data: bytes, info: dict) -> None:
+        if not self.active:
+            return
         src = int(info["source_timestamp"])
         self.counts[topic] += 1
         if topic != self.clock_topic:
@@ -148,7 +155,14 @@ class RecorderNode(Node):
         if len(self.clock_src) > 4096:  # the mapping only needs the recent past
             del self.clock_src[:2048], self.clock_sim[:2048]
 
+    def on_cleanup(self, state):
+        self.close()                     # the bag is complete; a new configure needs a new bag_dir
+        self.writer = None
+        return super().on_cleanup(state)
+
     def close(self) -> None:
+        if self.writer is None:
+            return
         self._flush()
         self.writer.close()
         if self.counts_file:

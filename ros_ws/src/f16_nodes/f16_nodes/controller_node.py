@@ -53,6 +53,8 @@ from f16_nodes.topics import (
 class ControllerNode(FrameNode):
     def __init__(self, **kw):
         super().__init__("controller", **kw)
+
+    def configure_node(self) -> None:
         sched = declare(self, "schedule_file", str(DEFAULT_SCHEDULE), "gain schedule YAML (from f16-design)")
         conf = declare(self, "config_file", str(DEFAULT_FCS), "FCS settings YAML (rate, validity ranges)")
         declare(self, "use_estimator", True, "fly the AoA selected by the estimator, not the vane")

@@ -37,6 +37,8 @@ from f16_nodes.topics import (
 class EstimatorNode(FrameNode):
     def __init__(self, **kw):
         super().__init__("estimator", **kw)
+
+    def configure_node(self) -> None:
         declare(self, "settings_file", str(DEFAULT_ESTIMATOR), "estimator settings YAML")
         declare(
             self, "settings", "{}", "YAML mapping of settings overriding the file (e.g. {cz_scale: 1.05})"

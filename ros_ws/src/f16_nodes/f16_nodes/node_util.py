@@ -17,6 +17,7 @@ from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescri
 from rclpy._rclpy_pybind11 import RCLError
 from rclpy.exceptions import InvalidParameterTypeException, InvalidParameterValueException
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.lifecycle import LifecycleNode, LifecycleState, TransitionCallbackReturn
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
@@ -99,6 +100,8 @@ def declare(
     value. Read-only unless ``read_only=False``: every parameter of this graph is start-only
     (launch-time overrides apply; a set-parameter request mid-flight is refused), run-time fault
     injection goes through /plant/inject."""
+    if node.has_parameter(name):         # declared by an earlier configure (lifecycle: cleanup, configure)
+        return node.get_parameter(name).value
     d = ParameterDescriptor(description=description, read_only=read_only)
     if lo is not None and isinstance(default, float):
         d.floating_point_range = [FloatingPointRange(from_value=float(lo), to_value=float(hi), step=0.0)]
@@ -177,9 +180,99 @@ class WallTiming:
         return timing_stats(self.ticks, self.latencies_s)
 
 
-class CountingNode(Node):
-    """A Node of the flight graph: its topics are namespace-relative (``relative``; the sim-time
-    /clock subscription too), and it counts what it publishes per canonical topic name
+class ManagedNode(LifecycleNode):
+    """A managed (lifecycle) node of the flight graph (issue 12, item 8). ``configure_node()``
+    (the subclass's set-up: parameters, files, publishers, subscriptions, timers) runs in the
+    *configure* transition; a ``NodeStartError`` there fails it, with the reason in
+    ``start_error``. *activate* sets ``active`` (the node acts on its inputs: ``on_active()``),
+    *deactivate* clears it, *cleanup* destroys what ``configure_node`` created, *shutdown* ends
+    the process (``finished``). With the ``autostart`` parameter (default true, so ``ros2 run``
+    and the launch file fly as before) the constructor configures and activates the node and a
+    failed configure raises ``NodeStartError``; ``f16-sil`` and the in-process graph pass false
+    and drive the transitions in order (``f16_bringup.lifecycle``): every node configured, the
+    flight computer's nodes and the recorder active, then the plant, which starts the flight."""
+
+    def __init__(self, name: str, **kw):
+        super().__init__(name, **kw)
+        self.active, self.finished, self.start_error = False, False, ""
+        self._created: list | None = None       # entities created by configure_node (for cleanup)
+        self.autostart = declare(self, "autostart", True, "configure and activate at start (false: a "
+                                 "lifecycle manager does, e.g. f16-sil)")
+        if self.autostart and not self.start():
+            raise NodeStartError(self.start_error)
+
+    def configure_node(self) -> None:
+        """Declare the parameters, load the files, create the publishers, subscriptions, timers."""
+
+    def on_active(self) -> None:
+        """The node became active."""
+
+    def _track(self, entity):
+        if getattr(self, "_created", None) is not None:     # (rclpy's own, in Node.__init__: not tracked)
+            self._created.append(entity)
+        return entity
+
+    def create_publisher(self, *args, **kw):
+        return self._track(super().create_publisher(*args, **kw))
+
+    def create_subscription(self, *args, **kw):
+        return self._track(super().create_subscription(*args, **kw))
+
+    def create_timer(self, *args, **kw):
+        return self._track(super().create_timer(*args, **kw))
+
+    def on_configure(self, state: LifecycleState) -> TransitionCallbackReturn:
+        self._created = []
+        try:
+            self.configure_node()
+            check_overrides(self)
+        except (NodeStartError, InvalidParameterTypeException, InvalidParameterValueException) as e:
+            self.start_error = " ".join(str(e).split())
+            if not self.autostart:          # (autostart: the constructor raises it, ``main`` prints it)
+                self.get_logger().error(f"refusing to start: {self.start_error}")
+            self._destroy_created()
+            self.finished = True            # the process ends (status 2): nothing can fly it
+            return TransitionCallbackReturn.FAILURE
+        return TransitionCallbackReturn.SUCCESS
+
+    def on_activate(self, state: LifecycleState) -> TransitionCallbackReturn:
+        self.active = True
+        self.on_active()
+        return TransitionCallbackReturn.SUCCESS
+
+    def on_deactivate(self, state: LifecycleState) -> TransitionCallbackReturn:
+        self.active = False
+        return TransitionCallbackReturn.SUCCESS
+
+    def on_cleanup(self, state: LifecycleState) -> TransitionCallbackReturn:
+        self._destroy_created()
+        return TransitionCallbackReturn.SUCCESS
+
+    def on_shutdown(self, state: LifecycleState) -> TransitionCallbackReturn:
+        self.active, self.finished = False, True
+        return TransitionCallbackReturn.SUCCESS
+
+    def _destroy_created(self) -> None:
+        for e in reversed(self._created or []):
+            kind = type(e).__name__
+            {"Publisher": self.destroy_publisher, "Subscription": self.destroy_subscription,
+             "Timer": self.destroy_timer}.get(kind, lambda _e: None)(e)
+        self._created = None
+
+    def lifecycle_state(self) -> str:
+        """'unconfigured', 'inactive', 'active' or 'finalized'."""
+        return self._state_machine.current_state[1]
+
+    def start(self) -> bool:
+        """Configure and activate (``autostart``); False (``start_error`` says why) if configure failed."""
+        if self.trigger_configure() != TransitionCallbackReturn.SUCCESS:
+            return False
+        return self.trigger_activate() == TransitionCallbackReturn.SUCCESS
+
+
+class CountingNode(ManagedNode):
+    """A managed node of the flight graph: its topics are namespace-relative (``relative``; the
+    sim-time /clock subscription too), and it counts what it publishes per canonical topic name
     (``published``), written to the JSON file of its ``counts_file`` parameter when it closes."""
 
     def create_publisher(self, msg_type, topic, *args, **kw):
@@ -189,13 +282,16 @@ class CountingNode(Node):
         return super().create_subscription(msg_type, relative(topic), *args, **kw)
 
     def __init__(self, name: str, **kw):
-        super().__init__(name, **kw)
         self.published: Counter = Counter()
-        self.finished = False           # set in a callback: ``main`` leaves the spin loop cleanly
         self._pubs: dict = {}
+        self._counts_file = ""
+        super().__init__(name, **kw)
+
+    def on_configure(self, state: LifecycleState) -> TransitionCallbackReturn:
         self._counts_file = declare(
             self, "counts_file", "", "JSON file for the per-topic publish counts at exit"
         )
+        return super().on_configure(state)
 
     def sensor_qos(self, lockstep: bool = False) -> QoSProfile:
         """The QoS of the /sensors/* streams, from the ``sensor_qos`` parameter (reliable |
@@ -258,7 +354,7 @@ class FrameNode(CountingNode):
 
     def process(self, force: bool = False) -> None:
         """Run every queued frame whose inputs are complete (``force``: the first one anyway)."""
-        while self.trim is not None and self.ticks:
+        while self.active and self.trim is not None and self.ticks:
             tick = self.ticks[0][0]
             if not (force or len(self.ticks) > 1 or self.ready(tick)):
                 return
@@ -267,6 +363,9 @@ class FrameNode(CountingNode):
             now = ns_of(tick.header.stamp)
             if now >= self.warm_ns:
                 self.on_frame(now)
+
+    def on_active(self) -> None:
+        self.process()                  # the ticks that came while the node was inactive
 
     def on_trim(self, trim: dict) -> None:
         """The plant's trim and timing (``TRIM_NAMES``) arrived: set the node up."""
@@ -316,9 +415,11 @@ def make_executor(kind: str, context=None):
 
 
 def main(node_cls, args=None) -> int:
-    """Run ``node_cls()`` until SIGINT / SIGTERM, ``node.finished`` or ``FlightDone`` on the executor named by
-    the class attribute ``EXECUTOR`` or $F16_ROS_EXECUTOR ('events', the default, or 'single'); a
-    ``NodeStartError`` is printed and exits with status 2. Ends the process (``os._exit``) once
+    """Run ``node_cls()`` (a ``ManagedNode``: configured and activated here with ``autostart``,
+    else by a lifecycle manager) until SIGINT / SIGTERM, ``node.finished`` (a shutdown transition
+    too) or ``FlightDone`` on the executor named by the class attribute ``EXECUTOR`` or
+    $F16_ROS_EXECUTOR ('events', the default, or 'single'); a failed configure
+    (``NodeStartError``) is printed and exits with status 2. Ends the process (``os._exit``) once
     the node is closed: call it only as a process's entry point."""
     argv = sys.argv[1:] if args is None else list(args)
     if {"-h", "--help"} & set(argv[: argv.index("--ros-args")] if "--ros-args" in argv else argv):
@@ -345,13 +446,14 @@ def main(node_cls, args=None) -> int:
         os._exit(2)
     try:
         node = node_cls()
-        check_overrides(node)
         ex = make_executor(
             getattr(node_cls, "EXECUTOR", None) or os.environ.get("F16_ROS_EXECUTOR", "events")
         )
         ex.add_node(node)
         while rclpy.ok() and not getattr(node, "finished", False):  # (EventsExecutor.spin(): none served)
             ex.spin_once(timeout_sec=0.1)
+        if node.start_error:
+            raise NodeStartError(node.start_error)
     except (NodeStartError, InvalidParameterTypeException, InvalidParameterValueException) as e:
         print(f"[{node_cls.__name__}] refusing to start: {' '.join(str(e).split())}", file=sys.stderr)
         code = 2

@@ -8,6 +8,11 @@ and faster than real time. ``mode`` realtime: paced by the wall clock; a command
 arrives, the last one holds. Faults, settable at run time: ``faults`` (the scenario format, a
 YAML list), message loss and added latency on chosen topics. Flight time 0 is ROS time
 ``WARMUP_S``: the sensors first publish that long at the trim.
+
+A managed node (``ManagedNode``): it starts the flight once it is active and the flight
+computer's subscriptions have matched (``ready_subscriptions``); deactivated in lockstep, it holds
+the frame it is at (no sim time passes) until it is activated again; in real time the pause is not
+flight time.
 """
 
 from __future__ import annotations
@@ -18,20 +23,14 @@ import time
 from pathlib import Path
 
 from f16_plant.command_ledger import CommandLedger
-from f16_plant.input_models import IC_RANGES, MAX_FLIGHT_S
+from f16_plant.input_models import IC_RANGES
 from f16_plant.sensors import DEFAULT_CHANNELS
 from f16_plant.simulation import WARMUP_S, PlantSimulation
 from f16_plant.transport import TransportLink
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import String
 
-from f16_nodes.injection import (
-    TRANSPORT_FAULTS,
-    parse_dispersion,
-    parse_faults,
-    parse_injection,
-    transport_settings,
-)
+from f16_nodes.injection import parse_injection
 from f16_nodes.node_util import (
     CLOCK_QOS,
     LATCHED_QOS,
@@ -42,10 +41,10 @@ from f16_nodes.node_util import (
     GraphReady,
     NodeStartError,
     WallTiming,
-    declare,
     main,
     realtime_due,
 )
+from f16_nodes.plant_params import FLIGHT_SETTINGS, declare_plant
 from f16_nodes.topics import (
     CLOCK,
     COMMAND,
@@ -77,30 +76,15 @@ LOCKSTEP_WAIT_LOG_S = 2.0   # a lockstep wait this long (wall s) is logged, once
 
 class PlantNode(CountingNode):
     def __init__(self, **kw):
+        self.sim, self.done, self.stats_file, self.paused_cmd = None, False, "", False
+        self.timing, self.cmds, self.paused_wall = WallTiming(), None, None
         super().__init__("plant", **kw)
-        self.mode = declare(self, "mode", "lockstep", "lockstep (waits for each command) | realtime")
-        if self.mode not in ("lockstep", "realtime"):
-            raise NodeStartError(f"parameter mode must be 'lockstep' or 'realtime', got {self.mode!r}")
-        # the flight's settings are read when it starts: the scenario node may set them before
-        declare(self, "duration_s", 20.0, "flight duration (s)", lo=0.01, hi=MAX_FLIGHT_S)
-        for k, (v, lo, hi, desc) in IC_RANGES.items():
-            declare(self, k, v, desc, lo=lo, hi=hi)
-        declare(self, "plant_dt_s", 0.005, "integration step (s)", lo=0.001, hi=0.01)
-        self.frame_s = declare(self, "frame_s", 0.01, "control frame (s), the FCS period", lo=0.001, hi=0.1)
-        declare(self, "sensor_seed", 0, "sensor noise seed", lo=0, hi=2**31 - 1)
-        declare(self, "sensor_noise", True, "sensor noise on")
-        try:
-            self.rf = transport_settings({k: declare(self, k, *vd) for k, vd in TRANSPORT_FAULTS.items()})
-            self.faults = parse_faults(declare(self, "faults", "[]", "sensor faults: YAML list (scenario)"))
-            self.disp = parse_dispersion(declare(self, "uncertainty", "{}", "model dispersion (scenario)"))
-        except ValueError as e:
-            raise NodeStartError(str(e)) from None
-        ready = declare(self, "ready_subscriptions", "", "comma-separated topic:count subscribed to start")
-        self.handshake = GraphReady(ready, publishers=(COMMAND,))
-        self.resend_s = declare(self, "clock_resend_s", 0.05, "lockstep /clock re-send (wall s)", lo=0.005,
-                                hi=1.0)
-        self.exit_when_done = declare(self, "exit_when_done", False, "exit the process when the flight ends")
-        self.stats_file = declare(self, "stats_file", "", "JSON file for the timing statistics at exit")
+
+    def configure_node(self) -> None:
+        p = declare_plant(self)
+        self.mode, self.rf, self.faults, self.disp, self.frame_s = p.mode, p.rf, p.faults, p.disp, p.frame_s
+        self.handshake = GraphReady(p.ready, publishers=(COMMAND,))
+        self.resend_s, self.exit_when_done, self.stats_file = p.resend_s, p.exit_when_done, p.stats_file
         sensor_qos = self.sensor_qos(lockstep=self.mode == "lockstep")
         for t in SENSOR_TOPICS:
             self.publisher(MSG_TYPES[t.type], t.name, sensor_qos)
@@ -137,8 +121,7 @@ class PlantNode(CountingNode):
             self.pub(name, encode(SENSOR[name], meas_ns, v))
 
     def _start(self) -> None:
-        names = (*IC_RANGES, "duration_s", "plant_dt_s", "sensor_seed", "sensor_noise")
-        g = {k: self.get_parameter(k).value for k in names}
+        g = {k: self.get_parameter(k).value for k in FLIGHT_SETTINGS}
         self.ic = {k: g[k] for k in IC_RANGES}
         self.duration_s, self.dt_s = g["duration_s"], g["plant_dt_s"]
         self.dt_ns, self.n_steps = round(self.dt_s * 1e9), int(round(self.duration_s / self.dt_s))
@@ -199,14 +182,31 @@ class PlantNode(CountingNode):
                                       f"{ns * 1e-9:.3f} s at tick {self.tick_ns * 1e-9:.3f} s)",
                                       throttle_duration_sec=1.0)
         if self.mode == "lockstep" and ns == self.tick_ns:
+            if self.active:
+                self._advance_frame()
+            else:
+                self.paused_cmd = True        # deactivated: the frame is answered, sim time waits
+
+    def on_deactivate(self, state):
+        self.paused_wall = time.monotonic()
+        return super().on_deactivate(state)
+
+    def on_active(self) -> None:
+        if self.paused_wall is not None:      # real time: the pause is not flight time
+            self.t_wall0 += time.monotonic() - self.paused_wall
+            self.paused_wall = None
+        if self.paused_cmd:
+            self.paused_cmd = False
             self._advance_frame()
 
     def _on_timer(self) -> None:
         if self.done:
             return
         if self.sim is None:
-            if self.handshake.check(self):
+            if self.active and self.handshake.check(self):
                 self._start()
+            return
+        if not self.active:
             return
         if self.mode == "lockstep":
             waited = time.monotonic() - self.tick_wall
@@ -226,7 +226,7 @@ class PlantNode(CountingNode):
 
     def close(self) -> None:
         super().close()
-        if self.stats_file:
+        if self.stats_file and self.cmds is not None:
             stats = self.timing.stats() | self.cmds.stats()
             Path(self.stats_file).write_text(json.dumps(stats, indent=1))
 

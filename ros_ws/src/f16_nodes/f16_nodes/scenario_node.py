@@ -56,6 +56,8 @@ def fault_injection(sc) -> str:
 class ScenarioNode(FrameNode):
     def __init__(self, **kw):
         super().__init__("scenario", **kw)
+
+    def configure_node(self) -> None:
         name = declare(self, "scenario", "sil_default", "scenario file or shipped name (f16-scenario --list)")
         try:
             self.sc = load_scenario(name)
@@ -67,9 +69,15 @@ class ScenarioNode(FrameNode):
             )
         self.publisher(msg_class(PILOT), PILOT, STREAM_QOS)
         self.publisher(String, INJECT, STREAM_QOS)
-        self.pub(INJECT, String(data=fault_injection(self.sc)))
         self.start_frames()
-        self.get_logger().info(f"scenario {self.sc.name}: {self.sc.description}")
+        self.injected = False
+
+    def on_active(self) -> None:
+        if not self.injected:            # once, when the node first acts (a recorder active by then has it)
+            self.pub(INJECT, String(data=fault_injection(self.sc)))
+            self.get_logger().info(f"scenario {self.sc.name}: {self.sc.description}")
+            self.injected = True
+        super().on_active()
 
     def on_trim(self, tr: dict) -> None:
         self.ratio = int(round(tr["frame_s"] / tr["plant_dt_s"]))

@@ -2,6 +2,8 @@
 # use_estimator / gain_scale come from the scenario.
 /**/controller:                    # any namespace (f16-sil --namespace)
   ros__parameters:
+    autostart: true                # managed node: configure + activate itself (f16-sil passes false and
+    #                                drives configure / activate, the plant last: f16_bringup.lifecycle)
     use_sim_time: true
     require_pilot: true
     # max_age_s (s): an input older than this at a tick puts the law in failsafe hold; default

@@ -2,6 +2,8 @@
 # and faults come from the scenario node at start-up (parameter service); these are the defaults.
 /**/plant:                    # any namespace (f16-sil --namespace)
   ros__parameters:
+    autostart: true                # managed node: configure + activate itself (f16-sil passes false and
+    #                                drives configure / activate, the plant last: f16_bringup.lifecycle)
     use_sim_time: false            # the plant owns /clock
     mode: lockstep                 # lockstep | realtime
     frame_s: 0.01                  # control frame (s) = the controller's period

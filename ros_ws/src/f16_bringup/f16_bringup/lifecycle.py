@@ -1,0 +1,88 @@
+"""Bring-up of the graph's managed (lifecycle) nodes (issue 12, item 8): every node configured,
+then activated in ``ACTIVATION_ORDER``, the plant last, so the flight starts only when every node
+that takes part is active. ``f16-sil`` drives the nodes' ``change_state`` services
+(``LifecycleBringup``, polled from its own loop); the in-process graph calls the transitions
+directly (``bring_up``). The plant still waits for its subscribers to have matched
+(``ready_subscriptions``) before the first frame: lifecycle states say a node is ready, not that
+DDS has paired its endpoints."""
+
+from __future__ import annotations
+
+import time
+
+from lifecycle_msgs.msg import Transition
+from lifecycle_msgs.srv import ChangeState
+from rclpy.lifecycle import TransitionCallbackReturn
+
+ACTIVATION_ORDER = ("recorder", "scenario", "controller", "estimator", "plant")
+
+
+class BringupError(RuntimeError):
+    """A node refused a transition (its reason is in its log) or did not answer in time."""
+
+
+def ordered(names) -> list[str]:
+    """``names`` in ``ACTIVATION_ORDER`` (unknown names before the plant, in the given order)."""
+    known = [n for n in ACTIVATION_ORDER if n in names and n != "plant"]
+    other = [n for n in names if n not in ACTIVATION_ORDER]
+    return known + other + (["plant"] if "plant" in names else [])
+
+
+def bring_up(nodes: dict) -> None:
+    """Configure every node of ``nodes`` ({name: ManagedNode}, one process), then activate them in
+    order. A failed configure raises ``BringupError`` with the node's reason."""
+    for name, node in nodes.items():
+        if node.trigger_configure() != TransitionCallbackReturn.SUCCESS:
+            raise BringupError(f"{name} refused to configure: {node.start_error or 'no reason given'}")
+    for name in ordered(nodes):
+        if nodes[name].trigger_activate() != TransitionCallbackReturn.SUCCESS:
+            raise BringupError(f"{name} refused to activate")
+
+
+class LifecycleBringup:
+    """The same bring-up over the nodes' ``<namespace>/<node>/change_state`` services, from the
+    launcher's monitor node. ``poll()`` advances it without blocking and returns True once the
+    plant is active; ``BringupError`` when a node refuses or ``timeout_s`` (wall s) passes without
+    an answer."""
+
+    def __init__(self, node, names, timeout_s: float = 60.0):
+        self.node, self.steps, self.timeout_s = node, [], timeout_s
+        ns = node.get_namespace().rstrip("/")
+        self.clients = {n: node.create_client(ChangeState, f"{ns}/{n}/change_state") for n in names}
+        self.steps = [("configure", n) for n in names] + [("activate", n) for n in ordered(names)]
+        self.pending: dict[str, object] = {}
+        self.phase_started, self.done = time.monotonic(), False
+
+    def _send(self, transition: str, name: str):
+        t = Transition(id=Transition.TRANSITION_CONFIGURE if transition == "configure"
+                       else Transition.TRANSITION_ACTIVATE)
+        return self.clients[name].call_async(ChangeState.Request(transition=t))
+
+    def poll(self) -> bool:
+        if self.done:
+            return True
+        if time.monotonic() - self.phase_started > self.timeout_s:
+            what = ", ".join(self.pending) or (" ".join(self.steps[0][::-1]) if self.steps else "")
+            raise BringupError(f"no lifecycle answer in {self.timeout_s:.0f} s from {what}")
+        for key, fut in list(self.pending.items()):
+            if fut.done():
+                if not fut.result().success:
+                    transition, name = key.split(":")
+                    raise BringupError(f"{name} refused to {transition}")
+                del self.pending[key]
+                self.phase_started = time.monotonic()
+        if self.pending:
+            return False
+        # every configure goes out at once; the activations one after the other, in order
+        while self.steps:
+            transition, name = self.steps[0]
+            if not self.clients[name].service_is_ready():
+                return False
+            if transition == "activate" and any(k.startswith("configure:") for k in self.pending):
+                return False
+            self.pending[f"{transition}:{name}"] = self._send(transition, name)
+            self.steps.pop(0)
+            if transition == "activate":
+                return False
+        self.done = not self.pending
+        return self.done
