@@ -94,3 +94,19 @@ def test_deactivating_a_loop_node_holds_sim_time_and_the_flight_keeps_its_bits(t
     assert len(sig["t_s"]) == 1600
     for k in ("nz_g", "elevator_cmd_rad", "alpha_used_rad", "throttle_cmd"):
         np.testing.assert_allclose(sig[k], r[k], rtol=1e-9, atol=0, err_msg=k)
+
+
+@pytest.mark.slow
+def test_f16_sil_reports_a_node_that_refuses_to_configure(tmp_path, domain_id):
+    """The launcher's bring-up over the change_state services: a controller whose configure
+    fails (gain_scale out of its declared range) ends the launch before the plant starts, and
+    the error names the node and the parameter; the plant never trimmed (no flight)."""
+    from f16_bringup.launcher import SilLaunch, fly
+
+    lc = SilLaunch("sil_default", tmp_path / "sil", domain_id=domain_id,
+                   params={"controller": {"gain_scale": 1000.0}})
+    res = fly(lc, progress=False, timeout_s=120)
+    assert "controller" in res["error"] and "gain_scale" in res["error"], res["error"]
+    assert res["exit"]["controller"] == 2
+    plant_log = (tmp_path / "sil" / "logs" / "plant.log").read_text()
+    assert "trimmed" not in plant_log, plant_log      # the flight never started
