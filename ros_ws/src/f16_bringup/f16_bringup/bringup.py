@@ -9,7 +9,8 @@ Per-flight parameters, on top of each node's parameter file (``ros_ws/params``):
   the estimator's settings; the scenario node's scenario;
 - from the flight: the plant's mode, the recorder's bag directory, the count and timing files
   under the output directory (when there is one); without a recorder the plant starts when the
-  three flight-computer nodes have subscribed;
+  three flight-computer nodes have subscribed; in real-time mode the recorder's nice increment
+  and every node's CPUs (``realtime_cpus``);
 - the caller's overrides, last.
 """
 
@@ -26,6 +27,19 @@ from f16_plant.topic_contract import SENSOR_TOPICS
 from pydantic import Field
 
 REALTIME_RECORDER_NICE = 10    # real-time mode: the recorder (not in the loop) yields the CPU to the loop
+
+
+def realtime_cpus(names, available: set[int] | None = None) -> dict[str, str]:
+    """Real-time mode's CPU placement (``cpu_affinity`` per node), with two or more CPUs: the
+    plant and the recorder on the first, the flight computer's nodes on the others, so the
+    plant's frame (simulate, publish the sensors, tick) is not pre-empted by the nodes its
+    messages wake. Measured on 2 cores, sil_default: control period p99 11.8-12.1 ms against
+    13.8-14.3 ms unpinned (README). One CPU: no pinning."""
+    cpus = sorted(os.sched_getaffinity(0) if available is None else available)
+    if len(cpus) < 2:
+        return {}
+    first, rest = str(cpus[0]), ",".join(str(c) for c in cpus[1:])
+    return {n: first if n in ("plant", "recorder") else rest for n in names}
 UNRECORDED_READY = ",".join(["/plant/frame:estimator+controller+scenario"]
                             + [f"{t.name}:estimator+controller" for t in SENSOR_TOPICS])
 
@@ -119,6 +133,9 @@ def plan(scenario: str | Path, out_dir: str | Path | None = None, *, mode: str =
     over["plant"]["mode"] = mode
     if record and mode == "realtime":
         over["recorder"]["cpu_nice"] = REALTIME_RECORDER_NICE
+    if mode == "realtime":
+        for n, cpus in realtime_cpus(specs).items():
+            over[n]["cpu_affinity"] = cpus
     if sensor_qos not in ("reliable", "best_effort"):
         raise InputError(f"sensor QoS {sensor_qos!r}: expected reliable or best_effort")
     if sensor_qos == "best_effort" and mode != "realtime":

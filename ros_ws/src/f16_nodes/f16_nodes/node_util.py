@@ -180,6 +180,27 @@ class WallTiming:
         return timing_stats(self.ticks, self.latencies_s)
 
 
+def pin_process(cpus: str) -> None:
+    """Run every thread of this process (DDS's too; later ones inherit it) on the CPUs ``cpus``
+    lists ("0", "1,2"; empty: leave it). ``NodeStartError`` for a CPU this process may not use."""
+    if not cpus.strip():
+        return
+    try:
+        want = {int(c) for c in cpus.split(",")}
+    except ValueError:
+        raise NodeStartError(f"parameter cpu_affinity must be CPU numbers like '0' or '1,2', "
+                             f"got {cpus!r}") from None
+    allowed = os.sched_getaffinity(0)
+    if not want <= allowed:
+        raise NodeStartError(f"parameter cpu_affinity {cpus!r}: CPU(s) {sorted(want - allowed)} not "
+                             f"available (this process may use {sorted(allowed)})")
+    for tid in os.listdir("/proc/self/task"):
+        try:
+            os.sched_setaffinity(int(tid), want)
+        except OSError:          # a thread that ended meanwhile
+            pass
+
+
 class ManagedNode(LifecycleNode):
     """A managed (lifecycle) node of the flight graph (issue 12, item 8). ``configure_node()``
     (the subclass's set-up: parameters, files, publishers, subscriptions, timers) runs in the
@@ -224,6 +245,8 @@ class ManagedNode(LifecycleNode):
     def on_configure(self, state: LifecycleState) -> TransitionCallbackReturn:
         self._created = []
         try:
+            pin_process(declare(self, "cpu_affinity", "", "CPUs this process runs on, e.g. '0' or '1,2' "
+                                "(empty: any; f16-sil sets them in real-time mode)"))
             self.configure_node()
             check_overrides(self)
         except (NodeStartError, InvalidParameterTypeException, InvalidParameterValueException) as e:

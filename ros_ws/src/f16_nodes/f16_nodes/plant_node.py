@@ -152,12 +152,12 @@ class PlantNode(CountingNode):
                 self.finished = True     # main() exits after this callback, nothing raised through rclpy
             return
         self.tick_ns = self._ns(sim.t_s)
-        self.pub(TRUTH, typed(msg_class(TRUTH), self.tick_ns, TRUTH_NAMES, [*sim.y, *sim.x], EARTH_FRAME))
-        self.pub(TRUTH_ODOM, odometry(self.tick_ns, sim.x))
         m = frame_tick(self.tick_ns, self.link.delivered)   # per topic: last stamp released, count
-        self.pub(FRAME, m)
+        self.pub(FRAME, m)                 # first: the loop's nodes start on it; the truth is for the log
         self.tick_msg, self.tick_resent = m, 0.0
         self.tick_wall = self.timing.tick()
+        self.pub(TRUTH, typed(msg_class(TRUTH), self.tick_ns, TRUTH_NAMES, [*sim.y, *sim.x], EARTH_FRAME))
+        self.pub(TRUTH_ODOM, odometry(self.tick_ns, sim.x))
 
     def _advance_frame(self) -> None:
         for ns, cmd in self.cmds.due(self.tick_ns):  # by the frame they answer

@@ -4,6 +4,7 @@
   ros__parameters:
     autostart: true                # managed node: configure + activate itself (f16-sil passes false and
     #                                drives configure / activate, the plant last: f16_bringup.lifecycle)
+    cpu_affinity: ""               # CPUs of the process, e.g. "0" (empty: any; f16-sil pins in real-time mode)
     use_sim_time: true
     require_pilot: true
     # max_age_s (s): an input older than this at a tick puts the law in failsafe hold; default

@@ -4,6 +4,7 @@
   ros__parameters:
     autostart: true                # managed node: configure + activate itself (f16-sil passes false and
     #                                drives configure / activate, the plant last: f16_bringup.lifecycle)
+    cpu_affinity: ""               # CPUs of the process, e.g. "0" (empty: any; f16-sil pins in real-time mode)
     use_sim_time: false            # the plant owns /clock
     mode: lockstep                 # lockstep | realtime
     frame_s: 0.01                  # control frame (s) = the controller's period
