@@ -2,7 +2,8 @@
 graph (with and without the recorder) and of the in-process graph, the CPU each process spends
 per frame; in real-time mode the control-period jitter and the frame-tick-to-command latency
 (median, p99), the failsafe frames and dropped commands, and the Nz difference to the lockstep
-flight. Prints figures, asserts
+flight, with the real-time CPU placement and without it; every graph as a ratio to the offline
+runner measured in the same run. Prints figures, asserts
 nothing.  Run: .venv/bin/python bench/bench_ros_graph.py [--scenario NAME] [--repeat N]"""
 
 from __future__ import annotations
@@ -12,6 +13,7 @@ import json
 import os
 import random
 import tempfile
+import time
 from pathlib import Path
 
 import numpy as np
@@ -28,7 +30,7 @@ def _cpu_s(pid: int) -> float:
     return (int(f[11]) + int(f[12])) / os.sysconf("SC_CLK_TCK")
 
 
-def multi(scenario: str, mode: str, record: bool) -> dict:
+def multi(scenario: str, mode: str, record: bool, params: dict | None = None) -> dict:
     """One flight through the launcher; also the CPU each node used between the flight's first
     sim second and its end (s)."""
     first, last = {}, {}
@@ -43,7 +45,8 @@ def multi(scenario: str, mode: str, record: bool) -> dict:
             first.update(last)
 
     with tempfile.TemporaryDirectory() as d:
-        lc = SilLaunch(scenario, Path(d) / "sil", domain_id=random.randint(1, 101), mode=mode, record=record)
+        lc = SilLaunch(scenario, Path(d) / "sil", domain_id=random.randint(1, 101), mode=mode, record=record,
+                       params=params)
         res = fly(lc, progress=False, hook=hook)
         if res["error"]:
             raise RuntimeError(res["error"])
@@ -90,21 +93,48 @@ def main() -> None:
     for n, c in sorted(cpu_rows.items(), key=lambda kv: -kv[1]):
         print(f"| {n} | {1e3 * c / frames:.2f} |")
     print(f"| all | {1e3 * sum(cpu_rows.values()) / frames:.2f} |")
-    rt = multi(a.scenario, "realtime", True)
-    print("\nreal-time mode, multi-process with recorder (wall clock):")
-    print(
-        f"  frame interval: median {1e3 * rt['frame_interval_median_s']:.2f} ms, p99 "
-        f"{1e3 * rt['frame_interval_p99_s']:.2f} ms, max {1e3 * rt['frame_interval_max_s']:.1f} ms"
-    )
-    print(
-        f"  frame tick -> command received: median {1e3 * rt['command_latency_median_s']:.2f} ms, p99 "
-        f"{1e3 * rt['command_latency_p99_s']:.2f} ms, max {1e3 * rt['command_latency_max_s']:.1f} ms"
-    )
-    n = min(len(rt["sig"]["t_s"]), len(lock_sig["t_s"]))
-    print(f"  failsafe frames {int(np.nansum(rt['sig']['failsafe']))}, commands applied "
-          f"{rt['applied_commands']}, dropped {rt['dropped_commands']}; max |Nz - Nz of the lockstep flight| "
-          f"{np.max(np.abs(rt['sig']['nz_g'][:n] - lock_sig['nz_g'][:n])):.4f} g over {n} frames")
+    from f16_bringup.bringup import realtime_cpus
+    from f16_sim.runner import run
 
+    offline = {}
+    run(load_scenario(a.scenario))                    # warm: numba's cache, the schedule
+    for compiled in (True, False):
+        w = []
+        for _ in range(a.repeat):
+            t0 = time.perf_counter()
+            run(load_scenario(a.scenario), compiled=compiled)
+            w.append(time.perf_counter() - t0)
+        offline[compiled] = T / np.median(w)
+    print(f"\noffline runner, same run: {offline[True]:.0f}x real time compiled, "
+          f"{offline[False]:.0f}x Python")
+    print("| graph | real-time factor | ratio to the offline runner (compiled / Python) |\n|---|---|---|")
+    for name, m, _ in rows:
+        print(f"| {name} | {m:.2f} | {m / offline[True]:.4f} / {m / offline[False]:.3f} |")
+    unpinned = {n: {"cpu_affinity": ""} for n in realtime_cpus(("plant", "estimator", "controller",
+                                                                 "scenario", "recorder"))}
+    print("\nreal-time mode, multi-process with recorder (wall clock), pinned (the default: plant + recorder "
+          "on one CPU, the loop's nodes on the others) and unpinned, alternating:")
+    print("| run | frame period median / p99 / max (ms) | tick -> command median / p99 / max (ms) | failsafe "
+          "frames | applied / dropped | max abs(Nz - lockstep Nz) (g) |\n|---|---|---|---|---|---|")
+    p99 = {"pinned": [], "unpinned": []}
+    for k in range(a.repeat):
+        for label, params in (("pinned", None), ("unpinned", unpinned)):
+            if label == "unpinned" and not params:
+                continue                                 # one CPU: nothing is pinned anyway
+            rt = multi(a.scenario, "realtime", True, params)
+            n = min(len(rt["sig"]["t_s"]), len(lock_sig["t_s"]))
+            p99[label].append((rt["frame_interval_p99_s"], rt["command_latency_p99_s"]))
+            print(f"| {label} {k + 1} | {1e3 * rt['frame_interval_median_s']:.2f} / "
+                  f"{1e3 * rt['frame_interval_p99_s']:.2f} / {1e3 * rt['frame_interval_max_s']:.1f} | "
+                  f"{1e3 * rt['command_latency_median_s']:.2f} / {1e3 * rt['command_latency_p99_s']:.2f} / "
+                  f"{1e3 * rt['command_latency_max_s']:.1f} | {int(np.nansum(rt['sig']['failsafe']))} | "
+                  f"{rt['applied_commands']} / {rt['dropped_commands']} | "
+                  f"{np.max(np.abs(rt['sig']['nz_g'][:n] - lock_sig['nz_g'][:n])):.4f} |")
+    for label, v in p99.items():
+        if v:
+            per, lat = np.median(np.array(v), axis=0)
+            print(f"{label}: median over runs of the p99s: period {1e3 * per:.2f} ms (target 12), tick -> "
+                  f"command {1e3 * lat:.2f} ms (target 5)")
 
 if __name__ == "__main__":
     main()

@@ -337,6 +337,9 @@ def parser() -> argparse.ArgumentParser:
     )
     ap.add_argument("--schedule", type=Path, default=None, help="gain schedule YAML for the controller")
     ap.add_argument("--no-record", action="store_true", help="no recorder, no bag, no report (for timing)")
+    ap.add_argument("--no-pin", action="store_true",
+                    help="real-time mode: leave every node on any CPU (default: the plant and the recorder "
+                    "on one CPU, the flight computer's nodes on the others)")
     ap.add_argument(
         "--timeout-s", type=float, default=900.0, help="wall-time limit of the flight (default: %(default)s)"
     )
@@ -367,6 +370,13 @@ def main(argv: list[str] | None = None) -> int:
         sc = load_scenario(args.scenario)
         _preflight(sc, args.schedule)
         params = {"controller": {"schedule_file": str(args.schedule.resolve())}} if args.schedule else {}
+        if args.no_pin:
+            from f16_bringup.bringup import realtime_cpus
+
+            nodes = ["plant", "estimator", "controller", "scenario"]
+            nodes += [] if args.no_record else ["recorder"]
+            for n in realtime_cpus(nodes):
+                params.setdefault(n, {})["cpu_affinity"] = ""
         launch = SilLaunch(
             args.scenario,
             args.out or Path("out/sil") / sc.name,
