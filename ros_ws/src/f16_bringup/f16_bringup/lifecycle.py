@@ -45,7 +45,7 @@ class LifecycleBringup:
     plant is active; ``BringupError`` when a node refuses or ``timeout_s`` (wall s) passes without
     an answer."""
 
-    def __init__(self, node, names, timeout_s: float = 60.0):
+    def __init__(self, node, names, timeout_s: float = 300.0):   # a cold start compiles numba kernels
         self.node, self.steps, self.timeout_s = node, [], timeout_s
         ns = node.get_namespace().rstrip("/")
         self.clients = {n: node.create_client(ChangeState, f"{ns}/{n}/change_state") for n in names}
