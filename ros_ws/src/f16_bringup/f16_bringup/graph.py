@@ -88,6 +88,7 @@ class InProcessGraph:
         try:
             while self.ctx.ok() and not self._stop_rec:
                 self.rec_executor.spin_once(timeout_sec=0.05)
+                self.nodes["recorder"].drain()
         except Exception:  # context shut down under the thread
             pass
 

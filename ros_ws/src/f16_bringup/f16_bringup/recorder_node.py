@@ -128,6 +128,24 @@ class RecorderNode(ManagedNode):
         pkg, _, name = type_name.split("/")
         return getattr(importlib.import_module(f"{pkg}.msg"), name)
 
+    def drain(self) -> int:
+        """Take every message queued on every subscription now (serialized, with its DDS info),
+        as the executor's callbacks would, one by one: the executor rebuilds its wait set for
+        each callback, about 120 us per message here against 10 us for ``_take`` itself, so
+        ``main`` calls this after each spin. Returns the number taken."""
+        if not self.active:
+            return 0
+        n = 0
+        for topic, sub in list(self.subs.items()):
+            while sub is not None:
+                with sub.handle:
+                    got = sub.handle.take_message(sub.msg_type, True)
+                if got is None:
+                    break
+                self._take(topic, got[0], got[1])
+                n += 1
+        return n
+
     def _take(self, topic: str, data: bytes, info: dict) -> None:
         if not self.active:
             return
