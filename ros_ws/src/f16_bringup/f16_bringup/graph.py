@@ -87,8 +87,9 @@ class InProcessGraph:
     def _spin_rec(self) -> None:
         try:
             while self.ctx.ok() and not self._stop_rec:
-                self.rec_executor.spin_once(timeout_sec=0.05)
+                self.rec_executor.spin_once(timeout_sec=0.0)
                 self.nodes["recorder"].drain()
+                time.sleep(RecorderNode.DRAIN_PERIOD_S)
         except Exception:  # context shut down under the thread
             pass
 

@@ -49,6 +49,7 @@ class RecorderNode(ManagedNode):
     node is active (a deactivated recorder pauses); the bag is closed when the node closes."""
 
     EXECUTOR = "single"  # message-info callbacks (source timestamps): not in the EventsExecutor
+    DRAIN_PERIOD_S = 0.005   # wall s between two drains: the recorder polls, it is not in the loop
 
     def __init__(self, **kw):
         self.writer, self.counts_file = None, ""
@@ -130,9 +131,11 @@ class RecorderNode(ManagedNode):
 
     def drain(self) -> int:
         """Take every message queued on every subscription now (serialized, with its DDS info),
-        as the executor's callbacks would, one by one: the executor rebuilds its wait set for
-        each callback, about 120 us per message here against 10 us for ``_take`` itself, so
-        ``main`` calls this after each spin. Returns the number taken."""
+        as the executor's callbacks would one by one: the executor rebuilds its wait set for
+        each callback, about 120 us per message here against 10 us for ``_take`` itself, and it
+        wakes for every message. So ``main`` polls: a non-blocking spin (timers, services), this,
+        then ``DRAIN_PERIOD_S`` of sleep; the DDS queues (depth 1000) hold what arrives meanwhile.
+        Returns the number taken."""
         if not self.active:
             return 0
         n = 0

@@ -473,11 +473,14 @@ def main(node_cls, args=None) -> int:
             getattr(node_cls, "EXECUTOR", None) or os.environ.get("F16_ROS_EXECUTOR", "events")
         )
         ex.add_node(node)
-        drain = getattr(node, "drain", None)     # a node that takes its queued messages itself
+        drain = getattr(node, "drain", None)     # a node that takes its queued messages itself:
         while rclpy.ok() and not getattr(node, "finished", False):  # (EventsExecutor.spin(): none served)
-            ex.spin_once(timeout_sec=0.1)
-            if drain is not None:
+            if drain is None:
+                ex.spin_once(timeout_sec=0.1)
+            else:                                # it polls (timers, services, then its queues)
+                ex.spin_once(timeout_sec=0.0)
                 drain()
+                time.sleep(node.DRAIN_PERIOD_S)
         if node.start_error:
             raise NodeStartError(node.start_error)
     except (NodeStartError, InvalidParameterTypeException, InvalidParameterValueException) as e:
