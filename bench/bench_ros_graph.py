@@ -30,7 +30,7 @@ def _cpu_s(pid: int) -> float:
     return (int(f[11]) + int(f[12])) / os.sysconf("SC_CLK_TCK")
 
 
-def multi(scenario: str, mode: str, record: bool, params: dict | None = None) -> dict:
+def multi(scenario: str, mode: str, record: bool, pin: bool = True) -> dict:
     """One flight through the launcher; also the CPU each node used between the flight's first
     sim second and its end (s)."""
     first, last = {}, {}
@@ -46,7 +46,7 @@ def multi(scenario: str, mode: str, record: bool, params: dict | None = None) ->
 
     with tempfile.TemporaryDirectory() as d:
         lc = SilLaunch(scenario, Path(d) / "sil", domain_id=random.randint(1, 101), mode=mode, record=record,
-                       params=params)
+                       pin=pin)
         res = fly(lc, progress=False, hook=hook)
         if res["error"]:
             raise RuntimeError(res["error"])
@@ -110,18 +110,17 @@ def main() -> None:
     print("| graph | real-time factor | ratio to the offline runner (compiled / Python) |\n|---|---|---|")
     for name, m, _ in rows:
         print(f"| {name} | {m:.2f} | {m / offline[True]:.4f} / {m / offline[False]:.3f} |")
-    unpinned = {n: {"cpu_affinity": ""} for n in realtime_cpus(("plant", "estimator", "controller",
-                                                                 "scenario", "recorder"))}
+    can_pin = bool(realtime_cpus(("plant",)))         # one CPU: nothing is pinned anyway
     print("\nreal-time mode, multi-process with recorder (wall clock), pinned (the default: plant + recorder "
           "on one CPU, the loop's nodes on the others) and unpinned, alternating:")
     print("| run | frame period median / p99 / max (ms) | tick -> command median / p99 / max (ms) | failsafe "
           "frames | applied / dropped | max abs(Nz - lockstep Nz) (g) |\n|---|---|---|---|---|---|")
     p99 = {"pinned": [], "unpinned": []}
     for k in range(a.repeat):
-        for label, params in (("pinned", None), ("unpinned", unpinned)):
-            if label == "unpinned" and not params:
-                continue                                 # one CPU: nothing is pinned anyway
-            rt = multi(a.scenario, "realtime", True, params)
+        for label, pin in (("pinned", True), ("unpinned", False)):
+            if label == "unpinned" and not can_pin:
+                continue
+            rt = multi(a.scenario, "realtime", True, pin)
             n = min(len(rt["sig"]["t_s"]), len(lock_sig["t_s"]))
             p99[label].append((rt["frame_interval_p99_s"], rt["command_latency_p99_s"]))
             print(f"| {label} {k + 1} | {1e3 * rt['frame_interval_median_s']:.2f} / "

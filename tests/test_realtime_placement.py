@@ -25,10 +25,11 @@ def test_the_plant_and_the_recorder_share_one_cpu_the_loop_nodes_the_rest():
     assert realtime_cpus(NAMES, {3}) == {}                      # one CPU: nothing to separate
 
 
-def test_only_real_time_flights_are_pinned(tmp_path):
+def test_only_real_time_flights_are_pinned_unless_asked_not_to(tmp_path):
     rt = plan("sil_default", tmp_path, mode="realtime")
     ls = plan("sil_default", tmp_path, mode="lockstep")
-    assert all("cpu_affinity" not in s.overrides for s in ls.values())
+    free = plan("sil_default", tmp_path, mode="realtime", pin=False)        # f16-sil --no-pin
+    assert all("cpu_affinity" not in s.overrides for s in (*ls.values(), *free.values()))
     if len(os.sched_getaffinity(0)) >= 2:
         assert {n: s.overrides["cpu_affinity"] for n, s in rt.items()} == realtime_cpus(rt)
 

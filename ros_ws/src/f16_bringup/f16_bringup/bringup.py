@@ -111,11 +111,12 @@ def load_bringup(path: str | Path) -> dict[str, NodeSpec]:
 
 def plan(scenario: str | Path, out_dir: str | Path | None = None, *, mode: str = "lockstep",
          record: bool = True, bringup: str | Path | None = None, params: dict | None = None,
-         sensor_qos: str = "reliable") -> dict[str, NodeSpec]:
+         sensor_qos: str = "reliable", pin: bool = True) -> dict[str, NodeSpec]:
     """The nodes of one flight in start order, with their per-flight parameters (module
     docstring). ``out_dir`` None: no count, timing or bag files (the recorder then needs its
     ``bag_dir`` in ``params``). ``sensor_qos`` best_effort (the sensor-data profile on the
-    /sensors/* streams) is for real-time mode only: lockstep needs every sample."""
+    /sensors/* streams) is for real-time mode only: lockstep needs every sample. ``pin`` False:
+    real-time mode without the CPU placement (``realtime_cpus``)."""
     from f16_nodes.scenario_node import graph_settings
     from f16_sim.scenario import load_scenario
 
@@ -133,7 +134,7 @@ def plan(scenario: str | Path, out_dir: str | Path | None = None, *, mode: str =
     over["plant"]["mode"] = mode
     if record and mode == "realtime":
         over["recorder"]["cpu_nice"] = REALTIME_RECORDER_NICE
-    if mode == "realtime":
+    if mode == "realtime" and pin:
         for n, cpus in realtime_cpus(specs).items():
             over[n]["cpu_affinity"] = cpus
     if sensor_qos not in ("reliable", "best_effort"):

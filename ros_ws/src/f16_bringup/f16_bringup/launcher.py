@@ -66,6 +66,7 @@ class SilLaunch:
         params: dict | None = None,
         namespace: str = "",
         sensor_qos: str = "reliable",
+        pin: bool = True,
     ):
         self.scenario, self.out = scenario, Path(out_dir)
         self.namespace = check_namespace(namespace)
@@ -73,7 +74,7 @@ class SilLaunch:
         if not 1 <= self.domain_id <= 101:
             raise ValueError(f"domain ID must be in 1..101, got {self.domain_id}")
         self.specs = plan(scenario, self.out, mode=mode, record=record, bringup=bringup, params=params,
-                          sensor_qos=sensor_qos)
+                          sensor_qos=sensor_qos, pin=pin)
         self.bag = self.out / "bag"
         self.params = {n: dict(spec.overrides) for n, spec in self.specs.items()}
         from f16_nodes.node_util import network_safe_env
@@ -265,10 +266,7 @@ def fly(launch: SilLaunch, *, timeout_s: float = 900.0, progress: bool = True, h
             try:
                 bringup.poll()
             except BringupError as e:
-                error = str(e)
-                for n in launch.specs:
-                    if n in str(e):
-                        error += f":\n{launch.log_tail(n)}"
+                error = f"{e}:\n{launch.log_tail(e.node)}" if e.node in launch.specs else str(e)
                 break
             if mon.duration_s is not None and bar.total is None:
                 bar.total = mon.duration_s
@@ -370,13 +368,6 @@ def main(argv: list[str] | None = None) -> int:
         sc = load_scenario(args.scenario)
         _preflight(sc, args.schedule)
         params = {"controller": {"schedule_file": str(args.schedule.resolve())}} if args.schedule else {}
-        if args.no_pin:
-            from f16_bringup.bringup import realtime_cpus
-
-            nodes = ["plant", "estimator", "controller", "scenario"]
-            nodes += [] if args.no_record else ["recorder"]
-            for n in realtime_cpus(nodes):
-                params.setdefault(n, {})["cpu_affinity"] = ""
         launch = SilLaunch(
             args.scenario,
             args.out or Path("out/sil") / sc.name,
@@ -387,6 +378,7 @@ def main(argv: list[str] | None = None) -> int:
             params=params,
             namespace=args.namespace,
             sensor_qos=args.sensor_qos,
+            pin=not args.no_pin,
         )
     except (ScenarioError, ValueError) as e:
         print(f"f16-sil: {e}", file=sys.stderr)

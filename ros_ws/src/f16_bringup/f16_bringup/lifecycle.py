@@ -18,7 +18,11 @@ ACTIVATION_ORDER = ("recorder", "scenario", "controller", "estimator", "plant")
 
 
 class BringupError(RuntimeError):
-    """A node refused a transition (its reason is in its log) or did not answer in time."""
+    """A node (``node``) refused a transition (its reason is in its log) or did not answer in time."""
+
+    def __init__(self, node: str, message: str):
+        super().__init__(message)
+        self.node = node
 
 
 def ordered(names) -> list[str]:
@@ -33,10 +37,10 @@ def bring_up(nodes: dict) -> None:
     order. A failed configure raises ``BringupError`` with the node's reason."""
     for name, node in nodes.items():
         if node.trigger_configure() != TransitionCallbackReturn.SUCCESS:
-            raise BringupError(f"{name} refused to configure: {node.start_error or 'no reason given'}")
+            raise BringupError(name, f"{name} refused to configure: {node.start_error or 'no reason given'}")
     for name in ordered(nodes):
         if nodes[name].trigger_activate() != TransitionCallbackReturn.SUCCESS:
-            raise BringupError(f"{name} refused to activate")
+            raise BringupError(name, f"{name} refused to activate")
 
 
 class LifecycleBringup:
@@ -46,7 +50,7 @@ class LifecycleBringup:
     an answer."""
 
     def __init__(self, node, names, timeout_s: float = 300.0):   # a cold start compiles numba kernels
-        self.node, self.steps, self.timeout_s = node, [], timeout_s
+        self.node, self.timeout_s = node, timeout_s
         ns = node.get_namespace().rstrip("/")
         self.clients = {n: node.create_client(ChangeState, f"{ns}/{n}/change_state") for n in names}
         self.steps = [("configure", n) for n in names] + [("activate", n) for n in ordered(names)]
@@ -62,13 +66,14 @@ class LifecycleBringup:
         if self.done:
             return True
         if time.monotonic() - self.phase_started > self.timeout_s:
-            what = ", ".join(self.pending) or (" ".join(self.steps[0][::-1]) if self.steps else "")
-            raise BringupError(f"no lifecycle answer in {self.timeout_s:.0f} s from {what}")
+            waiting = [k.split(":")[1] for k in self.pending] or [s[1] for s in self.steps[:1]]
+            raise BringupError(waiting[0] if waiting else "",
+                               f"no lifecycle answer in {self.timeout_s:.0f} s from {', '.join(waiting)}")
         for key, fut in list(self.pending.items()):
             if fut.done():
                 if not fut.result().success:
                     transition, name = key.split(":")
-                    raise BringupError(f"{name} refused to {transition}")
+                    raise BringupError(name, f"{name} refused to {transition}")
                 del self.pending[key]
                 self.phase_started = time.monotonic()
         if self.pending:

@@ -19,7 +19,10 @@ from rclpy.exceptions import InvalidParameterTypeException, InvalidParameterValu
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.lifecycle import LifecycleNode, LifecycleState, TransitionCallbackReturn
 from rclpy.node import Node
+from rclpy.publisher import Publisher
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.subscription import Subscription
+from rclpy.timer import Timer
 
 from f16_nodes.topics import FRAME, TRIM, msg_class, ns_of, values_of
 
@@ -277,9 +280,12 @@ class ManagedNode(LifecycleNode):
 
     def _destroy_created(self) -> None:
         for e in reversed(self._created or []):
-            kind = type(e).__name__
-            {"Publisher": self.destroy_publisher, "Subscription": self.destroy_subscription,
-             "Timer": self.destroy_timer}.get(kind, lambda _e: None)(e)
+            if isinstance(e, Publisher):
+                self.destroy_publisher(e)
+            elif isinstance(e, Subscription):
+                self.destroy_subscription(e)
+            elif isinstance(e, Timer):
+                self.destroy_timer(e)
         self._created = None
 
     def lifecycle_state(self) -> str:
