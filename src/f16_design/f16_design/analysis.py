@@ -11,6 +11,7 @@ closed, L_i = -K_i G_i / (1 + L_u + K_i G_i).
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 
@@ -122,13 +123,23 @@ class PointAnalysis:
     command_path_eigenvalues: np.ndarray = field(default_factory=lambda: np.zeros(0, complex))
 
 
+def _frozen(*mats) -> tuple[np.ndarray, ...]:
+    out = tuple(np.array(m, dtype=float) for m in mats)
+    for m in out:
+        m.flags.writeable = False       # shared by every caller of the caches below
+    return out
+
+
 def _sensor_block(specs: dict[str, SensorSpec]):
-    blocks = [specs[name].matrices() for name in MEASUREMENTS]
-    a = scipy.linalg.block_diag(*[b[0] for b in blocks])
-    b = scipy.linalg.block_diag(*[b[1] for b in blocks])
-    c = scipy.linalg.block_diag(*[b[2] for b in blocks])
-    d = scipy.linalg.block_diag(*[b[3] for b in blocks])
-    return a, b, c, d
+    return _sensor_block_of(tuple(specs[name] for name in MEASUREMENTS))
+
+
+@functools.lru_cache(maxsize=16)
+def _sensor_block_of(specs: tuple[SensorSpec, ...]):
+    """The five sensor blocks side by side: the same for every candidate and point of a design
+    (cached: rebuilding it was a sixth of the candidate search)."""
+    blocks = [s.matrices() for s in specs]
+    return _frozen(*(scipy.linalg.block_diag(*[b[i] for b in blocks]) for i in range(4)))
 
 
 def plant_side(plant: PlantModel, st: AnalysisSettings) -> tuple[np.ndarray, ...]:
@@ -204,10 +215,11 @@ def loop_margins(l_jw: np.ndarray, w: np.ndarray) -> LoopMargins:
     return LoopMargins(gi[0], gi[1], gr[0], gr[1], pmin[0], pmin[1], dm, crossings)
 
 
+@functools.lru_cache(maxsize=16)
 def _pade_ss(tau: float, order: int):
     num, den = ct.pade(tau, order)
     sys = ct.tf2ss(num, den)
-    return tuple(np.asarray(m) for m in (sys.A, sys.B, sys.C, sys.D))
+    return _frozen(sys.A, sys.B, sys.C, sys.D)
 
 
 def closed_loop(plant: PlantModel, k: Controller, st: AnalysisSettings):

@@ -97,9 +97,9 @@ def test_reduced_seeded_sample_is_reproducible_and_meets_the_command_model_requi
             assert all(r.check.passed for r in p.requirements if r.group == g), (p.point, g)
 
 
-@pytest.mark.xfail(strict=True, reason="issue 11 open: 260 of 300 clearance points meet every requirement; "
-                   "margins miss at 16-26 (aft CG, 1-g trim alpha above 10 deg), zeta_sp above 1.3 at 7 "
-                   "(aft CG, low alpha), the speed mode at 3 (docs/clearance/clearance.md)")
+@pytest.mark.xfail(strict=True, reason="issue 11 open: 268 of 300 clearance points meet every requirement; "
+                   "margins miss at 13-20 (1-g trim alpha 10-15 deg), CAP at 5 and the speed mode at 3 "
+                   "(same region), zeta_sp above 1.3 at 2 (aft CG, low alpha); docs/clearance/clearance.md")
 def test_reduced_seeded_sample_meets_every_requirement(gs, cfg):
     st = dataclasses.replace(cfg.clearance, points=12)
     run = run_clearance(DEFAULT_SCHEDULE, cfg, st, jobs=1, progress=False)

@@ -2,6 +2,7 @@
 
 import math
 
+import numpy as np
 import pytest
 import yaml
 from f16_design.grid import DEFAULT_GRID, load_grid, trim_grid
@@ -18,7 +19,8 @@ def test_default_grid_loads():
     g = load_grid()
     assert g.altitude_m[0] == pytest.approx(1524.0) and g.altitude_m[-1] == pytest.approx(12192.0)
     assert g.mach[-1] == 0.6 and g.xcg == (0.25, 0.30, 0.35, 0.38) and g.weight_factor == (0.9, 1.05, 1.2)
-    assert len(g.points()) == 5 * 5 * 4 * 3
+    assert np.allclose(np.diff(g.altitude_m), 1524.0)           # 5 000 ft steps (issue 11)
+    assert len(g.points()) == 8 * 5 * 4 * 3
 
 
 def test_reduced_grid_trims_or_reports_every_point(tmp_path):

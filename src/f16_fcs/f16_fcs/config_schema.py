@@ -64,10 +64,15 @@ class ProtectionFile(Strict):
     alpha_onset_rad: float = Field(ge=0.0, le=math.radians(10.0))
 
 
+class LongitudinalFile(Strict):
+    speed_term_limit_g: float = Field(gt=0.0, le=1.0)
+
+
 class FcsFile(Strict):
     schema_version: Literal[1]
     rate_hz: float = Field(ge=20.0, le=1000.0)
     reschedule_s: float = Field(gt=0.0, le=10.0)
+    longitudinal: LongitudinalFile
     lateral: LateralFile
     protection: ProtectionFile
     autothrottle: AutothrottleFile

@@ -47,6 +47,7 @@ class FcsConfig:
     autothrottle: AutothrottleGains
     valid_ranges: dict[str, tuple[float, float]]
     protection: ProtectionSettings = ProtectionSettings()
+    speed_term_limit_g: float = math.inf       # f16_fcs.longitudinal.LongitudinalSettings (g)
 
     @property
     def dt_s(self) -> float:
@@ -64,7 +65,8 @@ def load_fcs_config(path: str | Path = DEFAULT_FCS) -> FcsConfig:
     ranges = {n: (r.low, r.high) for n, r in ((n, getattr(f.valid_ranges, n)) for n in INPUTS)}
     return FcsConfig(f.rate_hz, f.reschedule_s, LateralGains(**f.lateral.model_dump()),
                      AutothrottleGains(**f.autothrottle.model_dump()), ranges,
-                     ProtectionSettings(**f.protection.model_dump()))
+                     ProtectionSettings(**f.protection.model_dump()),
+                     f.longitudinal.speed_term_limit_g)
 
 
 @dataclass
@@ -111,8 +113,8 @@ class FlightControlSystem:
         self.cfg = config or load_fcs_config()
         self.schedule = schedule or load_schedule(DEFAULT_SCHEDULE)
         dt = self.cfg.dt_s
-        self.lon = LongitudinalLaw(self.schedule, LongitudinalSettings(dt, self.cfg.reschedule_s,
-                                                                        xcg, weight_factor))
+        self.lon = LongitudinalLaw(self.schedule, LongitudinalSettings(
+            dt, self.cfg.reschedule_s, xcg, weight_factor, self.cfg.speed_term_limit_g))
         params = nominal().with_weight_factor(weight_factor).with_xcg(xcg)
         self.protection = EnvelopeProtection(self.cfg.protection, params, weight_factor)
         self.lat = LateralSas(self.cfg.lateral, dt)

@@ -14,7 +14,9 @@ Each frame of ``dt_s`` (default 10 ms, 100 Hz):
    the target filter P(s) M(s) (``law_linear.target_filter_tf``, realised on its own and kept at
    the equilibrium of the command it flies when rescheduled: its coefficients depend on the
    command model only, so the target neither jumps nor drifts between cells) gives the
-   target n_t; e = dNz + c_V dV - n_t goes through W(s);
+   target n_t; e = dNz + sat(c_V dV) - n_t goes through W(s), the speed term bounded by
+   ``speed_term_limit_g`` (fcs.yaml): linear, as designed and cleared, for small speed changes;
+   after a large one (a 5 g pull bleeds 70-90 m/s) it costs at most that much Nz;
 4. u = u_ff - K_p (dy - x_r) - K_a d_a - K_d d_d - K_w x_w - u_I, elevator command
    = scheduled trim elevator + u, then position- and rate-limited like the actuator;
 5. the integral in velocity form, u_I += dt K_I(rho) w, so a gain change does not move the
@@ -44,6 +46,7 @@ class LongitudinalSettings:
     reschedule_s: float = 0.1
     xcg: float = 0.30
     weight_factor: float = 1.0
+    speed_term_limit_g: float = math.inf       # |c_V dV| in the tracked error at most this (g)
 
 
 class LongitudinalLaw:
@@ -124,7 +127,8 @@ class LongitudinalLaw:
         nc = np.array([n_c])
         g = self.gen.output(nc)
         u_ff, x_r, n_t = g[0], g[1:5], float(self.tgt.output(nc)[0])
-        e = dy[4] + self.c_v * dy[0] - n_t
+        lim_t = self.st.speed_term_limit_g
+        e = dy[4] + min(max(self.c_v * dy[0], -lim_t), lim_t) - n_t
         ev = np.array([e])
         w = float(self.w.output(ev)[0])
         u_fb = (-law.k_plant @ (dy[:4] - x_r) - law.k_elevator_dev * self.dev.x[0]

@@ -231,3 +231,28 @@ def test_a_reversed_validity_range_is_refused_by_name(tmp_path):
     p.write_text(DEFAULT_FCS.read_text().replace("vt_mps: [20.0, 400.0]", "vt_mps: [400.0, 20.0]"))
     with pytest.raises(InputError, match=r"valid_ranges\.vt_mps.*low 400\.0 must be below high 20\.0"):
         load_fcs_config(p)
+
+
+@pytest.mark.parametrize("limit_g", [0.02, math.inf])
+def test_the_speed_term_costs_at_most_its_bound(gs, limit_g):
+    """Issue 11: e = Nz + sat(c_V dV) - n_t. The measured speed held 25 and 35 m/s above the
+    reference (both beyond 0.02 g / |c_V| = 16.7 m/s) with everything else at trim: with the
+    bound the integral sees the same error in both flights, so the elevator commands differ by a
+    constant (the proportional speed feedback: drift below 1e-6 rad over 8 s, measured 2e-8);
+    without it the integral drifts apart at K_I |c_V| 10 m/s (W(0) = 1), 4.2e-3 rad over 8 s,
+    of which the elevator shows at least half (measured 74 %: the actuator and delay deviation
+    models, driven by the applied command, take the rest)."""
+    u = {}
+    for dv in (25.0, 35.0):
+        law, y0, f = law_and_engage(gs, reschedule_s=1e9, speed_term_limit_g=limit_g)
+        y = y0.copy()
+        y[0] += dv
+        u[dv] = np.array([law.step(y, 0.0) for _ in range(1000)])
+    assert not law.saturated
+    d = u[35.0] - u[25.0]
+    drift = abs(d[-1] - d[199])                            # from 2 s to 10 s
+    integral = law.law.k_integral * abs(law.c_v) * 10.0 * 8.0
+    if limit_g < 1.0:
+        assert drift < 1e-6
+    else:
+        assert 0.5 * integral <= drift <= integral

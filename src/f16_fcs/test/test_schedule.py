@@ -168,7 +168,7 @@ def test_missing_and_invalid_files(tmp_path):
 
 def test_the_shipped_schedule_loads_and_covers_the_envelope():
     gs = load_schedule(DEFAULT_SCHEDULE)
-    assert gs.grid_shape == (5, 5, 4, 3)
+    assert gs.grid_shape == (8, 5, 4, 3)
     assert gs.breakpoints["mach"][-1] == pytest.approx(0.6)
     designed = [p for p in gs.points if p["status"] == "designed"]
     assert len(designed) >= 100

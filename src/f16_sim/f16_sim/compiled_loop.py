@@ -58,7 +58,7 @@ PROGRESS_FRAMES = 500
  C_FPG, C_HAS_FORCE, C_SPEED_REF,
  C_LKP, C_LKPHI, C_LKR, C_LWO, C_LKBETA, C_LBANK, C_LQREF, C_LGSMAX, C_LLIMA, C_LLIMR,
  C_AKP, C_AKI, C_PALIM, C_PLEAD, C_PONSET, C_PGAIN, C_PNZMAX, C_PNZMIN, C_PMASS, C_PSW,
- C_XCG, C_WF, C_TWO, C_HAS_EST, C_TAU, C_CDISC, N_C) = range(51)
+ C_XCG, C_WF, C_TWO, C_HAS_EST, C_TAU, C_CDISC, C_CVLIM, N_C) = range(52)
 _INPUT_INDEX = np.array([IS[n] for n in INPUTS])
 _WIDTH = max(len(v) for v in CHANNEL_INDEX.values())
 _TOPIC_CH = np.array([np.pad(ix, (0, _WIDTH - len(ix)), constant_values=-1)     # each topic's channels,
@@ -298,7 +298,7 @@ def loop(s, c, plant, sens, hold, fcs, lon, lon_k, pilot, rec, est, flt, sched):
             g = lti_output(g_c, g_x, g_d, nc)
             u_ff, x_r = g[0], g[1:5]
             n_t = lti_output(t_c, t_x, t_d, nc)[0]
-            e = dy[4] + c[C_CV] * dy[0] - n_t
+            e = dy[4] + min(max(c[C_CV] * dy[0], -c[C_CVLIM]), c[C_CVLIM]) - n_t
             ev = np.array([e])
             w = lti_output(w_c, w_x, w_d, ev)[0]
             u_fb = (np.dot(-k_plant, dy[:4] - x_r) - c[C_KED] * d_x[0] - c[C_KDD] * d_x[1]
@@ -477,6 +477,7 @@ def fly(sim, fcs, hold, est, pilot: dict, rec: tuple, j: int, n_steps: int, warm
     c[C_WARM_NS], c[C_DT_NS], c[C_MAXAGE_NS] = warm_ns, dt_ns, round(MAX_INPUT_AGE_S * 1e9)
     c[C_DELAY], c[C_EXTRA], c[C_K0] = sim._delay, sim._extra, sens._k + 1
     c[C_RESCHED], c[C_CV] = lon.st.reschedule_s, lon.c_v
+    c[C_CVLIM] = lon.st.speed_term_limit_g
     c[C_GSCALE], c[C_FPG] = lon.gain_scale, lon.force_per_g
     c[C_DEMIN], c[C_DEMAX], c[C_DERATE] = lon.de_min, lon.de_max, lon.de_rate
     c[C_HAS_FORCE] = pilot["force"] is not None

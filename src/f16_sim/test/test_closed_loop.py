@@ -79,8 +79,8 @@ def test_5g_pullup(gs, name):
     assert np.sqrt(np.mean(hp[late] ** 2)) < 0.02 or oscillation_growth(nz[t > 5.0], 0.01) <= 1.2
 
 
-@pytest.mark.xfail(strict=True, reason="issue 11 open: 0.142 g (low qbar) and 0.146 g (high qbar) from 3 s "
-                   "after the release, against 0.05 g (the command path's release tail)")
+@pytest.mark.xfail(strict=True, reason="issue 11 open: 0.060 g (low qbar, 3 s after the release) and 0.112 g "
+                   "(high qbar, 8 s after) against 0.05 g (the command path's release tail)")
 @pytest.mark.parametrize("name", ["pullup_5g_low_qbar", "pullup_5g_high_qbar"])
 def test_5g_pullup_release_meets_the_requirement(gs, name):
     """Issue 11 item 5: Nz within 0.05 g of the command from 3 s after the release on."""
@@ -99,14 +99,10 @@ def test_off_nominal_cg_and_weight_fly_stable(gs, name):
     assert oscillation_growth(r["nz_g"], 0.01) <= 1.2
 
 
-HEAVY_5S = pytest.mark.xfail(strict=True, reason="issue 11 open: +20 % weight misses the 5-s error by "
-                             "0.019 g (measured -0.039 g; the command path's slow deficit)")
-
-
-@pytest.mark.parametrize("name", ["nz_step_aft_cg", pytest.param("nz_step_heavy", marks=HEAVY_5S)])
+@pytest.mark.parametrize("name", ["nz_step_aft_cg", "nz_step_heavy"])
 def test_off_nominal_step_error_at_5_s_meets_the_requirement(gs, name):
-    """Issue 11 item 7: |Nz - command| <= 0.02 g 5 s after a feasible step (aft CG measured
-    -0.005 g)."""
+    """Issue 11 item 7: |Nz - command| <= 0.02 g 5 s after a feasible step (measured: aft CG
+    -0.008 g, +20 % weight -0.003 g; the heavy one was -0.039 g on the 5-level altitude grid)."""
     m = step_metrics(run(load_scenario(name), gs), 1.0, 0.5)
     assert abs(m["error_at_5s_g"]) <= 0.02, m
 

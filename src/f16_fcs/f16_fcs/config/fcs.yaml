@@ -2,6 +2,14 @@
 schema_version: 1
 rate_hz: 100.0                 # controller frame rate
 reschedule_s: 0.2              # how often the gains are re-interpolated at the measured ps, Mach
+longitudinal:                  # f16_fcs.longitudinal (issue 11)
+  speed_term_limit_g: 0.02     # |c_V dV| in the tracked error e = Nz + c_V dV - n_t, i.e. the Nz a
+                               # speed change may cost, at most this. Linear in |dV| <= 16.7 m/s
+                               # (c_V -1.2e-3 g/(m/s)), so the clearance is unchanged. Measured:
+                               # 5 g pull-up release error (low / high qbar) 0.061 / 0.146 g without
+                               # the bound, 0.060 / 0.112 g with it; the sweep unchanged (69 / 120).
+                               # A 5 m/s bound on V - V_r in the state feedback as well was rejected:
+                               # low-energy 4 g turn peak alpha 26.2 -> 27.5 deg (limit + 2 = 27)
 lateral:                       # f16_fcs.lateral
   k_p: 0.2
   k_phi: 0.15
