@@ -251,7 +251,7 @@ def test_the_speed_term_costs_at_most_its_bound(gs, limit_g):
     assert not law.saturated
     d = u[35.0] - u[25.0]
     drift = abs(d[-1] - d[199])                            # from 2 s to 10 s
-    integral = law.law.k_integral * abs(law.c_v) * 10.0 * 8.0
+    integral = abs(law.law.k_integral * law.c_v) * 10.0 * 8.0
     if limit_g < 1.0:
         assert drift < 1e-6
     else:
