@@ -16,6 +16,8 @@ states refer to the controllable-canonical realisation of ``scipy.signal.tf2ss``
 
 from __future__ import annotations
 
+import copy
+import functools
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -300,11 +302,22 @@ def from_dict(d: dict) -> GainSchedule:
 
 
 def load_schedule(path: str | Path = DEFAULT_SCHEDULE) -> GainSchedule:
-    """Load and validate a schedule file; errors name the file and the bad field."""
+    """Load and validate a schedule file; errors name the file and the bad field. A file already
+    read by this process (same path, size and modification time) is not parsed again: each call
+    returns its own copy of the parsed schedule (the shipped one is 1.2 MB of YAML, 0.7 s to parse
+    and 0.03 s to copy)."""
     p = Path(path)
     if not p.is_file():
         raise ScheduleError(f"{p}: no such schedule file (run f16-design to generate it)")
+    st = p.stat()
+    return copy.deepcopy(_parsed(str(p), st.st_size, st.st_mtime_ns))
+
+
+@functools.lru_cache(maxsize=8)
+def _parsed(path: str, size: int, mtime_ns: int) -> GainSchedule:
+    """The schedule in ``path`` as parsed and validated (cached on the file's identity; an error
+    is raised each time, never cached)."""
     try:
-        return from_dict(read_yaml(p, "schedule file"))
+        return from_dict(read_yaml(Path(path), "schedule file"))
     except InputError as e:
-        raise ScheduleError(str(e) if str(e).startswith(str(p)) else f"{p}: {e}") from None
+        raise ScheduleError(str(e) if str(e).startswith(path) else f"{path}: {e}") from None

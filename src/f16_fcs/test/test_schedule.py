@@ -173,3 +173,18 @@ def test_the_shipped_schedule_loads_and_covers_the_envelope():
     designed = [p for p in gs.points if p["status"] == "designed"]
     assert len(designed) >= 100
     assert gs.metadata["package"] == "f16_design"
+
+
+def test_a_reload_is_a_fresh_copy_and_sees_a_rewritten_file(tmp_path):
+    """load_schedule parses a file once per process: each call gets its own copy (changing one
+    schedule changes no other), and a file rewritten since is parsed again."""
+    p = tmp_path / "s.yaml"
+    d = yaml.safe_load(DEFAULT_SCHEDULE.read_text())
+    p.write_text(yaml.safe_dump(d))
+    a, b = load_schedule(p), load_schedule(p)
+    assert a is not b and a.fields["k_integral"] is not b.fields["k_integral"]
+    a.fields["k_integral"][...] = 0.0
+    assert np.all(b.fields["k_integral"] != 0.0)
+    d["constants"]["delay_s"] = 0.09
+    p.write_text(yaml.safe_dump(d))
+    assert load_schedule(p).constants["delay_s"] == 0.09
