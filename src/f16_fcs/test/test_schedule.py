@@ -185,6 +185,6 @@ def test_a_reload_is_a_fresh_copy_and_sees_a_rewritten_file(tmp_path):
     assert a is not b and a.fields["k_integral"] is not b.fields["k_integral"]
     a.fields["k_integral"][...] = 0.0
     assert np.all(b.fields["k_integral"] != 0.0)
-    d["constants"]["delay_s"] = 0.09
+    d["constants"]["delay_s"]["value"] = 0.09
     p.write_text(yaml.safe_dump(d))
     assert load_schedule(p).constants["delay_s"] == 0.09
