@@ -33,13 +33,15 @@ def realtime_cpus(names, available: set[int] | None = None) -> dict[str, str]:
     """Real-time mode's CPU placement (``cpu_affinity`` per node), with two or more CPUs: the
     plant and the recorder on the first, the flight computer's nodes on the others, so the
     plant's frame (simulate, publish the sensors, tick) is not pre-empted by the nodes its
-    messages wake. Measured on 2 cores, sil_default: control period p99 11.8-12.1 ms against
-    13.8-14.3 ms unpinned (README). One CPU: no pinning."""
+    messages wake. Measured on 2 cores, sil_default (bench_ros_graph, 3 runs each): control
+    period p99 12.0-12.5 ms against 13.3-14.1 ms unpinned (README). One CPU: no pinning."""
     cpus = sorted(os.sched_getaffinity(0) if available is None else available)
     if len(cpus) < 2:
         return {}
     first, rest = str(cpus[0]), ",".join(str(c) for c in cpus[1:])
     return {n: first if n in ("plant", "recorder") else rest for n in names}
+
+
 UNRECORDED_READY = ",".join(["/plant/frame:estimator+controller+scenario"]
                             + [f"{t.name}:estimator+controller" for t in SENSOR_TOPICS])
 

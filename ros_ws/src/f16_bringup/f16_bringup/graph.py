@@ -11,7 +11,7 @@ from pathlib import Path
 import rclpy
 from f16_nodes.controller_node import ControllerNode
 from f16_nodes.estimator_node import EstimatorNode
-from f16_nodes.node_util import NodeStartError, make_executor, network_safe_env
+from f16_nodes.node_util import NodeStartError, make_executor, network_safe_env, poll_once
 from f16_nodes.plant_node import PlantNode
 from f16_nodes.scenario_node import ScenarioNode
 from rclpy.parameter import Parameter
@@ -87,9 +87,7 @@ class InProcessGraph:
     def _spin_rec(self) -> None:
         try:
             while self.ctx.ok() and not self._stop_rec:
-                self.rec_executor.spin_once(timeout_sec=0.0)
-                self.nodes["recorder"].drain()
-                time.sleep(RecorderNode.DRAIN_PERIOD_S)
+                poll_once(self.rec_executor, self.nodes["recorder"])
         except Exception:  # context shut down under the thread
             pass
 

@@ -443,6 +443,14 @@ def make_executor(kind: str, context=None):
     raise ValueError(f"executor must be 'events' or 'single', got {kind!r}")
 
 
+def poll_once(executor, node) -> None:
+    """One pass of a polling node (the recorder): a non-blocking spin (its timers and services),
+    then ``node.drain()`` takes every queued message, then ``node.DRAIN_PERIOD_S`` of sleep."""
+    executor.spin_once(timeout_sec=0.0)
+    node.drain()
+    time.sleep(node.DRAIN_PERIOD_S)
+
+
 def main(node_cls, args=None) -> int:
     """Run ``node_cls()`` (a ``ManagedNode``: configured and activated here with ``autostart``,
     else by a lifecycle manager) until SIGINT / SIGTERM, ``node.finished`` (a shutdown transition
@@ -479,14 +487,12 @@ def main(node_cls, args=None) -> int:
             getattr(node_cls, "EXECUTOR", None) or os.environ.get("F16_ROS_EXECUTOR", "events")
         )
         ex.add_node(node)
-        drain = getattr(node, "drain", None)     # a node that takes its queued messages itself:
+        polls = hasattr(node, "drain")           # a node that takes its queued messages itself
         while rclpy.ok() and not getattr(node, "finished", False):  # (EventsExecutor.spin(): none served)
-            if drain is None:
+            if polls:
+                poll_once(ex, node)
+            else:
                 ex.spin_once(timeout_sec=0.1)
-            else:                                # it polls (timers, services, then its queues)
-                ex.spin_once(timeout_sec=0.0)
-                drain()
-                time.sleep(node.DRAIN_PERIOD_S)
         if node.start_error:
             raise NodeStartError(node.start_error)
     except (NodeStartError, InvalidParameterTypeException, InvalidParameterValueException) as e:
