@@ -134,3 +134,14 @@ class AoaEstimator:
             used = a_hat + self._delta * math.exp(-(self.t - self._t_off) / self.st.fade_s)
         self.t += self.dt
         return EstimatorOutput(used, a_hat, a_m, resid, failed, self.monitor.cause, ok, self.monitor.suspect)
+
+
+def warm_up(settings: EstimatorSettings | None = None, frames: int = 3) -> None:
+    """Fly a throwaway estimator ``frames`` frames on ``f16_plant.warm.warm_up_sample`` so that
+    its compiled kernels are loaded now, not in a flight's first frames (``f16_plant.warm``)."""
+    from f16_plant.warm import warm_up_sample
+
+    est = AoaEstimator(settings or load_estimator_settings(), 0.01, nominal())
+    s = warm_up_sample()
+    for _ in range(frames):
+        est.step(s)

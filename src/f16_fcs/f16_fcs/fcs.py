@@ -227,3 +227,18 @@ class FlightControlSystem:
                 self.lon.saturated, pilot.autothrottle, s.nz_cmd_limited_g, s.protection_active,
                 s.schedule_out_of_range)
 
+
+
+def warm_up(schedule: GainSchedule | None = None, config: FcsConfig | None = None, frames: int = 25) -> None:
+    """Fly a throwaway flight control system ``frames`` frames (two re-interpolations of the
+    gains at the default 0.1 s) on ``f16_plant.warm.warm_up_sample``, so that the compiled
+    kernels of the law, the limiter and the schedule are loaded now, not in a flight's first
+    frames (``f16_plant.warm``)."""
+    from f16_plant.warm import WARM_UP_TRIM, warm_up_sample
+
+    fcs = FlightControlSystem(schedule, config)
+    s = warm_up_sample()
+    fcs.engage(s, elevator_rad=WARM_UP_TRIM["elevator_rad"], throttle=WARM_UP_TRIM["throttle"])
+    pilot = PilotInput(nz_cmd_g=0.1, throttle=WARM_UP_TRIM["throttle"])
+    for _ in range(frames):
+        fcs.step(s, pilot)

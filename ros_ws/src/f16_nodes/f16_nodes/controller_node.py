@@ -13,7 +13,8 @@ sensor topic the law needs (the vanes only without the estimator) or the estimat
 no sample within ``max_age_s`` of the tick, the controller holds the last command and reports
 ERROR; when the inputs are back it re-engages bumplessly from the current state and the last
 command. A restarted controller engages from the measured elevator and the pilot's throttle.
-Refuses to start (exit status 2) on a bad gain schedule or FCS configuration.
+Refuses to start (exit status 2) on a bad gain schedule or FCS configuration. The law's compiled
+kernels are loaded when the node is configured (``f16_plant.warm``).
 """
 
 from __future__ import annotations
@@ -22,7 +23,7 @@ import math
 import time
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from f16_fcs.fcs import DEFAULT_FCS, FlightControlSystem, PilotInput, load_fcs_config
+from f16_fcs.fcs import DEFAULT_FCS, FlightControlSystem, PilotInput, load_fcs_config, warm_up
 from f16_fcs.longitudinal import GAIN_SCALE_RANGE
 from f16_fcs.schedule import DEFAULT_SCHEDULE, load_schedule
 from f16_fcs.supervisor import Supervisor, lost_inputs
@@ -73,6 +74,7 @@ class ControllerNode(FrameNode):
             self.schedule, self.cfg = load_schedule(sched), load_fcs_config(conf)
         except (ValueError, OSError) as e:
             raise NodeStartError(f"{e}") from None
+        warm_up(self.schedule, self.cfg)   # the law's compiled kernels now, not in the first frames
         self.asm, sensor_qos = SampleAssembler(), self.sensor_qos()
         for t in SENSOR_TOPICS:
             self.create_subscription(

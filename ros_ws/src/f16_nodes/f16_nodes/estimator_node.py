@@ -6,7 +6,8 @@ A sensor topic with no message measured within ``max_age_s`` of the tick counts 
 its channels go to the estimator as NaN (the vane monitor then declares a dropout; the other
 channels hold their last good value). The settings come from ``settings_file`` with the
 overrides of ``settings`` (a YAML mapping, e.g. the scenario's ``estimator`` block); they are
-read when the plant announces its trim, so the scenario node may set them before.
+read when the plant announces its trim, so the scenario node may set them before. The
+estimator's compiled kernels are loaded when the node is configured (``f16_plant.warm``).
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ import math
 
 import yaml
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from f16_estimator.estimator import DEFAULT_ESTIMATOR, AoaEstimator, load_estimator_settings
+from f16_estimator.estimator import DEFAULT_ESTIMATOR, AoaEstimator, load_estimator_settings, warm_up
 from f16_plant.params import nominal
 from f16_plant.transport import MAX_INPUT_AGE_S
 
@@ -56,6 +57,7 @@ class EstimatorNode(FrameNode):
         self.publisher(msg_class(AOA), AOA, STREAM_QOS)
         self.publisher(DiagnosticArray, DIAGNOSTICS, LOG_QOS)
         self.est, self.last_health = None, None
+        warm_up()     # load the compiled kernels now, not in the flight's first frames (f16_plant.warm)
 
     def on_trim(self, tr: dict) -> None:
         try:
