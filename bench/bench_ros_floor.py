@@ -233,6 +233,9 @@ def main() -> None:
     a = ap.parse_args()
     if a.frames < 100 or a.repeat < 1:
         ap.error(f"--frames must be >= 100 and --repeat >= 1, got {a.frames} and {a.repeat}")
+    from f16_plant.threads import limit_math_threads
+
+    limit_math_threads()
     if a.role:
         return node_main(a.role, a.pattern, a.frames, a.tag, a.record, a.raw)
     import tempfile
