@@ -228,7 +228,6 @@ class FlightControlSystem:
                 s.schedule_out_of_range)
 
 
-
 def warm_up(schedule: GainSchedule | None = None, config: FcsConfig | None = None, frames: int = 25) -> None:
     """Fly a throwaway flight control system ``frames`` frames (two re-interpolations of the
     gains at the default 0.1 s) on ``f16_plant.warm.warm_up_sample``, so that the compiled

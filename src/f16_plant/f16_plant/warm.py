@@ -3,9 +3,10 @@
 A kernel compiled with ``cache=True`` is loaded from its on-disk cache the first time a process
 calls it: measured here, the AoA estimator's first frame took 0.31 s and the second 0.01 s, then
 0.3 ms. In a real-time flight the estimator and the controller loading theirs in the first
-frames stalled the loop for 0.7-0.8 s (9-18 failsafe frames and 4-157 dropped commands per
-flight, issue 12), so each flight-computer node flies its component once on ``warm_up_sample``
-while it is configured. ``kernel_signatures`` lists what a process has loaded (for the tests).
+frames stalled the loop: largest frame period 0.87-1.10 s, 10-11 failsafe frames (3 flights;
+with the warm-up 85-111 ms and 1-9 frames; issue 12). So each flight-computer node flies its
+component once on ``warm_up_sample`` while it is configured. ``kernel_signatures`` lists what a
+process has loaded (for the tests).
 """
 
 from __future__ import annotations
