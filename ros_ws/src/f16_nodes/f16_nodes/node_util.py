@@ -47,7 +47,11 @@ SENSOR_QOS_CHOICES = {"reliable": STREAM_QOS, "best_effort": SENSOR_BEST_EFFORT_
 # Latched: the trim the flight starts from (published once; a late or restarted node gets it).
 LATCHED_QOS = _profile(ReliabilityPolicy.RELIABLE, DurabilityPolicy.TRANSIENT_LOCAL, 1)
 # Frame ticks are taken volatile: a node that (re)starts acts on the ticks from then on only.
-TICK_QOS = _profile(ReliabilityPolicy.RELIABLE, DurabilityPolicy.VOLATILE, 10)
+# Depth 1000 (10 s of 10 ms frames): in real time a node that stalls (a loaded machine) still
+# gets every tick and answers it late, so the plant counts a late command as dropped. At depth 10
+# a stall of more than 100 ms overwrote ticks in the reader's history and their commands were
+# never sent (measured: 316 and 351 of 400 sent beside three busy loops and in CI).
+TICK_QOS = _profile(ReliabilityPolicy.RELIABLE, DurabilityPolicy.VOLATILE, 1000)
 LOG_QOS = _profile(ReliabilityPolicy.RELIABLE, DurabilityPolicy.VOLATILE, 100)
 # /clock: reliable so the recorder logs every tick; rclpy's time source subscribes best-effort.
 CLOCK_QOS = _profile(ReliabilityPolicy.RELIABLE, DurabilityPolicy.VOLATILE, 100)
