@@ -40,6 +40,9 @@ class Tuning:
     buffer_phase_margin_deg: float
     buffer_zeta: float
     buffer_cap_ratio: float
+    alpha_breaks_deg: tuple[float, ...] = ()   # see design.yaml 'tuning' and design.break_partners
+    alpha_break_partner_deg: float = 0.1
+    alpha_break_window_deg: float = 2.0
 
 
 @dataclass(frozen=True)
@@ -110,7 +113,8 @@ def load_design_config(path: str | Path = DEFAULT_DESIGN, *, actuator_bandwidth_
                        tuple(rq.cap), rq.phugoid_zeta_min, rq.stability_real_max_1_s)
     tun = Tuning(tuple(tu.cap_target), tu.zeta_z, tuple(tu.a_over_theta2), tuple(tu.weight_scale),
                  tuple(tu.speed_max_mps), tu.cap_preferred, tu.buffer_gain_margin_db,
-                 tu.buffer_phase_margin_deg, tu.buffer_zeta, tu.buffer_cap_ratio)
+                 tu.buffer_phase_margin_deg, tu.buffer_zeta, tu.buffer_cap_ratio, tuple(tu.alpha_breaks_deg),
+                 tu.alpha_break_partner_deg, tu.alpha_break_window_deg)
     c = f.clearance
     clear = None if c is None else ClearanceSettings(tuple(c.altitude_m), tuple(c.mach), tuple(c.xcg),
                                                      tuple(c.weight_factor), c.trim_alpha_max_deg,

@@ -104,6 +104,9 @@ class TuningBlock(Strict):
     buffer_phase_margin_deg: NonNeg
     buffer_zeta: NonNeg
     buffer_cap_ratio: float = Field(ge=1.0)
+    alpha_breaks_deg: list[Annotated[float, Field(gt=0.0, lt=45.0)]] = Field(default_factory=list)
+    alpha_break_partner_deg: float = Field(default=0.1, gt=0.0, le=2.0)
+    alpha_break_window_deg: float = Field(default=2.0, gt=0.0, le=10.0)
 
 
 class ClearanceBlock(Strict):

@@ -75,6 +75,7 @@ class PointDesign:
     analysis: PointAnalysis
     checks: list[Check]
     candidates: list[CandidateResult] = field(default_factory=list)
+    designed_on: GridPoint | None = None      # the break partner whose plant the law is designed on
 
     @property
     def passed(self) -> bool:
@@ -139,25 +140,108 @@ def _worst(an: PointAnalysis) -> tuple[float, float]:
     return gm, pm
 
 
-def evaluate_candidates(point: GridPoint, cfg: DesignConfig) -> list[CandidateResult]:
-    """Quick analysis (no disk margin, no step) of every tuning candidate at ``point``."""
+def _analysis_plants(point: GridPoint, partner: GridPoint | None):
+    """(trim, design plant, analysis plants): the node's own plant, and with a ``partner``
+    (``break_partners``) the design plant is the partner's and both analysis plants are kept."""
     tr, plant, plant_an = plant_at(point)
+    if partner is None:
+        return tr, plant, [plant_an]
+    _, p_plant, p_an = plant_at(partner)
+    return tr, p_plant, [plant_an, p_an]
+
+
+def evaluate_candidates(point: GridPoint, cfg: DesignConfig, partner: GridPoint | None = None
+                        ) -> list[CandidateResult]:
+    """Quick analysis (no disk margin, no step) of every tuning candidate at ``point``; with a
+    ``partner`` each candidate is designed on the partner's plant and must hold on both."""
+    tr, plant, plants_an = _analysis_plants(point, partner)
     req, tun = cfg.requirements, cfg.tuning
     results: list[CandidateResult] = []
     for cand in candidates(cfg):
         try:
-            *_, an = design_candidate(plant, cfg, cand, full=False, analysis_plant=plant_an)
+            *_, law, an = design_candidate(plant, cfg, cand, full=False, analysis_plant=plants_an[0])
+            others = [analyse(p, linear_controller(law), cfg.analysis,
+                              n_alpha=n_alpha_g_per_rad(p.a, p.airspeed_mps),
+                              speed_term_g_per_mps=cfg.speed_term_g_per_mps, full=False)
+                      for p in plants_an[1:]]
         except (ValueError, np.linalg.LinAlgError):   # e.g. an ill-conditioned Riccati problem
             results.append(CandidateResult(cand, False, math.inf, math.nan, math.nan, -math.inf, -math.inf))
             continue
-        buffered = check_point(an, req, buffer_gm_db=tun.buffer_gain_margin_db,
-                               buffer_pm_deg=tun.buffer_phase_margin_deg, buffer_zeta=tun.buffer_zeta,
-                               buffer_cap_ratio=tun.buffer_cap_ratio, include_disk=False)
-        plain = check_point(an, req, include_disk=False)
+        feasible, shortfall = True, 0.0
+        for a in [an, *others]:
+            buffered = check_point(a, req, buffer_gm_db=tun.buffer_gain_margin_db,
+                                   buffer_pm_deg=tun.buffer_phase_margin_deg, buffer_zeta=tun.buffer_zeta,
+                                   buffer_cap_ratio=tun.buffer_cap_ratio, include_disk=False)
+            feasible &= all(c.passed for c in buffered)
+            shortfall += total_shortfall(check_point(a, req, include_disk=False))
         gm, pm = _worst(an)
-        results.append(CandidateResult(cand, all(c.passed for c in buffered), total_shortfall(plain),
-                                       an.cap, an.short_period.zeta, gm, pm))
+        results.append(CandidateResult(cand, feasible, shortfall, an.cap, an.short_period.zeta, gm, pm))
     return results
+
+
+def break_partners(trimmed: list, skipped: list, grid, tuning) -> dict[GridPoint, GridPoint]:
+    """Nodes next to an alpha break of the aero tables (``tuning.alpha_breaks_deg``) on its more
+    stable side, and the partner each is designed on.
+
+    TP-1538's tables are linear between 5-deg alpha breakpoints, so the derivatives jump at a
+    breakpoint. At 10 deg the airframe goes from statically stable to divergent (10 668 m, xcg
+    0.35, W 1.2: M_alpha -0.13 1/s^2 at 9.7 deg, +1.60 at 10.05 deg; divergence +0.92 1/s), at
+    15 deg back (+0.37 at 14.9 deg, -0.68 at 15.7 deg). A cell with corners on both sides of a
+    break flies, on its less stable side, gains partly designed for the stable airframe. So a node
+    within ``alpha_break_window_deg`` of a break, with an altitude or Mach neighbour (index +-1)
+    on the other side of it (or not designed: beyond the grid's alpha limit or untrimmable), is
+    designed on its *partner* -- the same altitude, xcg and weight at the Mach whose 1-g trim
+    alpha is ``alpha_break_partner_deg`` across the break -- when the partner's airframe is the
+    less stable (larger M_alpha); its candidate must then hold on both plants. Returns {node:
+    partner}."""
+    import itertools
+
+    import scipy.optimize
+
+    if not tuning.alpha_breaks_deg:
+        return {}
+    alpha = {t.point: math.degrees(t.trim.alpha_rad) for t in trimmed}
+    axes = (grid.altitude_m, grid.mach, grid.xcg, grid.weight_factor)
+
+    def key(p):
+        return (axes[0].index(p.altitude_m), axes[1].index(p.mach), axes[2].index(p.xcg),
+                axes[3].index(p.weight_factor))
+
+    by_key = {key(t.point): t.point for t in trimmed} | {key(s.point): s.point for s in skipped}
+    neighbours = [(i, j, 0, 0) for i, j in itertools.product((-1, 0, 1), repeat=2)]
+    out = {}
+    for pt, a in alpha.items():
+        k = key(pt)
+        others = [by_key.get(tuple(i + j for i, j in zip(k, d))) for d in neighbours]
+        others = [alpha.get(q, math.inf) for q in others if q is not None]   # not designed: beyond
+        for brk in tuning.alpha_breaks_deg:
+            side = 1.0 if a >= brk else -1.0
+            across = any((b >= brk) != (side > 0) for b in others)
+            if abs(a - brk) > tuning.alpha_break_window_deg or not across:
+                continue
+            goal = brk - side * tuning.alpha_break_partner_deg
+
+            def f(m, pt=pt, goal=goal):
+                params = nominal().with_weight_factor(pt.weight_factor).with_xcg(pt.xcg)
+                p = GridPoint(pt.altitude_m, float(m), pt.xcg, pt.weight_factor)
+                tr = trim(params, altitude_m=p.altitude_m, airspeed_mps=p.airspeed_mps)
+                return math.degrees(tr.alpha_rad) - goal
+
+            step = 0.01 * side                 # Mach up lowers the 1-g trim alpha
+            m0, m1 = pt.mach, pt.mach
+            try:
+                while side * f(m1) > 0.0 and abs(m1 - pt.mach) < 0.5 * pt.mach:
+                    m0, m1 = m1, min(m1 + step, axes[1][-1])
+                    if m1 == m0:
+                        raise ValueError("at the grid's Mach limit")
+                m = scipy.optimize.brentq(f, min(m0, m1), max(m0, m1), xtol=1e-5)
+            except ValueError:        # no trim there (TrimError), no sign change: the node's own plant
+                continue
+            partner = GridPoint(pt.altitude_m, float(m), pt.xcg, pt.weight_factor)
+            if plant_at(partner)[1].a[2, 1] > plant_at(pt)[1].a[2, 1]:
+                out[pt] = partner
+                break
+    return out
 
 
 def preference(r: CandidateResult, cap_preferred: float) -> tuple[float, float]:
@@ -178,13 +262,15 @@ def common_candidate(all_results: list[list[CandidateResult]], cap_preferred: fl
 
 
 def design_point(point: GridPoint, cfg: DesignConfig, *, results: list[CandidateResult] | None = None,
-                 preferred: Candidate | None = None) -> PointDesign:
+                 preferred: Candidate | None = None, partner: GridPoint | None = None) -> PointDesign:
     """Trim, linearise and tune the design at ``point`` (module docstring); ``preferred`` is
-    taken if it is feasible here (``common_candidate``)."""
-    tr, plant, plant_an = plant_at(point)
+    taken if it is feasible here (``common_candidate``); with a ``partner`` (``break_partners``)
+    the law is designed on the partner's plant and analysed on the node's own."""
+    tr, plant, plants_an = _analysis_plants(point, partner)
+    plant_an = plants_an[0]
     req, tun = cfg.requirements, cfg.tuning
     if results is None:
-        results = evaluate_candidates(point, cfg)
+        results = evaluate_candidates(point, cfg, partner)
 
     def pref(r: CandidateResult) -> tuple[float, float]:
         return preference(r, tun.cap_preferred)
@@ -207,22 +293,23 @@ def design_point(point: GridPoint, cfg: DesignConfig, *, results: list[Candidate
     p_s = float(isa1976(point.altitude_m)[1])
     return PointDesign(point, tr.qbar_pa, tr.mach, p_s, tr.alpha_rad, tr.elevator_rad, tr.throttle,
                        n_alpha_g_per_rad(plant.a, plant.airspeed_mps),
-                       -float(plant.a[1, 1]), r.candidate, zs, w, law, an, checks, results)
+                       -float(plant.a[1, 1]), r.candidate, zs, w, law, an, checks, results, partner)
 
 
-def evaluate_safe(args: tuple[GridPoint, DesignConfig]) -> list[CandidateResult] | str:
-    """``evaluate_candidates`` for a process pool: a failure comes back as its reason."""
-    point, cfg = args
+def evaluate_safe(args: tuple) -> list[CandidateResult] | str:
+    """``evaluate_candidates`` for a process pool (point, cfg, partner): a failure comes back as
+    its reason."""
+    point, cfg, partner = args
     try:
-        return evaluate_candidates(point, cfg)
+        return evaluate_candidates(point, cfg, partner)
     except (ValueError, np.linalg.LinAlgError) as e:   # TrimError, EnvelopeError
         return f"{type(e).__name__}: {e}"
 
 
 def design_point_safe(args) -> PointDesign | tuple[GridPoint, str]:
     """``design_point`` for a process pool: a failure comes back as (point, reason)."""
-    point, cfg, results, preferred = args
+    point, cfg, results, preferred, partner = args
     try:
-        return design_point(point, cfg, results=results, preferred=preferred)
+        return design_point(point, cfg, results=results, preferred=preferred, partner=partner)
     except (ValueError, np.linalg.LinAlgError) as e:
         return point, f"{type(e).__name__}: {e}"

@@ -310,6 +310,19 @@ def write_report(run: DesignRun, out_dir: str | Path, schedule_path: str | Path)
     L += [f"- skipped {s.point}: {s.reason}" for s in run.skipped] or ["none"]
     L += [f"- filled h={p['altitude_m']:.0f} m M={p['mach']:.2f} xcg={p['xcg']:.2f} "
           f"W={p['weight_factor']:.2f} from node {p['filled_from']}" for p in filled]
+    partners = [d for d in run.designs if d.designed_on is not None]
+    tu = run.cfg.tuning
+    L += ["", "## Nodes designed on an alpha-break partner", ""]
+    brks = ", ".join(f"{b:g}" for b in tu.alpha_breaks_deg)
+    L.append("none" if not partners else
+             f"{len(partners)} nodes within {tu.alpha_break_window_deg:g} deg of the aero tables' "
+             "alpha breaks "
+             f"({brks} deg), on the more stable side and next to a node across the break, are designed on "
+             "the "
+             f"plant at the same altitude, xcg and weight {tu.alpha_break_partner_deg:g} deg across it (its "
+             "Mach in brackets) and analysed on their own (`f16_design.design.break_partners`):")
+    L += [f"- {d.point} (trim alpha {math.degrees(d.alpha_trim_rad):.1f} deg) on M={d.designed_on.mach:.3f}"
+          for d in partners]
     settings = run.schedule.metadata.get("model_settings", {})
     L += ["", "## Model settings", "", "```", *[f"{k}: {v}" for k, v in settings.items()], "```", ""]
     path = out / "report.md"

@@ -13,7 +13,7 @@ from tqdm import tqdm
 
 import f16_design
 from f16_design.config import DEFAULT_DESIGN, DesignConfig, load_design_config
-from f16_design.design import PointDesign, common_candidate, design_point_safe, evaluate_safe
+from f16_design.design import PointDesign, break_partners, common_candidate, design_point_safe, evaluate_safe
 from f16_design.grid import DEFAULT_GRID, DesignGrid, SkippedPoint, load_grid, trim_grid
 from f16_design.schedule_build import CellCheck, build_schedule, cell_centre_checks
 from f16_plant import nominal
@@ -38,18 +38,22 @@ def run_design(grid_path: str | Path = DEFAULT_GRID, design_path: str | Path = D
     grid = load_grid(grid_path)
     cfg = load_design_config(design_path, actuator_bandwidth_rad_s=nominal().elevator.bandwidth_rad_s)
     trimmed, skipped = trim_grid(grid, progress=progress)
+    partners = break_partners(trimmed, skipped, grid, cfg.tuning)
     t1 = time.perf_counter()
     with _pool(jobs) if jobs > 1 else contextlib.nullcontext() as ex:
         def pmap(fn, work, desc):
             it = ex.map(fn, work, chunksize=1) if ex else map(fn, work)
             return list(tqdm(it, total=len(work), desc=desc, unit="pt", disable=not progress))
 
-        evals = pmap(evaluate_safe, [(t.point, cfg) for t in trimmed], "tuning candidates")
+        evals = pmap(evaluate_safe, [(t.point, cfg, partners.get(t.point)) for t in trimmed],
+                     "tuning candidates")
         ok = [(t, e) for t, e in zip(trimmed, evals) if not isinstance(e, str)]
         skipped += [SkippedPoint(t.point, f"design failed: {e}") for t, e in zip(trimmed, evals)
                     if isinstance(e, str)]
-        common = common_candidate([e for _, e in ok], cfg.tuning.cap_preferred) if ok else None
-        results = pmap(design_point_safe, [(t.point, cfg, e, common) for t, e in ok], "design points")
+        plain = [e for t, e in ok if t.point not in partners]    # the break partners' nodes are special
+        common = common_candidate(plain or [e for _, e in ok], cfg.tuning.cap_preferred) if ok else None
+        results = pmap(design_point_safe, [(t.point, cfg, e, common, partners.get(t.point)) for t, e in ok],
+                       "design points")
     t2 = time.perf_counter()
     designs = [r for r in results if isinstance(r, PointDesign)]
     skipped += [SkippedPoint(p, f"design failed: {why}") for p, why in

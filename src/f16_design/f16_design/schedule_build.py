@@ -64,7 +64,9 @@ def _record(d: PointDesign) -> dict:
                      "cap": _f(an.cap), "rise_time_s": _f(an.step.rise_time_s),
                      "overshoot_pct": _f(an.step.overshoot_pct), "error_at_5s_g": _f(an.step.error_at_5s_g)},
         "failures": [str(c) for c in d.failures],
-    }
+    } | ({} if d.designed_on is None else {"designed_on": {"altitude_m": d.designed_on.altitude_m,
+                                                           "mach": round(d.designed_on.mach, 6),
+                                                           "why": "alpha break partner"}})
 
 
 def _f(x: float) -> float | str:

@@ -73,6 +73,19 @@ tuning:
   buffer_phase_margin_deg: 3.0
   buffer_zeta: 0.05              # damping band narrowed by this on both sides, and the CAP band by
   buffer_cap_ratio: 1.15         # this factor, for the interpolated gains between the nodes
+  # The aero tables' alpha breaks (issue 11): TP-1538 is linear between 5-deg alpha breakpoints,
+  # and at 10 deg the airframe goes from statically stable to divergent (10 668 m, xcg 0.35,
+  # W 1.2: M_alpha -0.13 1/s^2 at 9.7 deg, +1.60 at 10.05 deg), at 15 deg back (+0.37 at 14.9,
+  # -0.68 at 15.7 deg). Clearance points just above 10 deg failed most (trim alpha 10-10.5 deg:
+  # 8 of 10; 9.5-10 deg: 0 of 20): their cell's lower-alpha corners fly gains designed for the
+  # stable airframe. A node within alpha_break_window_deg of a break on its stable side, with an
+  # altitude or Mach neighbour across it, is designed on a partner plant alpha_break_partner_deg
+  # across the break (same altitude, xcg, weight; design.break_partners) and must hold on both.
+  # Measured (f16-clear, seeds 2026 / 7 / 11): 277 / 271 / 268 of 300 against 268 / 258 / 266
+  # without; with the 15-deg break too 278 / 267 / 268 (not kept); a 3- or 4-deg window 265 / 267.
+  alpha_breaks_deg: [10.0]
+  alpha_break_window_deg: 2.0
+  alpha_break_partner_deg: 0.1
 
 clearance:                       # f16-clear: the flown (interpolated) schedule between the nodes (issue 11)
   altitude_m: [1500.0, 12000.0]  # the box the random points are drawn in (uniform)
