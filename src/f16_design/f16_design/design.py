@@ -105,10 +105,12 @@ def _settings(cfg: DesignConfig, speed_max_mps: float) -> SynthesisSettings:
 
 
 def design_candidate(plant: PlantModel, cfg: DesignConfig, cand: Candidate, *, full: bool = True,
-                     analysis_plant: PlantModel | None = None
+                     analysis_plant: PlantModel | None = None, generator_plant: PlantModel | None = None
                      ) -> tuple[TargetZeros, Weights, LawPoint, PointAnalysis]:
     """Synthesis, LQRy and law on ``plant`` for one tuning candidate, analysed on
-    ``analysis_plant`` (default ``plant``)."""
+    ``analysis_plant`` (default ``plant``); the command generator and the command model invert
+    ``generator_plant`` (default ``plant``: a break partner's node keeps its own, see
+    ``break_partners``)."""
     n_a = n_alpha_g_per_rad(plant.a, plant.airspeed_mps)
     zs = target_zeros(n_a, cap_target=cand.cap_target, zeta=cfg.tuning.zeta_z,
                       a_over_theta2=cand.a_over_theta2, inv_t_theta2=-float(plant.a[1, 1]))
@@ -116,9 +118,11 @@ def design_candidate(plant: PlantModel, cfg: DesignConfig, cand: Candidate, *, f
     model = synthesis_model(plant, zs, st)
     w = Weights.bryson(st, cand.weight_scale)
     res = solve_gains(model, w)
+    gp = generator_plant or plant
+    n_a = n_alpha_g_per_rad(gp.a, gp.airspeed_mps)          # the flown aircraft's, for M(s) and CAP
     model_zeros = target_zeros(n_a, cap_target=cfg.tuning.cap_preferred, zeta=cfg.tuning.zeta_z,
-                               a_over_theta2=1.0, inv_t_theta2=-float(plant.a[1, 1]))
-    law = law_point(model, res.k, plant, command_model=model_zeros,
+                               a_over_theta2=1.0, inv_t_theta2=-float(gp.a[1, 1]))
+    law = law_point(model, res.k, gp, command_model=model_zeros,
                     speed_term_g_per_mps=cfg.speed_term_g_per_mps,
                     delay_s=cfg.delay_s, actuator_bandwidth_rad_s=st.actuator_bandwidth_rad_s,
                     filter_pole_ratio=cfg.filter_pole_ratio,
@@ -141,25 +145,26 @@ def _worst(an: PointAnalysis) -> tuple[float, float]:
 
 
 def _analysis_plants(point: GridPoint, partner: GridPoint | None):
-    """(trim, design plant, analysis plants): the node's own plant, and with a ``partner``
+    """(trim, design plant, own design plant, analysis plants): with a ``partner``
     (``break_partners``) the design plant is the partner's and both analysis plants are kept."""
     tr, plant, plant_an = plant_at(point)
     if partner is None:
-        return tr, plant, [plant_an]
+        return tr, plant, plant, [plant_an]
     _, p_plant, p_an = plant_at(partner)
-    return tr, p_plant, [plant_an, p_an]
+    return tr, p_plant, plant, [plant_an, p_an]
 
 
 def evaluate_candidates(point: GridPoint, cfg: DesignConfig, partner: GridPoint | None = None
                         ) -> list[CandidateResult]:
     """Quick analysis (no disk margin, no step) of every tuning candidate at ``point``; with a
     ``partner`` each candidate is designed on the partner's plant and must hold on both."""
-    tr, plant, plants_an = _analysis_plants(point, partner)
+    tr, plant, own, plants_an = _analysis_plants(point, partner)
     req, tun = cfg.requirements, cfg.tuning
     results: list[CandidateResult] = []
     for cand in candidates(cfg):
         try:
-            *_, law, an = design_candidate(plant, cfg, cand, full=False, analysis_plant=plants_an[0])
+            *_, law, an = design_candidate(plant, cfg, cand, full=False, analysis_plant=plants_an[0],
+                                           generator_plant=own)
             others = [analyse(p, linear_controller(law), cfg.analysis,
                               n_alpha=n_alpha_g_per_rad(p.a, p.airspeed_mps),
                               speed_term_g_per_mps=cfg.speed_term_g_per_mps, full=False)
@@ -266,7 +271,7 @@ def design_point(point: GridPoint, cfg: DesignConfig, *, results: list[Candidate
     """Trim, linearise and tune the design at ``point`` (module docstring); ``preferred`` is
     taken if it is feasible here (``common_candidate``); with a ``partner`` (``break_partners``)
     the law is designed on the partner's plant and analysed on the node's own."""
-    tr, plant, plants_an = _analysis_plants(point, partner)
+    tr, plant, own, plants_an = _analysis_plants(point, partner)
     plant_an = plants_an[0]
     req, tun = cfg.requirements, cfg.tuning
     if results is None:
@@ -283,7 +288,8 @@ def design_point(point: GridPoint, cfg: DesignConfig, *, results: list[Candidate
         raise ValueError("no tuning candidate could be solved (every Riccati problem failed)")
     best = None
     for r in ranked:                               # full analysis; the disk margin decides last
-        zs, w, law, an = design_candidate(plant, cfg, r.candidate, full=True, analysis_plant=plant_an)
+        zs, w, law, an = design_candidate(plant, cfg, r.candidate, full=True, analysis_plant=plant_an,
+                                          generator_plant=own)
         checks = check_point(an, req)
         best = best or (r, zs, w, law, an, checks)
         if all(c.passed for c in checks) or not r.feasible:

@@ -61,17 +61,21 @@ def test_above_the_15_deg_break_the_partner_is_below_it(cfg):
 
 
 def test_a_partner_node_is_designed_on_the_partner_plant_and_holds_on_both(cfg, edge):
-    """The law at the node is the design on the partner's plant (same gains), flown with the
-    node's own trim; its analysis is on the node's own plant."""
+    """The law's feedback at the node is the design on the partner's plant (same gains); its
+    command generator inverts the node's own plant, its trim is its own, and it is analysed on
+    its own plant."""
     grid, trimmed, skipped = edge
     low = GridPoint(10668.0, 0.6, 0.35, 1.2)
     partner = break_partners(trimmed, skipped, grid, cfg.tuning)[low]
     d = design_point(low, cfg, partner=partner)
     assert d.designed_on == partner
     _, p_plant, _ = plant_at(partner)
-    *_, law, _ = design_candidate(p_plant, cfg, d.candidate, full=False, analysis_plant=plant_at(low)[2])
+    _, own_plant, own_an = plant_at(low)
+    *_, law, _ = design_candidate(p_plant, cfg, d.candidate, full=False, analysis_plant=own_an,
+                                  generator_plant=own_plant)
     assert law.k_plant == pytest.approx(d.law.k_plant, rel=1e-9)
     assert law.k_integral == pytest.approx(d.law.k_integral, rel=1e-9)
+    assert law.generator_den == pytest.approx(d.law.generator_den, rel=1e-9)
     assert d.alpha_trim_rad == pytest.approx(plant_at(low)[0].alpha_rad, rel=1e-12)   # its own trim
     own = design_point(low, cfg)                       # without the partner: other alpha gain
     assert own.designed_on is None
