@@ -97,10 +97,11 @@ def test_reduced_seeded_sample_is_reproducible_and_meets_the_command_model_requi
             assert all(r.check.passed for r in p.requirements if r.group == g), (p.point, g)
 
 
-@pytest.mark.xfail(strict=True, reason="issue 11 open: 268 of 300 clearance points meet every requirement; "
-                   "margins miss at 13-20 (1-g trim alpha 10-15 deg), CAP at 5 and the speed mode at 3 "
-                   "(same region), zeta_sp above 1.3 at 2 (aft CG, low alpha); docs/clearance/clearance.md")
 def test_reduced_seeded_sample_meets_every_requirement(gs, cfg):
+    """Issue 11's CI clearance: the first 12 points of the seeded sample, with the shipped
+    schedule's interpolated gains, meet every requirement. (The full 300-point sample does not:
+    279 of 300, docs/clearance/clearance.md; before the alpha-break partners point 9, 7 416 m,
+    M 0.373, trim alpha 11.0 deg, missed PM by 2 deg and the disk GM by 1.1 dB.)"""
     st = dataclasses.replace(cfg.clearance, points=12)
     run = run_clearance(DEFAULT_SCHEDULE, cfg, st, jobs=1, progress=False)
     assert all(p.passed for p in run.inside), [str(r.check) for p in run.inside for r in p.requirements
