@@ -75,7 +75,9 @@ def test_a_partner_node_is_designed_on_the_partner_plant_and_holds_on_both(cfg, 
                                   generator_plant=own_plant)
     assert law.k_plant == pytest.approx(d.law.k_plant, rel=1e-9)
     assert law.k_integral == pytest.approx(d.law.k_integral, rel=1e-9)
-    assert law.generator_den == pytest.approx(d.law.generator_den, rel=1e-9)
+    *_, own_law, _ = design_candidate(own_plant, cfg, d.candidate, full=False, analysis_plant=own_an)
+    assert d.law.generator_den == pytest.approx(own_law.generator_den, rel=1e-9)    # its own aircraft's
+    assert d.law.generator_num == pytest.approx(own_law.generator_num, rel=1e-9, abs=1e-12)
     assert d.alpha_trim_rad == pytest.approx(plant_at(low)[0].alpha_rad, rel=1e-12)   # its own trim
     own = design_point(low, cfg)                       # without the partner: other alpha gain
     assert own.designed_on is None
