@@ -315,12 +315,11 @@ def write_report(run: DesignRun, out_dir: str | Path, schedule_path: str | Path)
     L += ["", "## Nodes designed on an alpha-break partner", ""]
     brks = ", ".join(f"{b:g}" for b in tu.alpha_breaks_deg)
     L.append("none" if not partners else
-             f"{len(partners)} nodes within {tu.alpha_break_window_deg:g} deg of the aero tables' "
-             "alpha breaks "
-             f"({brks} deg), on the more stable side and next to a node across the break, are designed on "
-             "the "
-             f"plant at the same altitude, xcg and weight {tu.alpha_break_partner_deg:g} deg across it (its "
-             "Mach in brackets) and analysed on their own (`f16_design.design.break_partners`):")
+             f"{len(partners)} nodes within {tu.alpha_break_window_deg:g} deg of the aero tables' alpha "
+             f"breaks ({brks} deg), on the more stable side and next to a node across the break, are "
+             f"designed on the plant at the same altitude, xcg and weight {tu.alpha_break_partner_deg:g} "
+             "deg across it (at the Mach after 'on') and analysed on their own "
+             "(`f16_design.design.break_partners`):")
     L += [f"- {d.point} (trim alpha {math.degrees(d.alpha_trim_rad):.1f} deg) on M={d.designed_on.mach:.3f}"
           for d in partners]
     settings = run.schedule.metadata.get("model_settings", {})
