@@ -84,7 +84,8 @@ tuning:
   # Measured (f16-clear, seeds 2026 / 7 / 11): 279 / 268 / 270 of 300 against 268 / 258 / 266
   # without (the generator inverting the partner plant too: 277 / 271 / 268, but a 0.5 g step
   # at 15 000 ft / 500 ft/s, W 1.2 then missed its 5-s error, -0.052 g); with the 15-deg break too
-  # 278 / 267 / 268 (not kept); a 3- or 4-deg window 265 / 267 (seed 2026).
+  # 278 / 267 / 268 (measured with that generator; not kept); a 3-deg window 270 / 267 / 272; the
+  # partner 0.5 deg across 279 / 264 / 271.
   alpha_breaks_deg: [10.0]
   alpha_break_window_deg: 2.0
   alpha_break_partner_deg: 0.1
