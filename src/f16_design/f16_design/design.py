@@ -111,9 +111,9 @@ def design_candidate(plant: PlantModel, cfg: DesignConfig, cand: Candidate, *, f
     ``analysis_plant`` (default ``plant``); the command generator and the command model invert
     ``generator_plant`` (default ``plant``: a break partner's node keeps its own, see
     ``break_partners``)."""
-    n_a = n_alpha_g_per_rad(plant.a, plant.airspeed_mps)
-    zs = target_zeros(n_a, cap_target=cand.cap_target, zeta=cfg.tuning.zeta_z,
-                      a_over_theta2=cand.a_over_theta2, inv_t_theta2=-float(plant.a[1, 1]))
+    zs = target_zeros(n_alpha_g_per_rad(plant.a, plant.airspeed_mps), cap_target=cand.cap_target,
+                      zeta=cfg.tuning.zeta_z, a_over_theta2=cand.a_over_theta2,
+                      inv_t_theta2=-float(plant.a[1, 1]))
     st = _settings(cfg, cand.speed_max_mps)
     model = synthesis_model(plant, zs, st)
     w = Weights.bryson(st, cand.weight_scale)
@@ -298,8 +298,8 @@ def design_point(point: GridPoint, cfg: DesignConfig, *, results: list[Candidate
     r, zs, w, law, an, checks = best
     p_s = float(isa1976(point.altitude_m)[1])
     return PointDesign(point, tr.qbar_pa, tr.mach, p_s, tr.alpha_rad, tr.elevator_rad, tr.throttle,
-                       n_alpha_g_per_rad(plant.a, plant.airspeed_mps),
-                       -float(plant.a[1, 1]), r.candidate, zs, w, law, an, checks, results, partner)
+                       n_alpha_g_per_rad(own.a, own.airspeed_mps),      # the node's own aircraft
+                       -float(own.a[1, 1]), r.candidate, zs, w, law, an, checks, results, partner)
 
 
 def evaluate_safe(args: tuple) -> list[CandidateResult] | str:
