@@ -15,14 +15,81 @@ USER_PATH_ERRORS = (FileNotFoundError, PermissionError, IsADirectoryError, NotAD
                     FileExistsError)
 
 
-def _interrupted(e: BaseException) -> bool:
+COMPILERS = ("numba", "llvmlite")   # a KeyboardInterrupt raised inside them is lost (see _Sigint)
+RETRY_S = 0.05                      # how soon a deferred Ctrl-C is tried again, s
+
+
+def _in_compiler(frame: object) -> bool:
+    """True if any frame of the interrupted stack runs numba's or llvmlite's Python code."""
+    while frame is not None:
+        if frame.f_globals.get("__name__", "").split(".")[0] in COMPILERS:
+            return True
+        frame = frame.f_back
+    return False
+
+
+class _Sigint:
+    """SIGINT (and SIGALRM retry) handler: raises KeyboardInterrupt as Python's does, except inside
+    numba's or llvmlite's own code (a kernel compiling), where it waits ``RETRY_S`` and tries again.
+
+    Raised there, the KeyboardInterrupt is lost: inside a ctypes callback (numba's LLVM object-cache
+    hook) Python prints "Exception ignored" and numba then fails with "RuntimeError: no compiled
+    object yet", or the job carries on (CI, stop 27). ``fired`` also covers any other swallowed
+    raise: the tool still ends with "interrupted" and 130."""
+
+    def __init__(self, unraisable: Callable) -> None:
+        self.fired = False
+        self.unraisable = unraisable
+
+    def __call__(self, signum: int, frame: object) -> None:
+        if signum == signal.SIGALRM and not self.fired:
+            return
+        self.fired = True
+        if _in_compiler(frame):
+            signal.setitimer(signal.ITIMER_REAL, RETRY_S)
+            return
+        raise KeyboardInterrupt
+
+    def quiet_unraisable(self, args: object) -> None:
+        """``sys.unraisablehook``: no "Exception ignored ... Traceback" for a swallowed Ctrl-C."""
+        if not isinstance(getattr(args, "exc_value", None), KeyboardInterrupt):
+            self.unraisable(args)
+
+
+def _interrupted(e: BaseException, sigint: _Sigint) -> bool:
     """A KeyboardInterrupt, also when it arrived inside a numba-compiled call (numba re-raises it
-    as "SystemError: CPUDispatcher(...) returned a result with an exception set")."""
+    as "SystemError: CPUDispatcher(...) returned a result with an exception set"), or any error
+    after a SIGINT this process received."""
+    if sigint.fired:
+        return True
     while e is not None:
         if isinstance(e, KeyboardInterrupt):
             return True
         e = e.__cause__ or e.__context__
     return False
+
+
+def _status(prog: str, main: Callable, argv: list[str] | None, sigint: _Sigint) -> int:
+    """Exit status of ``main(argv)``, the one-line message of a user error or a Ctrl-C printed."""
+    from f16_plant.loading import InputError
+
+    try:
+        status = main(argv)
+    except InputError as e:                      # a bad file, value or message: one line
+        print(f"{prog}: {e}", file=sys.stderr)
+        return 2
+    except USER_PATH_ERRORS as e:                # a path the user gave cannot be used
+        print(f"{prog}: {e.filename or ''}: {e.strerror or e}", file=sys.stderr)
+        return 2
+    except BaseException as e:
+        if isinstance(e, SystemExit) or not _interrupted(e, sigint):
+            raise
+        print(f"{prog}: interrupted", file=sys.stderr)
+        return 130
+    if sigint.fired:                             # swallowed on the way (see _Sigint)
+        print(f"{prog}: interrupted", file=sys.stderr)
+        return 130
+    return status
 
 
 def cli_entry(prog: str) -> Callable:
@@ -34,22 +101,17 @@ def cli_entry(prog: str) -> Callable:
             from f16_plant.threads import limit_math_threads
 
             limit_math_threads()
-            signal.signal(signal.SIGINT, signal.default_int_handler)  # even if the parent ignored it
-            from f16_plant.loading import InputError
-
+            sigint = _Sigint(sys.unraisablehook)
+            previous = signal.signal(signal.SIGINT, sigint)   # even if the parent ignored it
+            alarm = signal.signal(signal.SIGALRM, sigint)
+            sys.unraisablehook = sigint.quiet_unraisable
             try:
-                return main(argv)
-            except InputError as e:                      # a bad file, value or message: one line
-                print(f"{prog}: {e}", file=sys.stderr)
-                return 2
-            except USER_PATH_ERRORS as e:                # a path the user gave cannot be used
-                print(f"{prog}: {e.filename or ''}: {e.strerror or e}", file=sys.stderr)
-                return 2
-            except (KeyboardInterrupt, SystemError) as e:
-                if not _interrupted(e):
-                    raise
-                print(f"{prog}: interrupted", file=sys.stderr)
-                return 130
+                return _status(prog, main, argv, sigint)
+            finally:
+                signal.setitimer(signal.ITIMER_REAL, 0.0)
+                signal.signal(signal.SIGINT, previous)
+                signal.signal(signal.SIGALRM, alarm)
+                sys.unraisablehook = sigint.unraisable
 
         return run
 
