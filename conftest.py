@@ -31,3 +31,13 @@ def pytest_make_collect_report(collector):
     if STRICT and rep.skipped:
         rep.outcome = "failed"
         rep.longrepr = f"module skipped, but F16_REQUIRE_ROS=1 runs everything: {_why(rep.longrepr)}"
+
+
+def pytest_collection_modifyitems(config, items):
+    """Distribution over the pytest-xdist workers (``scripts/test.sh`` runs ``-n 2 --dist
+    loadgroup``): every test that starts a ROS graph (it takes a ``domain_id``) runs on one worker,
+    one flight at a time (a five-process flight already fills both cores); every other module stays
+    on one worker, so its module-scoped fixtures (schedules, flights) are computed once."""
+    for item in items:
+        group = "ros" if "domain_id" in getattr(item, "fixturenames", ()) else item.nodeid.split("::")[0]
+        item.add_marker(pytest.mark.xdist_group(group))

@@ -9,4 +9,4 @@ export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
 export F16_REQUIRE_ROS=1   # a skipped test fails (conftest.py): CI never passes by skipping
 export ROS_DOMAIN_ID="${ROS_DOMAIN_ID:-$(( ($$ % 100) + 1 ))}"
 .venv/bin/ruff check .
-.venv/bin/python -m pytest -q --durations=25 src tests "$@"
+.venv/bin/python -m pytest -q -n 2 --dist loadgroup --durations=25 src tests "$@"

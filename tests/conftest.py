@@ -1,5 +1,7 @@
 """Fixtures of the ROS 2 integration tests: every test gets its own domain ID (1..101) and the
-loopback-only network settings before any rclpy.init, subprocesses included."""
+loopback-only network settings before any rclpy.init, subprocesses included. Each pytest process
+(each pytest-xdist worker) also claims one domain ID for itself as its ``ROS_DOMAIN_ID``: the
+in-process graphs, which take no ``domain_id``, never share a domain with the other worker's."""
 
 from __future__ import annotations
 
@@ -24,11 +26,8 @@ _IDS = itertools.count()
 LOCK_DIR = Path(tempfile.gettempdir()) / "f16_sil_domains"
 
 
-@pytest.fixture
-def domain_id():
-    """A domain ID in 1..101 that no other test holds on this machine: each ID is claimed with an
-    exclusive lock on ``LOCK_DIR/<id>.lock`` for the test's duration, so two test sessions at once
-    (a shared machine, CI beside a developer's run) never fly in one domain."""
+def _claim() -> tuple[int, object]:
+    """The next free domain ID in 1..100 and its open, exclusively locked file."""
     LOCK_DIR.mkdir(exist_ok=True)
     start = next(_IDS)
     for k in range(100):
@@ -39,13 +38,25 @@ def domain_id():
         except OSError:
             f.close()
             continue
-        try:
-            yield did
-        finally:
-            fcntl.flock(f, fcntl.LOCK_UN)
-            f.close()
-        return
+        return did, f
     raise RuntimeError(f"every ROS domain ID 1..100 is held by another test ({LOCK_DIR})")
+
+
+_SESSION_ID, _SESSION_LOCK = _claim()      # held until this process exits
+os.environ["ROS_DOMAIN_ID"] = str(_SESSION_ID)
+
+
+@pytest.fixture
+def domain_id():
+    """A domain ID in 1..101 that no other test holds on this machine: each ID is claimed with an
+    exclusive lock on ``LOCK_DIR/<id>.lock`` for the test's duration, so two test sessions at once
+    (a shared machine, CI beside a developer's run) never fly in one domain."""
+    did, f = _claim()
+    try:
+        yield did
+    finally:
+        fcntl.flock(f, fcntl.LOCK_UN)
+        f.close()
 
 
 @pytest.fixture

@@ -5,6 +5,7 @@ a bad gain schedule refused. Timing is sim time only (no wall-clock assertion)."
 from __future__ import annotations
 
 import math
+import os
 import subprocess
 import sys
 from dataclasses import replace
@@ -26,9 +27,10 @@ from std_msgs.msg import String  # noqa: E402
 
 @pytest.fixture(scope="module")
 def sil_default(tmp_path_factory):
-    """The default SIL flight through the in-process graph, recorded, and the offline run."""
+    """The default SIL flight through the in-process graph, recorded, and the offline run; in the
+    domain this pytest process claimed (``conftest.py``), no other test's."""
     bag = tmp_path_factory.mktemp("graph") / "bag"
-    with InProcessGraph("sil_default", 100, bag_dir=bag) as g:
+    with InProcessGraph("sil_default", int(os.environ["ROS_DOMAIN_ID"]), bag_dir=bag) as g:
         g.run(timeout_s=600)
         published = {}
         for name, n in g.nodes.items():

@@ -5,6 +5,7 @@ lockstep trajectory is the offline runner's; the controller killed and restarted
 from __future__ import annotations
 
 import json
+import re
 import signal
 import subprocess
 import sys
@@ -107,11 +108,15 @@ def test_controller_killed_and_restarted_mid_flight(tmp_path, domain_id):
     assert np.max(np.abs(s["nz_g"][w] - r["nz_g"][w])) < 1.0
     assert np.all((s["nz_g"][k:] > -0.5) & (s["nz_g"][k:] < 5.0))  # flying, no upset
     assert np.all(np.isfinite(s["nz_g"])) and len(t) == 1600
-    # the plant said what it was waiting for, once per second beyond 2 s of waiting (about 2-5
-    # lines for the 3.5 s pause and the restart; unthrottled it would be one per 10 ms timer tick)
+    # the plant said what it was waiting for, once per second beyond 2 s of waiting (2-5 lines
+    # alone for the 3.5 s pause and the restart, 20 beside a busy test worker where the new process
+    # took 20 s to start; unthrottled it would be one per 10 ms timer tick): at least two lines, the
+    # first after 2 s, each at least 1 s of waiting after the one before
     waits = [m.msg.msg for m in read_bag(launch.bag)["/rosout"]
              if m.msg.name == "plant" and "of wall time for the command" in m.msg.msg]
-    assert 2 <= len(waits) <= 10, waits
+    waited = np.array([float(re.search(r"has waited ([0-9.]+) s", w).group(1)) for w in waits])
+    assert len(waited) >= 2 and waited[0] >= 2.0 - 0.05, waits
+    assert np.all(np.diff(waited) >= 1.0 - 0.1), waits   # two values rounded to 0.1 s: +-0.1 s
 
 
 @pytest.mark.slow
