@@ -79,8 +79,9 @@ def test_5g_pullup(gs, name):
     assert np.sqrt(np.mean(hp[late] ** 2)) < 0.02 or oscillation_growth(nz[t > 5.0], 0.01) <= 1.2
 
 
-@pytest.mark.xfail(strict=True, reason="issue 11 open: 0.060 g (low qbar, 3 s after the release) and 0.112 g "
-                   "(high qbar, 8 s after) against 0.05 g (the command path's release tail)")
+@pytest.mark.xfail(strict=True, reason="issue 11 open, measured on the shipped schedule (2026-12-17): 0.062 "
+                   "g (low qbar, 3 s after the release) and 0.112 g (high qbar, 8 s after, in a 41-deg zoom "
+                   "climb bleeding 5.9 m/s^2) against 0.05 g (the command path's release tail)")
 @pytest.mark.parametrize("name", ["pullup_5g_low_qbar", "pullup_5g_high_qbar"])
 def test_5g_pullup_release_meets_the_requirement(gs, name):
     """Issue 11 item 5: Nz within 0.05 g of the command from 3 s after the release on."""
