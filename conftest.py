@@ -33,11 +33,28 @@ def pytest_make_collect_report(collector):
         rep.longrepr = f"module skipped, but F16_REQUIRE_ROS=1 runs everything: {_why(rep.longrepr)}"
 
 
+PART = os.environ.get("F16_TEST_PART", "")   # "", "ros" or "rest" (scripts/test.sh)
+
+
+def _starts_ros(item) -> bool:
+    """A test that flies a ROS graph: it takes a ``domain_id`` or lives in a ``tests/test_ros_*``
+    module (whose module fixtures fly in-process graphs)."""
+    return "domain_id" in getattr(item, "fixturenames", ()) or item.path.name.startswith("test_ros_")
+
+
 def pytest_collection_modifyitems(config, items):
-    """Distribution over the pytest-xdist workers (``scripts/test.sh`` runs ``-n 2 --dist
-    loadgroup``): every test that starts a ROS graph (it takes a ``domain_id``) runs on one worker,
-    one flight at a time (a five-process flight already fills both cores); every other module stays
-    on one worker, so its module-scoped fixtures (schedules, flights) are computed once."""
+    """``F16_TEST_PART=rest`` keeps the tests that start no ROS graph (``scripts/test.sh`` runs
+    them on two pytest-xdist workers, each module whole on one worker, ``--dist loadgroup``, so
+    its module fixtures are computed once); ``F16_TEST_PART=ros`` keeps the ROS flights, which
+    ``scripts/test.sh`` then runs one at a time with nothing beside them: a five-process flight
+    fills both cores, and beside a busy test worker the recorder lagged and the bag of a lockstep
+    flight lost 28 of 1 600 frames (measured in a fresh-clone run)."""
+    if PART not in ("", "ros", "rest"):
+        raise pytest.UsageError(f"F16_TEST_PART must be ros or rest, got {PART!r}")
+    keep, drop = [], []
     for item in items:
-        group = "ros" if "domain_id" in getattr(item, "fixturenames", ()) else item.nodeid.split("::")[0]
-        item.add_marker(pytest.mark.xdist_group(group))
+        item.add_marker(pytest.mark.xdist_group(item.nodeid.split("::")[0]))
+        (keep if PART == "" or (PART == "ros") == _starts_ros(item) else drop).append(item)
+    if drop:
+        config.hook.pytest_deselected(items=drop)
+        items[:] = keep

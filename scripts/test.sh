@@ -9,4 +9,9 @@ export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
 export F16_REQUIRE_ROS=1   # a skipped test fails (conftest.py): CI never passes by skipping
 export ROS_DOMAIN_ID="${ROS_DOMAIN_ID:-$(( ($$ % 100) + 1 ))}"
 .venv/bin/ruff check .
-.venv/bin/python -m pytest -q -n 2 --dist loadgroup --durations=25 src tests "$@"
+# Every test that starts no ROS graph on two pytest-xdist workers, then the ROS flights one at a
+# time with nothing beside them (conftest.py, F16_TEST_PART); both parts run, the worse status wins.
+rest=0 ros=0
+F16_TEST_PART=rest .venv/bin/python -m pytest -q -n 2 --dist loadgroup --durations=15 src tests "$@" || rest=$?
+F16_TEST_PART=ros .venv/bin/python -m pytest -q --durations=15 src tests "$@" || ros=$?
+exit $(( rest > ros ? rest : ros ))
