@@ -56,21 +56,12 @@ class _Sigint:
             self.unraisable(args)
 
 
-def _interrupted(e: BaseException, sigint: _Sigint) -> bool:
-    """A KeyboardInterrupt, also when it arrived inside a numba-compiled call (numba re-raises it
-    as "SystemError: CPUDispatcher(...) returned a result with an exception set"), or any error
-    after a SIGINT this process received."""
-    if sigint.fired:
-        return True
-    while e is not None:
-        if isinstance(e, KeyboardInterrupt):
-            return True
-        e = e.__cause__ or e.__context__
-    return False
-
-
 def _status(prog: str, main: Callable, argv: list[str] | None, sigint: _Sigint) -> int:
-    """Exit status of ``main(argv)``, the one-line message of a user error or a Ctrl-C printed."""
+    """Exit status of ``main(argv)``, the one-line message of a user error or a Ctrl-C printed.
+
+    A Ctrl-C is ``sigint.fired``, whatever became of its KeyboardInterrupt: raised as it is,
+    wrapped by numba ("SystemError: CPUDispatcher(...) returned a result with an exception set"),
+    followed by another error, or swallowed on the way."""
     from f16_plant.loading import InputError
 
     try:
@@ -82,11 +73,10 @@ def _status(prog: str, main: Callable, argv: list[str] | None, sigint: _Sigint) 
         print(f"{prog}: {e.filename or ''}: {e.strerror or e}", file=sys.stderr)
         return 2
     except BaseException as e:
-        if isinstance(e, SystemExit) or not _interrupted(e, sigint):
+        if isinstance(e, SystemExit) or not (sigint.fired or isinstance(e, KeyboardInterrupt)):
             raise
-        print(f"{prog}: interrupted", file=sys.stderr)
-        return 130
-    if sigint.fired:                             # swallowed on the way (see _Sigint)
+        sigint.fired = True
+    if sigint.fired:
         print(f"{prog}: interrupted", file=sys.stderr)
         return 130
     return status
