@@ -66,6 +66,7 @@ class ProtectionFile(Strict):
 
 class LongitudinalFile(Strict):
     speed_term_limit_g: float = Field(gt=0.0, le=1.0)
+    trim_speed_band_mps: float = Field(ge=0.0, le=100.0)
 
 
 class FcsFile(Strict):

@@ -48,6 +48,7 @@ class FcsConfig:
     valid_ranges: dict[str, tuple[float, float]]
     protection: ProtectionSettings = ProtectionSettings()
     speed_term_limit_g: float = math.inf       # f16_fcs.longitudinal.LongitudinalSettings (g)
+    trim_speed_band_mps: float = 0.0           # f16_fcs.longitudinal.LongitudinalSettings (m/s)
 
     @property
     def dt_s(self) -> float:
@@ -66,7 +67,7 @@ def load_fcs_config(path: str | Path = DEFAULT_FCS) -> FcsConfig:
     return FcsConfig(f.rate_hz, f.reschedule_s, LateralGains(**f.lateral.model_dump()),
                      AutothrottleGains(**f.autothrottle.model_dump()), ranges,
                      ProtectionSettings(**f.protection.model_dump()),
-                     f.longitudinal.speed_term_limit_g)
+                     f.longitudinal.speed_term_limit_g, f.longitudinal.trim_speed_band_mps)
 
 
 @dataclass
@@ -114,7 +115,8 @@ class FlightControlSystem:
         self.schedule = schedule or load_schedule(DEFAULT_SCHEDULE)
         dt = self.cfg.dt_s
         self.lon = LongitudinalLaw(self.schedule, LongitudinalSettings(
-            dt, self.cfg.reschedule_s, xcg, weight_factor, self.cfg.speed_term_limit_g))
+            dt, self.cfg.reschedule_s, xcg, weight_factor, self.cfg.speed_term_limit_g,
+            self.cfg.trim_speed_band_mps))
         params = nominal().with_weight_factor(weight_factor).with_xcg(xcg)
         self.protection = EnvelopeProtection(self.cfg.protection, params, weight_factor)
         self.lat = LateralSas(self.cfg.lateral, dt)

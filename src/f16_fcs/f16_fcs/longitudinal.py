@@ -5,11 +5,22 @@ Each frame of ``dt_s`` (default 10 ms, 100 Hz):
 1. the measurements [V, alpha, q, theta, Nz] pass the input filters (the analysis model's sensor
    blocks, from the schedule's model settings), then become deviations:
    V - V_ref (V_ref: the reference speed, set at engagement or by the autothrottle), alpha minus
-   the scheduled 1-g trim alpha, q, theta minus its value at engagement (a steady climb angle
+   the scheduled 1-g trim alpha (taken as in step 2), q, theta minus its value at engagement (a steady climb angle
    is absorbed by the integral; no washout: the synthesis model has none, and a 4 s washout
    left the speed mode unstable at 1-g trim alpha above 9 deg, issue 11), Nz - 1 g;
 2. every ``reschedule_s`` the law's numbers are interpolated at the measured static pressure and
    Mach (and the configured xcg and weight) and the discrete blocks are rebuilt, states kept;
+   the two trim values (alpha, elevator) are interpolated at the same static pressure and the
+   Mach of the speed V_t = V - b tanh((V - V_ref) / b) (``trim_mach``; b =
+   ``trim_speed_band_mps``, fcs.yaml), i.e. at the reference speed to first order. Taken at
+   the measured Mach they would move with the airspeed, a speed feedback of
+   K_alpha d(alpha_trim)/dV + d(elevator_trim)/dV that the design and the clearance do not
+   have: +1.6e-3 rad per m/s at 15 000 ft / 500 ft/s, three times the designed k_V and of the
+   opposite sign. It left the flown phugoid neutral or unstable (issue 11, measured
+   2026-12-17: the linearised slow pair at +0.0007 1/s there; after a 0.2 g, 3 s pulse the speed
+   still swung 15 m/s peak to peak 500-600 s later, against 0.8 m/s now). Beyond about b the
+   trims follow the airspeed, b behind, so a large quasi-static speed change (a throttle ramp,
+   a zoom climb) is flown off the trims of the speed the aircraft is at;
 3. the command generator (pilot Nz command n_c in g) gives u_ff and the reference states, and
    the target filter P(s) M(s) (``law_linear.target_filter_tf``, realised on its own and kept at
    the equilibrium of the command it flies when rescheduled: its coefficients depend on the
@@ -40,6 +51,18 @@ from f16_fcs.schedule import MEASUREMENTS, GainSchedule
 GAIN_SCALE_RANGE = (0.01, 100.0)   # the loop-gain test hook: -40..+40 dB covers every margin test
 
 
+def trim_mach(mach: float, v_mps: float, v_ref_mps: float, band_mps: float) -> float:
+    """The Mach at which the law takes its trims: that of the speed V_t = V - clip(V - V_ref,
+    -band, band) at the measured condition, M V_t / V (the speed of sound from the measured
+    pair). Within the band V_t is the reference speed, so the trims do not move with the
+    airspeed and the flown law is the cleared one; beyond it they follow the airspeed, band
+    m/s behind. The measured Mach where the ratio is not defined."""
+    if v_mps > 0.0 and math.isfinite(v_ref_mps) and v_ref_mps > 0.0:
+        v_t = v_mps - (band_mps * math.tanh((v_mps - v_ref_mps) / band_mps) if band_mps > 0.0 else 0.0)
+        return mach * v_t / v_mps
+    return mach
+
+
 @dataclass(frozen=True)
 class LongitudinalSettings:
     dt_s: float = 0.01
@@ -47,6 +70,7 @@ class LongitudinalSettings:
     xcg: float = 0.30
     weight_factor: float = 1.0
     speed_term_limit_g: float = math.inf       # |c_V dV| in the tracked error at most this (g)
+    trim_speed_band_mps: float = 0.0           # the trims follow V beyond V_ref +- this (m/s)
 
 
 class LongitudinalLaw:
@@ -82,8 +106,11 @@ class LongitudinalLaw:
         self.fields: dict | None = None
 
     # -- scheduling ------------------------------------------------------------------------
-    def _reschedule(self, ps_pa: float, mach: float) -> None:
+    def _reschedule(self, ps_pa: float, mach: float, v_mps: float) -> None:
         f = self.gs.at(ps_pa, mach, self.st.xcg, self.st.weight_factor)
+        m_t = trim_mach(mach, v_mps, self.v_ref, self.st.trim_speed_band_mps)
+        ft = self.gs.at(ps_pa, m_t, self.st.xcg, self.st.weight_factor)
+        f["alpha_trim_rad"], f["elevator_trim_rad"] = ft["alpha_trim_rad"], ft["elevator_trim_rad"]
         law = LawPoint.from_schedule(f, self.gs.constants)
         ag, bg, cg, dg = realise_matrices(law.generator_num, law.generator_den)
         aw, bw, cw, dw = realise_matrices(law.shaping_num, law.shaping_den)
@@ -108,11 +135,11 @@ class LongitudinalLaw:
         ``elevator_rad`` (bumpless engagement)."""
         v, alpha, q, theta, nz, ps, mach = (float(x) for x in y)
         self.n_c_last = 0.0
-        self._reschedule(ps, mach)
+        self.v_ref = v if v_ref_mps is None else float(v_ref_mps)
+        self._reschedule(ps, mach, v)
         self._t_sched = self.t
         self.filters.set_steady(np.array([v, alpha, q, theta, nz]))
         self.theta_ref = theta
-        self.v_ref = v if v_ref_mps is None else float(v_ref_mps)
         self.cmd = float(elevator_rad)
         self.u_i = 0.0
         _, u_ff, _, fb0 = self._demand(np.array([v, alpha, q, theta, nz]), 0.0, advance=False)
@@ -146,7 +173,7 @@ class LongitudinalLaw:
             raise RuntimeError("engage() the law before stepping it")
         dt = self.st.dt_s
         if self.t - self._t_sched >= self.st.reschedule_s - 1e-9:
-            self._reschedule(float(y[5]), float(y[6]))
+            self._reschedule(float(y[5]), float(y[6]), float(y[0]))
             self._t_sched = self.t
         y5 = np.asarray(y[:5], dtype=float)
         yf = self.filters.output(y5)

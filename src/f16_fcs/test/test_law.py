@@ -256,3 +256,29 @@ def test_the_speed_term_costs_at_most_its_bound(gs, limit_g):
         assert drift < 1e-6
     else:
         assert 0.5 * integral <= drift <= integral
+
+
+@pytest.mark.parametrize("dv", [2.0, -2.0, -20.0])
+def test_the_trims_are_taken_at_the_reference_speed_for_small_speed_changes(gs, dv):
+    """Clear what flies (issue 11): the law subtracts the scheduled trims (alpha, elevator) at
+    the speed V_t = V - b tanh((V - V_ref) / b), b = ``trim_speed_band_mps``, at the measured
+    static pressure. Their change with V is zero to first order at V_ref, as in the cleared
+    linear law. Taken at the measured Mach they add K_alpha d(alpha_t)/dV + d(de_t)/dV =
+    +1.6e-3 rad per m/s at 15 000 ft / 500 ft/s, three times the designed k_V and of the
+    opposite sign. At V_ref +- 2 m/s the trims move 1.3 % of the way to those at the measured
+    Mach; at - 20 m/s they follow, 9.6 m/s behind (52 %; the Mach stays in the 0.4-0.5 cell)."""
+    band = 10.0
+    law, y0, f = law_and_engage(gs, reschedule_s=0.01, trim_speed_band_mps=band)
+    y = y0.copy()
+    y[0] += dv
+    y[6] *= y[0] / y0[0]                                     # the same speed of sound
+    law.step(y, 0.0)
+    law.step(y, 0.0)                                         # rescheduled at the new speed
+    v_t = y[0] - band * math.tanh(dv / band)
+    want = gs.at(PS, y[6] * v_t / y[0], 0.30, 1.0)
+    measured = gs.at(PS, y[6], 0.30, 1.0)
+    for name in ("alpha_trim_rad", "elevator_trim_rad"):
+        assert law.fields[name] == pytest.approx(want[name], abs=1e-12), name
+        share = (law.fields[name] - f[name]) / (measured[name] - f[name])
+        assert share == pytest.approx((v_t - y0[0]) / dv, abs=1e-6), name
+    assert abs(law.fields["alpha_trim_rad"] - measured["alpha_trim_rad"]) > 1e-5   # the test can tell

@@ -58,7 +58,7 @@ PROGRESS_FRAMES = 500
  C_FPG, C_HAS_FORCE, C_SPEED_REF,
  C_LKP, C_LKPHI, C_LKR, C_LWO, C_LKBETA, C_LBANK, C_LQREF, C_LGSMAX, C_LLIMA, C_LLIMR,
  C_AKP, C_AKI, C_PALIM, C_PLEAD, C_PONSET, C_PGAIN, C_PNZMAX, C_PNZMIN, C_PMASS, C_PSW,
- C_XCG, C_WF, C_TWO, C_HAS_EST, C_TAU, C_CDISC, C_CVLIM, N_C) = range(52)
+ C_XCG, C_WF, C_TWO, C_HAS_EST, C_TAU, C_CDISC, C_CVLIM, C_TBAND, N_C) = range(53)
 _INPUT_INDEX = np.array([IS[n] for n in INPUTS])
 _WIDTH = max(len(v) for v in CHANNEL_INDEX.values())
 _TOPIC_CH = np.array([np.pad(ix, (0, _WIDTH - len(ix)), constant_values=-1)     # each topic's channels,
@@ -129,8 +129,9 @@ def _update_faulted(k, t_s, truth, sens, flt):
 
 
 @njit(cache=True)
-def _reschedule(ps, mach, s, c, sched, lon, lon_k):
-    """``LongitudinalLaw._reschedule`` at the validated static pressure (Pa) and Mach."""
+def _reschedule(ps, mach, vt, s, c, sched, lon, lon_k):
+    """``LongitudinalLaw._reschedule`` at the validated static pressure (Pa), Mach and airspeed
+    (m/s): the trims at ``longitudinal.trim_mach``."""
     table, axes, lens, off, flat, gen_cols = sched
     (_, _, _, _, _, g_phi, g_gam, g_c, g_d, _, t_phi, t_gam, t_c, t_d, t_x, w_phi, w_gam, w_c, w_d, _, _, _,
      _) = lon
@@ -160,7 +161,13 @@ def _reschedule(ps, mach, s, c, sched, lon, lon_k):
             k += n
         t_x[:] = out[k:k + nt]
     g_c[:], g_d[:], w_c[:], w_d[:], t_c[:], t_d[:] = cg, dg, cw, dw, ct, dt
-    c[C_ATRIM], c[C_ETRIM] = flat[off[11]], flat[off[12]]
+    m_ref = mach
+    if vt > 0.0 and math.isfinite(s[S_VREF]) and s[S_VREF] > 0.0:          # longitudinal.trim_mach
+        dv = c[C_TBAND] * math.tanh((vt - s[S_VREF]) / c[C_TBAND]) if c[C_TBAND] > 0.0 else 0.0
+        m_ref = mach * (vt - dv) / vt
+    trims = np.empty_like(flat)
+    csch.interpolate(table, axes, lens, np.array([ps, m_ref, c[C_XCG], c[C_WF]]), trims)
+    c[C_ATRIM], c[C_ETRIM] = trims[off[11]], trims[off[12]]
 
 
 @njit(cache=True)
@@ -288,7 +295,7 @@ def loop(s, c, plant, sens, hold, fcs, lon, lon_k, pilot, rec, est, flt, sched):
             s[S_PROT], s[S_NZLIM] = active, n_c
             # the longitudinal law (f16_fcs.longitudinal.LongitudinalLaw.step / _demand)
             if s[S_LT] - s[S_TSCHED] >= c[C_RESCHED] - 1e-9:
-                _reschedule(ps, mach, s, c, sched, lon, lon_k)
+                _reschedule(ps, mach, vt, s, c, sched, lon, lon_k)
                 s[S_TSCHED] = s[S_LT]
             y5 = d[:5].copy()
             yf = lti_output(fl_c, fl_x, fl_d, y5)
@@ -478,6 +485,7 @@ def fly(sim, fcs, hold, est, pilot: dict, rec: tuple, j: int, n_steps: int, warm
     c[C_DELAY], c[C_EXTRA], c[C_K0] = sim._delay, sim._extra, sens._k + 1
     c[C_RESCHED], c[C_CV] = lon.st.reschedule_s, lon.c_v
     c[C_CVLIM] = lon.st.speed_term_limit_g
+    c[C_TBAND] = lon.st.trim_speed_band_mps
     c[C_GSCALE], c[C_FPG] = lon.gain_scale, lon.force_per_g
     c[C_DEMIN], c[C_DEMAX], c[C_DERATE] = lon.de_min, lon.de_max, lon.de_rate
     c[C_HAS_FORCE] = pilot["force"] is not None

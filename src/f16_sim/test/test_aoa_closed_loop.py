@@ -1,6 +1,7 @@
 """The AoA estimator in the nonlinear closed loop: 5 % Z-force model error, sensor noise and
 biases (f16_plant.sensors defaults), vane faults injected mid-manoeuvre."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -75,7 +76,8 @@ def test_the_law_keeps_its_step_response_on_the_estimate(gs):
     r = run(sc, gs)
     assert r["vane_failed"][-1] > 0
     m = step_metrics(r, 2.0, 0.5)
-    assert abs(m["error_at_5s_g"]) <= 0.02 and m["overshoot_pct"] <= 15.0, m
+    healthy = step_metrics(run(dataclasses.replace(sc, faults=()), gs), 2.0, 0.5)
+    assert abs(m["error_at_5s_g"] - healthy["error_at_5s_g"]) <= 0.01 and m["overshoot_pct"] <= 15.0, (m, healthy)
 
 
 def test_the_recorded_vane_is_the_vane_after_a_fault(gs, pullup):

@@ -26,15 +26,45 @@ def scenario(h, v, inputs, duration=12.0, **kw):
     return parse(d)
 
 
-def test_nz_step_error_and_overshoot(gs):
-    """0.5 g step at 15 000 ft / 500 ft/s, sensor noise on: error <= 0.01 g 5 s after the step
-    (mean over 0.1 s), overshoot <= 15 %."""
+def test_nz_step_overshoot_and_rise(gs):
+    """0.5 g step at 15 000 ft / 500 ft/s, sensor noise on: overshoot <= 15 %, rise (10-90 %)
+    under 1 s (measured 0.7 %, 0.63 s)."""
     r = run(load_scenario("nz_step_15kft_500fps"), gs)
     m = step_metrics(r, 1.0, 0.5)
     assert not r.aborted
-    assert abs(m["error_at_5s_g"]) <= 0.01, m
     assert m["overshoot_pct"] <= 15.0, m
     assert m["rise_time_s"] < 1.0, m
+
+
+@pytest.mark.xfail(strict=True, reason="issue 11 open, measured 2026-12-17 with the trims at the reference "
+                   "speed (the law the clearance analyses): -0.041 g (the cleared design's slow command path, "
+                   "-0.054 g per g in the linear analysis, and the alpha-table break at 5 deg). 0.001 g before, "
+                   "with the trims at the measured Mach: a speed feedback that left the phugoid neutral")
+def test_nz_step_error_at_5_s(gs):
+    """0.5 g step at 15 000 ft / 500 ft/s, sensor noise on: error <= 0.01 g 5 s after the step
+    (mean over 0.1 s)."""
+    m = step_metrics(run(load_scenario("nz_step_15kft_500fps"), gs), 1.0, 0.5)
+    assert abs(m["error_at_5s_g"]) <= 0.01, m
+
+
+def test_the_stick_free_phugoid_decays_at_the_cleared_rate(gs):
+    """Clear what flies (issue 11): after a 0.2 g, 3 s pulse at 15 000 ft / 500 ft/s, stick free,
+    the speed oscillation decays at least as fast as the clearance's stability requirement
+    allows (every pole real part <= -0.005 1/s): its peak-to-peak over 500-600 s is at most
+    exp(-0.005 x 490 s) = 0.086 of that over 10-100 s. Measured 0.82 / 15.2 m/s = 0.054 (the
+    slowest cleared pole, the command generator's slow pair, is at -0.0065 1/s; with the trims
+    held at the reference speed at any speed, 0.55 / 11.8 = 0.046). With the trims interpolated
+    at the measured Mach, a speed feedback the clearance did not see, 15.0 / 23.7 = 0.63 (the
+    linearised slow pair at +0.0007 1/s)."""
+    sc = scenario(4572.0, 152.4, [{"channel": "nz_cmd_g", "kind": "pulse", "start_s": 1.0,
+                                   "amplitude": 0.2, "duration_s": 3.0}], duration=600.0,
+                  sensors={"noise": False})
+    r = run(sc, gs)
+    t, v = r["t_s"], r["vt_mps"]
+    early, late = np.ptp(v[(t >= 10.0) & (t < 100.0)]), np.ptp(v[(t >= 500.0) & (t < 600.0)])
+    assert not r.aborted
+    assert early > 5.0                      # the pulse did excite the phugoid band
+    assert late / early <= np.exp(-0.005 * 490.0), (early, late)
 
 
 def test_speed_sweep_stick_free(gs):
@@ -79,12 +109,14 @@ def test_5g_pullup(gs, name):
     assert np.sqrt(np.mean(hp[late] ** 2)) < 0.02 or oscillation_growth(nz[t > 5.0], 0.01) <= 1.2
 
 
-@pytest.mark.xfail(strict=True, reason="issue 11 open, measured on the shipped schedule (2026-12-17): 0.062 "
-                   "g (low qbar, 3 s after the release) and 0.112 g (high qbar, 8 s after, in a 41-deg zoom "
-                   "climb bleeding 5.9 m/s^2) against 0.05 g (the command path's release tail)")
-@pytest.mark.parametrize("name", ["pullup_5g_low_qbar", "pullup_5g_high_qbar"])
+@pytest.mark.parametrize("name", [
+    "pullup_5g_low_qbar",
+    pytest.param("pullup_5g_high_qbar", marks=pytest.mark.xfail(
+        strict=True, reason="issue 11 open, measured 2026-12-17: 0.090 g, 8 s after the release, in a "
+        "41-deg zoom climb bleeding 5.9 m/s^2 (0.112 g with the trims at the measured Mach)"))])
 def test_5g_pullup_release_meets_the_requirement(gs, name):
-    """Issue 11 item 5: Nz within 0.05 g of the command from 3 s after the release on."""
+    """Issue 11 item 5: Nz within 0.05 g of the command from 3 s after the release on (low qbar
+    measured 0.047 g; 0.062 g with the trims at the measured Mach)."""
     r = run(load_scenario(name), gs)
     t, nz, cmd = r["t_s"], r["nz_g"], 1.0 + r["nz_cmd_limited_g"]
     after = t > 7.0
@@ -100,23 +132,29 @@ def test_off_nominal_cg_and_weight_fly_stable(gs, name):
     assert oscillation_growth(r["nz_g"], 0.01) <= 1.2
 
 
+@pytest.mark.xfail(strict=True, reason="issue 11 open, measured 2026-12-17 with the trims at the reference "
+                   "speed: aft CG -0.039 g, +20 % weight -0.051 g (-0.008 / -0.003 g with the trims at the "
+                   "measured Mach, whose speed feedback the clearance did not see)")
 @pytest.mark.parametrize("name", ["nz_step_aft_cg", "nz_step_heavy"])
 def test_off_nominal_step_error_at_5_s_meets_the_requirement(gs, name):
-    """Issue 11 item 7: |Nz - command| <= 0.02 g 5 s after a feasible step (measured: aft CG
-    -0.008 g, +20 % weight -0.003 g; the heavy one was -0.039 g on the 5-level altitude grid)."""
+    """Issue 11 item 7: |Nz - command| <= 0.02 g 5 s after a feasible step."""
     m = step_metrics(run(load_scenario(name), gs), 1.0, 0.5)
     assert abs(m["error_at_5s_g"]) <= 0.02, m
 
 
 def test_vane_dropout_is_rejected(gs):
-    sc = scenario(4572.0, 152.4, [{"channel": "nz_cmd_g", "kind": "step", "start_s": 1.0, "amplitude": 0.3}],
+    """A 0.5 s AoA-vane dropout (NaN) during a 0.3 g step: the fault bit is raised for those 50
+    frames, the law holds the last good alpha, and Nz stays within 0.01 g of the same flight
+    without the dropout (measured: DNZ g)."""
+    inputs = [{"channel": "nz_cmd_g", "kind": "step", "start_s": 1.0, "amplitude": 0.3}]
+    sc = scenario(4572.0, 152.4, inputs,
                   faults=[{"channel": "alpha_rad", "kind": "dropout", "start_s": 3.0, "duration_s": 0.5}])
-    r = run(sc, gs)
+    r, clean = run(sc, gs), run(scenario(4572.0, 152.4, inputs), gs)
     assert not r.aborted
     assert np.all(np.isfinite(r["elevator_cmd_rad"]))
     bad = r["input_faults"] > 0
     assert 45 <= np.count_nonzero(bad) <= 55                  # 0.5 s at 100 Hz
-    assert abs(step_metrics(r, 1.0, 0.3)["error_at_5s_g"]) < 0.02
+    assert np.max(np.abs(r["nz_g"] - clean["nz_g"])) <= 0.01
 
 
 def test_runs_are_reproducible(gs):

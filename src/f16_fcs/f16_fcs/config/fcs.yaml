@@ -10,6 +10,15 @@ longitudinal:                  # f16_fcs.longitudinal (issue 11)
                                # the bound, 0.060 / 0.112 g with it; the sweep unchanged (69 / 120).
                                # A 5 m/s bound on V - V_r in the state feedback as well was rejected:
                                # low-energy 4 g turn peak alpha 26.2 -> 27.5 deg (limit + 2 = 27)
+  trim_speed_band_mps: 10.0    # b: the law's alpha and elevator trims are taken at the speed
+                               # V - b tanh((V - V_ref) / b) (f16_fcs.longitudinal.trim_mach): the
+                               # reference speed to first order, as the clearance analyses the law;
+                               # beyond about b they follow V, b behind. Measured (2026-12-17): b 10
+                               # m/s: sweep 67 / 120, 5 g release tails 0.047 / 0.090 g, stick-free
+                               # throttle ramp |Nz - 1| <= 0.146 g, phugoid decay 0.054 (test);
+                               # b 15: 0.069 / 0.087 g, ramp 0.176 g; clipped instead of tanh, b 5 /
+                               # 10 / 20: sweep 67 / 65 / 62, the +20 % weight step's Nz growing 1.37x
+                               # at b 10; b 0 (the trims at the measured Mach): a neutral phugoid
 lateral:                       # f16_fcs.lateral
   k_p: 0.2
   k_phi: 0.15
