@@ -5,9 +5,10 @@ Each frame of ``dt_s`` (default 10 ms, 100 Hz):
 1. the measurements [V, alpha, q, theta, Nz] pass the input filters (the analysis model's sensor
    blocks, from the schedule's model settings), then become deviations:
    V - V_ref (V_ref: the reference speed, set at engagement or by the autothrottle), alpha minus
-   the scheduled 1-g trim alpha (taken as in step 2), q, theta minus its value at engagement (a steady climb angle
-   is absorbed by the integral; no washout: the synthesis model has none, and a 4 s washout
-   left the speed mode unstable at 1-g trim alpha above 9 deg, issue 11), Nz - 1 g;
+   the scheduled 1-g trim alpha (taken as in step 2), q, theta minus its value at engagement
+   (a steady climb angle is absorbed by the integral; no washout: the synthesis model has none,
+   and a 4 s washout left the speed mode unstable at 1-g trim alpha above 9 deg, issue 11),
+   Nz - 1 g;
 2. every ``reschedule_s`` the law's numbers are interpolated at the measured static pressure and
    Mach (and the configured xcg and weight) and the discrete blocks are rebuilt, states kept;
    the two trim values (alpha, elevator) are interpolated at the same static pressure and the

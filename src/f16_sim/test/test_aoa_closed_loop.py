@@ -67,7 +67,9 @@ def test_no_false_alarm_in_30_min_of_manoeuvring(gs):
 
 def test_the_law_keeps_its_step_response_on_the_estimate(gs):
     """Vane dropout before a 0.5 g step at 15 000 ft / 500 ft/s: flying on the estimate, the step
-    error at 5 s stays within 0.02 g and the overshoot within 15 %."""
+    error at 5 s is within 0.01 g of the same flight on a healthy vane (measured -0.052 against
+    -0.045 g; the law's own 5-s error is issue 11's, ``test_nz_step_error_at_5_s``) and the
+    overshoot within 15 %."""
     sc = parse({"schema_version": 1, "name": "step_on_estimate", "duration_s": 9.0,
                 "initial": {"altitude_m": 4572.0, "airspeed_mps": 152.4},
                 "inputs": [{"channel": "nz_cmd_g", "kind": "step", "start_s": 2.0, "amplitude": 0.5}],
@@ -77,7 +79,8 @@ def test_the_law_keeps_its_step_response_on_the_estimate(gs):
     assert r["vane_failed"][-1] > 0
     m = step_metrics(r, 2.0, 0.5)
     healthy = step_metrics(run(dataclasses.replace(sc, faults=()), gs), 2.0, 0.5)
-    assert abs(m["error_at_5s_g"] - healthy["error_at_5s_g"]) <= 0.01 and m["overshoot_pct"] <= 15.0, (m, healthy)
+    assert abs(m["error_at_5s_g"] - healthy["error_at_5s_g"]) <= 0.01, (m, healthy)
+    assert m["overshoot_pct"] <= 15.0, m
 
 
 def test_the_recorded_vane_is_the_vane_after_a_fault(gs, pullup):

@@ -36,10 +36,11 @@ def test_nz_step_overshoot_and_rise(gs):
     assert m["rise_time_s"] < 1.0, m
 
 
-@pytest.mark.xfail(strict=True, reason="issue 11 open, measured 2026-12-17 with the trims at the reference "
-                   "speed (the law the clearance analyses): -0.041 g (the cleared design's slow command path, "
-                   "-0.054 g per g in the linear analysis, and the alpha-table break at 5 deg). 0.001 g before, "
-                   "with the trims at the measured Mach: a speed feedback that left the phugoid neutral")
+@pytest.mark.xfail(strict=True, reason="issue 11 open, measured 2026-12-17 with the trims at the "
+                   "reference speed (the law the clearance analyses): -0.041 g (the cleared design's slow "
+                   "command path, -0.054 g per g in the linear analysis, and an amplitude-dependent part). "
+                   "0.001 g before, with the trims at the measured Mach, whose speed feedback left the "
+                   "phugoid neutral")
 def test_nz_step_error_at_5_s(gs):
     """0.5 g step at 15 000 ft / 500 ft/s, sensor noise on: error <= 0.01 g 5 s after the step
     (mean over 0.1 s)."""
@@ -145,7 +146,7 @@ def test_off_nominal_step_error_at_5_s_meets_the_requirement(gs, name):
 def test_vane_dropout_is_rejected(gs):
     """A 0.5 s AoA-vane dropout (NaN) during a 0.3 g step: the fault bit is raised for those 50
     frames, the law holds the last good alpha, and Nz stays within 0.01 g of the same flight
-    without the dropout (measured: DNZ g)."""
+    without the dropout (measured 0.0019 g)."""
     inputs = [{"channel": "nz_cmd_g", "kind": "step", "start_s": 1.0, "amplitude": 0.3}]
     sc = scenario(4572.0, 152.4, inputs,
                   faults=[{"channel": "alpha_rad", "kind": "dropout", "start_s": 3.0, "duration_s": 0.5}])
