@@ -282,3 +282,45 @@ def test_the_trims_are_taken_at_the_reference_speed_for_small_speed_changes(gs, 
         share = (law.fields[name] - f[name]) / (measured[name] - f[name])
         assert share == pytest.approx((v_t - y0[0]) / dv, abs=1e-6), name
     assert abs(law.fields["alpha_trim_rad"] - measured["alpha_trim_rad"]) > 1e-5   # the test can tell
+
+
+@pytest.mark.parametrize("channel, delta", [("vt_mps", 0.5), ("alpha_rad", math.radians(0.2)),
+                                            ("q_rps", math.radians(0.5)), ("nz_g", 0.05)])
+def test_the_flown_law_answers_a_measurement_step_as_the_cleared_law_does(gs, channel, delta):
+    """Clear what flies (issue 11): a small step in one measurement at 15 000 ft / 500 ft/s,
+    flown by ``LongitudinalLaw`` as in flight (rescheduled every 0.2 s at the measured static
+    pressure and Mach; the Mach moves with the airspeed), gives the elevator command of the
+    linear controller the clearance analyses (``law_linear.linear_controller`` of the
+    interpolated law, behind the same input filters, ZOH at 100 Hz) within 2 % of its largest
+    deviation over 3 s. Measured: airspeed 1.07 % (the steps are small, as a linearisation's are:
+    at 1 and 2 m/s the gains' and the trims' second- and third-order changes give 2.6 and 7.6 %),
+    alpha 0.27 %, pitch rate 0.26 %, Nz 0.33 %. With the trims at the measured Mach the airspeed
+    step was off by 366 % (the speed feedback the clearance did not see)."""
+    from f16_fcs.discrete import input_filters
+    from f16_fcs.schedule import MEASUREMENTS
+
+    law, y0, f = law_and_engage(gs, reschedule_s=0.2, trim_speed_band_mps=10.0)
+    j = MEASUREMENTS.index(channel)
+    y = y0.copy()
+    y[j] += delta
+    if channel == "vt_mps":
+        y[6] *= y[0] / y0[0]                                  # the Mach moves with the airspeed
+    n = 300
+    u_law = np.array([law.step(y, 0.0) for _ in range(n)]) - f["elevator_trim_rad"]
+    sensors = gs.metadata["model_settings"]["sensors"]
+    filt = input_filters([(sensors[m]["kind"], float(sensors[m]["bandwidth_rad_s"]),
+                           float(sensors[m]["zeta"])) for m in MEASUREMENTS], 0.01)
+    dy = y[:5] - y0[:5]
+    filt.set_steady(np.zeros(5))
+    k = linear_controller(LawPoint.from_schedule(f, gs.constants))
+    nk = k.a.shape[0]
+    e = scipy.linalg.expm(np.block([[k.a, k.b_y], [np.zeros((5, nk + 5))]]) * 0.01)
+    x, u_lin = np.zeros(nk), []
+    for _ in range(n):
+        yf = filt.output(dy)
+        filt.advance(dy)
+        u_lin.append(float((k.c @ x)[0] + (k.d_y @ yf)[0]))
+        x = e[:nk, :nk] @ x + e[:nk, nk:] @ yf
+    u_lin = np.array(u_lin)
+    assert np.max(np.abs(u_law - u_lin)) <= 0.02 * np.max(np.abs(u_lin)), (np.max(np.abs(u_law - u_lin)),
+                                                                              np.max(np.abs(u_lin)))
