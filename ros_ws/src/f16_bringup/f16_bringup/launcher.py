@@ -169,7 +169,11 @@ class SilLaunch:
         return tot
 
 
-DISCOVERY_S = 3.0   # wall time the launcher listens for another flight before it starts its own
+# wall time the launcher listens for another flight before it starts its own: longer than one
+# period of Fast DDS's participant announcements (3 s by default), so a flight whose answer to
+# our first announcements is lost is still heard once. At 3.0 s a second flight in a busy domain
+# was let through once (fresh-clone CI, 2026-12-17).
+DISCOVERY_S = 4.0
 #                     (stops at the first one found; 1 s missed a running flight on a loaded machine)
 
 
