@@ -110,3 +110,17 @@ def rate_limit(previous: float, command: float, lo: float, hi: float, rate: floa
     compiled, so the Python law and the compiled loop share it."""
     step = rate * dt_s
     return min(max(command, lo, previous - step), hi, previous + step) if math.isfinite(command) else previous
+
+
+@njit(cache=True)
+def trim_mach(mach: float, v_mps: float, v_ref_mps: float, band_mps: float) -> float:
+    """The Mach at which the longitudinal law takes its trims (alpha, elevator): that of the
+    speed V_t = V - b tanh((V - V_ref) / b), b = ``band_mps``, at the measured condition,
+    M V_t / V (the speed of sound from the measured pair). dV_t/dV is zero at V_ref, so for
+    small speed changes the trims do not move with the airspeed and the flown law is the
+    cleared one; well beyond b they follow the airspeed, b behind. b = 0: the measured Mach;
+    the measured Mach too where the ratio is not defined. Compiled, so the Python law and the
+    compiled loop share it."""
+    if v_mps > 0.0 and math.isfinite(v_ref_mps) and v_ref_mps > 0.0 and band_mps > 0.0:
+        return mach * (v_mps - band_mps * math.tanh((v_mps - v_ref_mps) / band_mps)) / v_mps
+    return mach

@@ -12,7 +12,7 @@ Each frame of ``dt_s`` (default 10 ms, 100 Hz):
 2. every ``reschedule_s`` the law's numbers are interpolated at the measured static pressure and
    Mach (and the configured xcg and weight) and the discrete blocks are rebuilt, states kept;
    the two trim values (alpha, elevator) are interpolated at the same static pressure and the
-   Mach of the speed V_t = V - b tanh((V - V_ref) / b) (``trim_mach``; b =
+   Mach of the speed V_t = V - b tanh((V - V_ref) / b) (``discrete.trim_mach``; b =
    ``trim_speed_band_mps``, fcs.yaml), i.e. at the reference speed to first order. Taken at
    the measured Mach they would move with the airspeed, a speed feedback of
    K_alpha d(alpha_trim)/dV + d(elevator_trim)/dV that the design and the clearance do not
@@ -45,23 +45,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from f16_fcs.discrete import DiscreteLti, input_filters, rate_limit
+from f16_fcs.discrete import DiscreteLti, input_filters, rate_limit, trim_mach
 from f16_fcs.law_linear import LawPoint, realise_matrices, target_filter_tf
 from f16_fcs.schedule import MEASUREMENTS, GainSchedule
 
 GAIN_SCALE_RANGE = (0.01, 100.0)   # the loop-gain test hook: -40..+40 dB covers every margin test
-
-
-def trim_mach(mach: float, v_mps: float, v_ref_mps: float, band_mps: float) -> float:
-    """The Mach at which the law takes its trims: that of the speed V_t = V - clip(V - V_ref,
-    -band, band) at the measured condition, M V_t / V (the speed of sound from the measured
-    pair). Within the band V_t is the reference speed, so the trims do not move with the
-    airspeed and the flown law is the cleared one; beyond it they follow the airspeed, band
-    m/s behind. The measured Mach where the ratio is not defined."""
-    if v_mps > 0.0 and math.isfinite(v_ref_mps) and v_ref_mps > 0.0:
-        v_t = v_mps - (band_mps * math.tanh((v_mps - v_ref_mps) / band_mps) if band_mps > 0.0 else 0.0)
-        return mach * v_t / v_mps
-    return mach
 
 
 @dataclass(frozen=True)

@@ -26,7 +26,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from f16_fcs.discrete import lti_next, lti_output, rate_limit
+from f16_fcs.discrete import lti_next, lti_output, rate_limit, trim_mach
 from f16_fcs.fcs import ENGAGE_FADE_S, EXCURSION_HYSTERESIS, INPUTS
 from f16_fcs.protection import AOA_LIMIT, G_MAX, G_MIN
 from f16_fcs.schedule import VARIABLES
@@ -131,7 +131,7 @@ def _update_faulted(k, t_s, truth, sens, flt):
 @njit(cache=True)
 def _reschedule(ps, mach, vt, s, c, sched, lon, lon_k):
     """``LongitudinalLaw._reschedule`` at the validated static pressure (Pa), Mach and airspeed
-    (m/s): the trims at ``longitudinal.trim_mach``."""
+    (m/s): the trims at ``discrete.trim_mach``."""
     table, axes, lens, off, flat, gen_cols = sched
     (_, _, _, _, _, g_phi, g_gam, g_c, g_d, _, t_phi, t_gam, t_c, t_d, t_x, w_phi, w_gam, w_c, w_d, _, _, _,
      _) = lon
@@ -161,12 +161,9 @@ def _reschedule(ps, mach, vt, s, c, sched, lon, lon_k):
             k += n
         t_x[:] = out[k:k + nt]
     g_c[:], g_d[:], w_c[:], w_d[:], t_c[:], t_d[:] = cg, dg, cw, dw, ct, dt
-    m_ref = mach
-    if vt > 0.0 and math.isfinite(s[S_VREF]) and s[S_VREF] > 0.0:          # longitudinal.trim_mach
-        dv = c[C_TBAND] * math.tanh((vt - s[S_VREF]) / c[C_TBAND]) if c[C_TBAND] > 0.0 else 0.0
-        m_ref = mach * (vt - dv) / vt
     trims = np.empty_like(flat)
-    csch.interpolate(table, axes, lens, np.array([ps, m_ref, c[C_XCG], c[C_WF]]), trims)
+    csch.interpolate(table, axes, lens, np.array([ps, trim_mach(mach, vt, s[S_VREF], c[C_TBAND]), c[C_XCG],
+                                                  c[C_WF]]), trims)
     c[C_ATRIM], c[C_ETRIM] = trims[off[11]], trims[off[12]]
 
 

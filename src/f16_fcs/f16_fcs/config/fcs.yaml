@@ -11,7 +11,7 @@ longitudinal:                  # f16_fcs.longitudinal (issue 11)
                                # A 5 m/s bound on V - V_r in the state feedback as well was rejected:
                                # low-energy 4 g turn peak alpha 26.2 -> 27.5 deg (limit + 2 = 27)
   trim_speed_band_mps: 10.0    # b: the law's alpha and elevator trims are taken at the speed
-                               # V - b tanh((V - V_ref) / b) (f16_fcs.longitudinal.trim_mach): the
+                               # V - b tanh((V - V_ref) / b) (f16_fcs.discrete.trim_mach): the
                                # reference speed to first order, as the clearance analyses the law;
                                # beyond about b they follow V, b behind. Measured (2026-12-17): b 10
                                # m/s: sweep 67 / 120, 5 g release tails 0.047 / 0.090 g, stick-free
