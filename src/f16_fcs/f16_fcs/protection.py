@@ -34,6 +34,7 @@ from f16_plant.aero import coefficients
 from f16_plant.atmosphere import GAMMA_AIR
 from f16_plant.params import AircraftParams
 from f16_plant.units import DEG, G0_MPS2
+from numba import njit
 
 AOA_LIMIT, G_MAX, G_MIN = 1, 2, 4          # bits of ``ProtectionState.active``
 
@@ -68,6 +69,21 @@ class ProtectionSettings:
             raise ValueError(f"design_weight_factor must be 0.5..2, got {self.design_weight_factor}")
 
 
+@njit(cache=True)
+def nz_at_alpha(alpha_rad: float, qbar_pa: float, vt_mps: float, ps_pa: float, elevator_rad: float,
+                q_rps: float, prm, s_m2: float, mass_kg: float) -> float:
+    """Total load factor (g) the aircraft makes at ``alpha_rad`` (sideslip 0, the LEF on its
+    schedule) at dynamic pressure ``qbar_pa`` (Pa), airspeed ``vt_mps``, static pressure ``ps_pa``,
+    elevator ``elevator_rad`` (clipped to the table's +-25 deg) and pitch rate ``q_rps``, from the
+    TP-1538 database (``prm``: packed ``AircraftParams``; wing area m^2, mass kg). Compiled: the
+    compiled loop (``f16_sim.compiled_loop``) calls the same function."""
+    lef = lef_command(alpha_rad, qbar_pa / max(ps_pa, 1.0), prm)
+    de_deg = min(max(elevator_rad / DEG, -25.0), 25.0)
+    cz = coefficients(alpha_rad / DEG, 0.0, de_deg, 0.0, 0.0, lef / DEG, 0.0, q_rps, 0.0, max(vt_mps, 1.0),
+                      prm)[2]
+    return -qbar_pa * s_m2 * cz / (mass_kg * G0_MPS2)
+
+
 class EnvelopeProtection:
     """Clips the Nz command increment (g) to the AoA and g limits of the module docstring."""
 
@@ -85,12 +101,8 @@ class EnvelopeProtection:
     def nz_at_alpha_limit(self, qbar_pa: float, vt_mps: float, ps_pa: float, elevator_rad: float,
                           q_rps: float) -> float:
         """Total load factor (g) at the AoA limit and the present flight condition."""
-        a = self.st.alpha_limit_rad
-        lef = lef_command(a, qbar_pa / max(ps_pa, 1.0), self.prm)
-        de_deg = min(max(elevator_rad / DEG, -25.0), 25.0)
-        cz = coefficients(a / DEG, 0.0, de_deg, 0.0, 0.0, lef / DEG, 0.0, q_rps, 0.0, max(vt_mps, 1.0),
-                          self.prm)[2]
-        return -qbar_pa * self.s_m2 * cz / (self.mass_kg * G0_MPS2)
+        return nz_at_alpha(self.st.alpha_limit_rad, qbar_pa, vt_mps, ps_pa, elevator_rad, q_rps,
+                           self.prm, self.s_m2, self.mass_kg)
 
     def limit(self, n_c_g: float, *, vt_mps: float, ps_pa: float, mach: float, elevator_rad: float,
               q_rps: float, alpha_rad: float = math.nan) -> float:
@@ -113,4 +125,4 @@ class EnvelopeProtection:
         return float(out)
 
 
-__all__ = ["AOA_LIMIT", "G_MAX", "G_MIN", "EnvelopeProtection", "ProtectionSettings"]
+__all__ = ["AOA_LIMIT", "G_MAX", "G_MIN", "EnvelopeProtection", "ProtectionSettings", "nz_at_alpha"]

@@ -28,16 +28,14 @@ import math
 import numpy as np
 from f16_fcs.discrete import lti_next, lti_output, rate_limit, trim_mach
 from f16_fcs.fcs import ENGAGE_FADE_S, EXCURSION_HYSTERESIS, INPUTS
-from f16_fcs.protection import AOA_LIMIT, G_MAX, G_MIN
+from f16_fcs.protection import AOA_LIMIT, G_MAX, G_MIN, nz_at_alpha
 from f16_fcs.schedule import VARIABLES
-from f16_plant.actuators import lef_command
-from f16_plant.aero import coefficients
 from f16_plant.atmosphere import GAMMA_AIR
 from f16_plant.plant import derivative, evaluate, rk4_step_from
 from f16_plant.sensors import IS, IS_CH, update_channels
 from f16_plant.topic_contract import CHANNEL_INDEX, SENSOR_TOPICS
 from f16_plant.transport import MAX_INPUT_AGE_S
-from f16_plant.units import DEG, G0_MPS2
+from f16_plant.units import G0_MPS2
 from numba import njit, objmode
 
 from f16_fcs import compiled_discrete as cdisc
@@ -272,11 +270,7 @@ def loop(s, c, plant, sens, hold, fcs, lon, lon_k, pilot, rec, est, flt, sched):
             vt, ps, mach, q_m, al = d[_VT], d[_PS], d[_MA], d[_Q], d[_AL]
             qbar = 0.5 * GAMMA_AIR * ps * mach * mach
             a_lim = c[C_PALIM]
-            lef = lef_command(a_lim, qbar / max(ps, 1.0), fprm)
-            de_deg = min(max(s[S_CMD] / DEG, -25.0), 25.0)
-            cz = coefficients(a_lim / DEG, 0.0, de_deg, 0.0, 0.0, lef / DEG, 0.0, q_m, 0.0, max(vt, 1.0),
-                              fprm)[2]
-            n_a = -qbar * c[C_PSW] * cz / (c[C_PMASS] * G0_MPS2)
+            n_a = nz_at_alpha(a_lim, qbar, vt, ps, s[S_CMD], q_m, fprm, c[C_PSW], c[C_PMASS])
             excess = al + c[C_PLEAD] * q_m - (a_lim - c[C_PONSET])
             if excess > 0.0:
                 n_a -= c[C_PGAIN] * excess

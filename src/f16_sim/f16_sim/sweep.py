@@ -11,7 +11,9 @@ flown by the offline runner with sensor noise off:
 Criteria (``CRITERIA``): overshoot <= 15 % and |error| <= 0.02 g 5 s after a feasible step
 (the step's alpha stays below 20 deg; only the step is held 5 s, the 2 g pull is released at
 3 s); sustained-g tracking |error| <= 0.05 g over the last 0.1 s of a feasible held command
-(item 5); |Nz - command| <= 0.05 g 3 s after a release; alpha <=
+(item 5); |Nz - command| <= 0.05 g from 3 s after a release to the end, judged where the aircraft
+can make the command at alpha <= 20 deg over that time (``_load_available_g``; a release that
+left it too slow for 1 g below 20 deg is reported apart, with its error); alpha <=
 limit + 2 deg; no departure: |beta| <= 5 deg, bank within 5 deg of wings level from 6 s after the
 roll-out to the end (18.2-22 s). Each run is a pure function of (point, manoeuvre).
 """
@@ -149,7 +151,9 @@ def fly_point(args: tuple[SweepPoint, str, str | None]) -> dict:
             row["sustained_error_g"] = float(abs(np.mean(nz[k] - cmd[k])))
         after = t >= t_rel + 3.0
         if np.any(after):
-            row["release_error_g"] = float(np.max(np.abs(nz[after] - cmd[after])))
+            err = float(np.max(np.abs(nz[after] - cmd[after])))
+            row["release_feasible"] = bool(np.all(_load_available_g(r, pt, after) >= cmd[after]))
+            row["release_error_g" if row["release_feasible"] else "release_error_infeasible_g"] = err
     if kind == "turn4g":
         late = t > 18.2                                # 6 s after the roll-out ends
         if np.any(late):
@@ -159,6 +163,21 @@ def fly_point(args: tuple[SweepPoint, str, str | None]) -> dict:
         failed.append("aborted")
     row["failed"] = " ".join(failed)
     return row
+
+
+def _load_available_g(r, pt: SweepPoint, k: np.ndarray) -> np.ndarray:
+    """Load factor (g) the aircraft could make at ``FEASIBLE_ALPHA_DEG`` at each sample ``k`` of
+    flight ``r`` (its dynamic pressure, speed, static pressure, elevator, pitch rate; the on-board
+    model of the AoA limiter, ``f16_fcs.protection.nz_at_alpha``)."""
+    from f16_fcs.protection import nz_at_alpha
+
+    from f16_plant import nominal
+
+    params = nominal().with_weight_factor(pt.weight_factor).with_xcg(pt.xcg)
+    prm, s_m2, mass = params.packed, params.wing_area_m2, params.mass_kg
+    a = math.radians(FEASIBLE_ALPHA_DEG)
+    cols = [r[n][k] for n in ("qbar_pa", "vt_mps", "ps_pa", "elevator_pos_rad", "q_rps")]
+    return np.array([nz_at_alpha(a, *map(float, x), prm, s_m2, mass) for x in zip(*cols, strict=True)])
 
 
 def run_sweep(points: list[SweepPoint], schedule_path: str | None = None, *, jobs: int = 1,
@@ -175,11 +194,17 @@ def run_sweep(points: list[SweepPoint], schedule_path: str | None = None, *, job
         return list(tqdm(it, total=len(work), desc="nonlinear sweep", unit="flight", disable=not progress))
 
 
+def _strict_pass(row: dict) -> bool:
+    """The flight meets every criterion with its release judged whatever the energy it is left with."""
+    lim = CRITERIA["release_error_g"][0]
+    return not row["failed"] and row.get("release_error_infeasible_g", 0.0) <= lim
+
+
 def write_sweep_report(rows: list[dict], out: Path) -> Path:
     """``out``/sweep.csv (one row per flight) and sweep.md (worst case per criterion, where)."""
     out.mkdir(parents=True, exist_ok=True)
     keys = ["index", "altitude_m", "mach", "xcg", "weight_factor", "manoeuvre", "aborted", "feasible",
-            "alpha_max_deg", *CRITERIA, "failed"]
+            "release_feasible", "alpha_max_deg", *CRITERIA, "release_error_infeasible_g", "failed"]
     with (out / "sweep.csv").open("w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
         w.writeheader()
@@ -199,6 +224,15 @@ def write_sweep_report(rows: list[dict], out: Path) -> Path:
                  f"M {worst['mach']:.3f}, xcg {worst['xcg']:.3f}, W {worst['weight_factor']:.3f}")
         lines.append(f"| {c} | {sense} {lim:g} {unit} | {sum(r[c] <= lim for r in have)}/{len(have)} | "
                      f"{worst[c]:.3g} {unit} | {where} |")
+    beyond = [r for r in rows if "release_error_infeasible_g" in r]
+    if beyond:
+        worst = max(beyond, key=lambda r: r["release_error_infeasible_g"])
+        lines += ["", f"Releases not judged, {len(beyond)}: in the 3 s after the release and later the "
+                  f"command needs more than {FEASIBLE_ALPHA_DEG:g} deg alpha at the speed the pull left "
+                  f"(the AoA limiter's on-board model), so the 1-g command is beyond the aircraft; their "
+                  f"error is up to {worst['release_error_infeasible_g']:.3g} g (#{worst['index']} "
+                  f"{worst['manoeuvre']}). Judged like the others, "
+                  f"{sum(_strict_pass(r) for r in rows)} of {len(rows)} flights would meet every criterion."]
     aborted = [r for r in rows if r.get("aborted")]
     lines += ["", f"Aborted flights (envelope limit or no trim): {len(aborted)}."]
     lines += [f"- #{r['index']} {r['manoeuvre']}: {r['aborted']}" for r in aborted[:20]]

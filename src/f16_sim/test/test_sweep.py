@@ -56,6 +56,18 @@ def test_the_2g_pull_has_no_5_s_error_and_its_sustained_error_is_measured_at_the
     assert ("sustained_error_g" in row["failed"]) == (row["sustained_error_g"] > 0.05)
 
 
+def test_a_release_into_a_state_too_slow_for_the_command_is_reported_apart():
+    """Sweep point #5 (7 021 m, M 0.372, xcg 0.336, W 0.904; 1-g trim alpha 9.8 deg): the 0.5 g step
+    held 8 s bleeds 116 -> 79 m/s, and from 3 s after the release the 1-g command needs more than
+    20 deg alpha, so its release is not judged (its error is kept). At the published point the
+    aircraft can make the command and the release is judged."""
+    slow = fly_point((SweepPoint(5, 7021.1, 0.3724, 0.3362, 0.9039), "step", None))
+    assert slow["release_feasible"] is False and "release_error_g" not in slow
+    assert slow["release_error_infeasible_g"] > 0.0 and "release_error_g" not in slow["failed"]
+    row = fly_point((PUBLISHED, "step", None))
+    assert row["release_feasible"] is True and "release_error_infeasible_g" not in row
+
+
 def test_full_aft_stick_at_the_published_point_reports_the_aoa_excess():
     row = fly_point((PUBLISHED, "full_aft", None))
     assert row["alpha_excess_deg"] == pytest.approx(row["alpha_max_deg"] - 25.0, abs=0.01)
