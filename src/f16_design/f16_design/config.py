@@ -77,6 +77,7 @@ class DesignConfig:
     elevator_max_rad: float
     lp_crossover_rad_s: float
     generator_slow_zeta_min: float
+    generator_slow_decay_min_per_s: float
     analysis: AnalysisSettings
     requirements: Requirements
     tuning: Tuning
@@ -121,4 +122,4 @@ def load_design_config(path: str | Path = DEFAULT_DESIGN, *, actuator_bandwidth_
                                                      c.points, c.seed)
     return DesignConfig(sy.delay_s, sy.filter_pole_ratio, sy.speed_term_g_per_mps, sy.error_max_g,
                         math.radians(sy.elevator_max_deg), sy.lp_crossover_rad_s, sy.generator_slow_zeta_min,
-                        analysis, req, tun, str(path), clear)
+                        sy.generator_slow_decay_min_per_s, analysis, req, tun, str(path), clear)

@@ -39,6 +39,7 @@ class SynthesisBlock(Strict):
     elevator_max_deg: float = Field(gt=0.0, le=25.0)
     lp_crossover_rad_s: Positive
     generator_slow_zeta_min: float = Field(ge=0.0, lt=1.0)
+    generator_slow_decay_min_per_s: float = Field(ge=0.0, le=0.05)
 
 
 class SensorBlock(Strict):

@@ -126,7 +126,8 @@ def design_candidate(plant: PlantModel, cfg: DesignConfig, cand: Candidate, *, f
                     speed_term_g_per_mps=cfg.speed_term_g_per_mps,
                     delay_s=cfg.delay_s, actuator_bandwidth_rad_s=st.actuator_bandwidth_rad_s,
                     filter_pole_ratio=cfg.filter_pole_ratio,
-                    generator_slow_zeta_min=cfg.generator_slow_zeta_min)
+                    generator_slow_zeta_min=cfg.generator_slow_zeta_min,
+                    generator_slow_decay_min_per_s=cfg.generator_slow_decay_min_per_s)
     an = analyse(analysis_plant or plant, linear_controller(law), cfg.analysis, n_alpha=n_a,
                  speed_term_g_per_mps=cfg.speed_term_g_per_mps, full=full)
     return zs, w, law, an

@@ -79,6 +79,7 @@ def _settings_record(cfg: DesignConfig) -> dict:
             "speed_term_g_per_mps": cfg.speed_term_g_per_mps, "error_max_g": cfg.error_max_g,
             "elevator_max_rad": round(cfg.elevator_max_rad, 9), "lp_crossover_rad_s": cfg.lp_crossover_rad_s,
             "generator_slow_zeta_min": cfg.generator_slow_zeta_min,
+            "generator_slow_decay_min_per_s": cfg.generator_slow_decay_min_per_s,
             "actuator_bandwidth_rad_s": a.actuator_bandwidth_rad_s, "pade_order": a.pade_order,
             "sensors": {n: {"kind": s.kind, "bandwidth_rad_s": s.bandwidth_rad_s, "zeta": s.zeta}
                         for n, s in a.sensors.items()}}

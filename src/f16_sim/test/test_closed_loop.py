@@ -175,10 +175,13 @@ def test_climb_through_cells_on_the_autothrottle(gs):
     t, nz, alt = r["t_s"], r["nz_g"], r["alt_m"]
     assert np.max(np.abs(r["vt_mps"][t > 10] - 180.0)) < 5.0
     hp = nz - np.convolve(nz, np.ones(200) / 200, mode="same")
+    whole = (t >= t[0] + 1.0) & (t <= t[-1] - 1.0)      # where the 2 s average has its whole window
     for node in (3048.0, 6096.0):
         assert alt.max() > node, node
         tc = t[np.argmax(alt >= node)]
-        assert np.max(np.abs(hp[(t > tc - 1.5) & (t < tc + 1.5)])) < 0.05, node
+        near = (t > tc - 1.5) & (t < tc + 1.5)
+        assert np.all(whole[near]), f"node {node} crossed at {tc:.1f} s, too near the end for the average"
+        assert np.max(np.abs(hp[near])) < 0.05, node
 
 
 def test_a_scenario_transport_loss_holds_the_law_offline(gs):

@@ -23,7 +23,15 @@ synthesis:
                                  # damping get this much, so every generator pole is left of
                                  # -0.005 1/s (the slow pair sits near 0.02-0.035 rad/s). Measured at
                                  # 15 000 ft / 500 ft/s: Nz 5 s after a 1 g step 0.958 g (0.08: 0.982 g,
-                                 # but generator poles at -0.002 1/s; 0.7: -0.16 g)
+                                 # but generator poles at -0.002 1/s; 0.7: -0.16 g). Used only
+                                 # when generator_slow_decay_min_per_s is 0.
+  generator_slow_decay_min_per_s: 0.0  # > 0: the slow pair kept and lag-shaped instead of re-damped
+                                 # (f16_design.controller.slow_lag): poles of q(s)(s + p) + d s left of
+                                 # this. Measured with 0.007 (issue 11, 2026-12-17; not shipped): the
+                                 # flown 1 g step at 15 000 ft / 500 ft/s -0.051 -> -0.026 g at 5 s,
+                                 # clearance 279 of 300 either way, sweep 5-s error 1/19 -> 8/18, but
+                                 # overshoot 34/37 -> 31/36, the low-qbar 5 g release 0.047 -> 0.060 g
+                                 # and the low-energy turn at 6 km 25.8 -> 27.4 deg (limit 27)
 
 analysis:
   pade_order: 5                  # eigenvalues, disk margins, step responses (>= 3: issue 3)

@@ -16,6 +16,7 @@ synthesis:
   generator_slow_zeta_min: 0.25  # command generator: slow zeros of (Nz + c_V V)/elevator with less
                                  # damping get this much (>= the 0.04 phugoid floor); more damping
                                  # costs Nz tracking at 5 s (0.7 gives -0.16 g 5 s after a 1 g step)
+  generator_slow_decay_min_per_s: 0.0  # 0: the slow pair re-damped (design.yaml)
 
 analysis:
   pade_order: 5                  # eigenvalues, disk margins, step responses (>= 3: issue 3)

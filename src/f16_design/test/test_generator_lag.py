@@ -1,0 +1,64 @@
+"""The command generator's slow pair, lag-shaped (issue 11, items 5 and 7; a design option,
+``design.yaml`` ``generator_slow_decay_min_per_s``, measured and not shipped): its poles left of
+the command-path requirement, the reference's static gain that of the target, and its error in
+the first seconds far below the 0.02 g 5-s criterion."""
+
+import numpy as np
+import pytest
+import scipy.signal as sg
+from f16_design.controller import _plant_with_actuator, command_generator, slow_lag
+
+DECAY = 0.007          # 1/s: the setting measured (the clearance's command-path limit is 0.005)
+
+
+@pytest.fixture(scope="module")
+def slow_pair(ref_plant, cfg):
+    """The slow complex pair of (Nz + c_V V) / elevator command at 15 000 ft / 500 ft/s
+    (measured -0.0011 +- 0.0261j 1/s: zeta 0.04, nearly the neutral phugoid of an Nz law)."""
+    a, b = _plant_with_actuator(ref_plant, cfg.analysis.actuator_bandwidth_rad_s)
+    c = np.zeros(5)
+    c[:4] = ref_plant.c_nz[0]
+    c[0] += cfg.speed_term_g_per_mps
+    c[4] = ref_plant.d_nz
+    d0 = np.real(np.poly(a))
+    z = np.roots(np.trim_zeros((np.real(np.poly(a - b @ c[None, :])) - d0)[1:], "f"))
+    return z[(np.abs(z) < 0.3) & (np.abs(z.imag) > 1e-12)]
+
+
+def test_the_lag_places_the_slow_poles_and_keeps_the_static_gain(slow_pair, cfg):
+    """R(s) = q (s + p) / (q (s + p) + d s): poles at or left of -decay (the design setting,
+    0.007 1/s measured, against the clearance's -0.005), R(0) = 1; 1 - R after a step is 0.0069 at 5 s
+    (limit 0.01, half the 0.02 g criterion; re-damping the pair to zeta 0.25 gives 0.052)."""
+    decay = DECAY
+    q = np.real(np.poly(slow_pair))
+    p, d = slow_lag(q, decay, float(abs(slow_pair[0])))
+    num, den = np.polymul(q, [1.0, p]), np.polymul(q, [1.0, p]) + np.array([0.0, 0.0, d, 0.0])
+    assert np.roots(den).real.max() <= -decay * (1 - 1e-9)
+    assert np.polyval(num, 0.0) / np.polyval(den, 0.0) == pytest.approx(1.0, abs=1e-12)
+    t = np.linspace(0.0, 10.0, 1001)
+    _, y = sg.step((num, den), T=t)
+    assert 0.0 < 1.0 - y[500] <= 0.01
+    w = abs(slow_pair[0])
+    _, y_damped = sg.step((q, [1.0, 0.5 * w, w * w]), T=t)
+    assert 1.0 - y_damped[500] > 4 * (1.0 - y[500])
+
+
+def test_the_lag_generator_references_obey_the_plant_and_reach_the_target(ref_plant, cfg):
+    """The generator with the lag: poles left of -decay; its reference states
+    obey the plant's equations under the delayed, actuated u_ff; Nz_r + c_V V_r has the target's
+    static gain (the integral has nothing to make up in the steady state)."""
+    decay = DECAY
+    num, den, _ = command_generator(ref_plant, omega=3.0, zeta=0.7,
+                                    speed_term_g_per_mps=cfg.speed_term_g_per_mps, delay_s=cfg.delay_s,
+                                    actuator_bandwidth_rad_s=cfg.analysis.actuator_bandwidth_rad_s,
+                                    slow_zeta_min=cfg.generator_slow_zeta_min, slow_decay_min=decay)
+    slow = np.roots(den)[np.abs(np.roots(den)) < 0.3]
+    assert len(slow) == 3 and slow.real.max() <= -decay * (1 - 1e-6)
+    s = 1j * np.concatenate([[1e-10], np.logspace(-2, 1.5, 40)])
+    h = np.array([np.polyval(r, s) for r in num]) / np.polyval(den, s)
+    wa, tau = cfg.analysis.actuator_bandwidth_rad_s, cfg.delay_s
+    de = h[0] * (1 - s * tau / 2) / (1 + s * tau / 2) * wa / (s + wa)
+    x = h[1:5]
+    np.testing.assert_allclose(s * x, ref_plant.a @ x + np.outer(ref_plant.b[:, 0], de), rtol=1e-6, atol=1e-8)
+    y_r = ref_plant.c_nz[0] @ x + ref_plant.d_nz * de + cfg.speed_term_g_per_mps * h[1]
+    assert abs(y_r[0] / h[5][0] - 1.0) < 1e-6
