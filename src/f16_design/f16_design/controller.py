@@ -99,7 +99,23 @@ def command_generator(plant: PlantModel, *, omega: float, zeta: float, speed_ter
         return _lag_generator(plant, omega=omega, zeta=zeta, speed_term_g_per_mps=speed_term_g_per_mps,
                               delay_s=delay_s, actuator_bandwidth_rad_s=actuator_bandwidth_rad_s,
                               decay_min=slow_decay_min)
-    a, b = _plant_with_actuator(plant, actuator_bandwidth_rad_s)
+    den, nums = _open_loop_polys(plant, speed_term_g_per_mps, actuator_bandwidth_rad_s)
+    n_e = np.trim_zeros(nums[4], "f")
+    z = np.roots(n_e)
+    z_mp = np.where(z.real > 0, -z.real + 0j + 1j * z.imag, z)
+    slow = (np.abs(z_mp) < 0.3) & (np.abs(z_mp.imag) > 1e-12) & (-z_mp.real < slow_zeta_min * np.abs(z_mp))
+    wz = np.abs(z_mp[slow])
+    z_mp[slow] = -slow_zeta_min * wz + 1j * np.sign(z_mp[slow].imag) * wz * math.sqrt(1 - slow_zeta_min ** 2)
+    bad = z[(z.real > 0) | slow]
+    n_e_mp = np.real(np.poly(z_mp)) * n_e[0]
+    n_e_mp *= np.polyval(n_e, 0.0) / np.polyval(n_e_mp, 0.0)      # same static gain and sign
+    return (*_assemble(den, nums, n_e_mp, np.array([1.0]), omega, zeta, delay_s), bad)
+
+
+def _open_loop_polys(plant: PlantModel, speed_term_g_per_mps: float, wa: float):
+    """(D, numerators of V, alpha, q, theta and Nz + c_V V) over the elevator command of the
+    plant with the actuator, highest power first."""
+    a, b = _plant_with_actuator(plant, wa)
     c = np.zeros((5, 5))
     c[:4, :4] = np.eye(4)
     c[4, :4] = plant.c_nz[0]
@@ -110,25 +126,22 @@ def command_generator(plant: PlantModel, *, omega: float, zeta: float, speed_ter
     # both are monic, so the leading coefficient is exactly zero and is dropped
     nums = np.array([(np.real(np.poly(a - b @ c[i:i + 1])) - den)[1:] for i in range(5)])
     nums[np.abs(nums) < 1e-12 * np.abs(nums).max(axis=1, keepdims=True)] = 0.0   # round-off
-    n_e = np.trim_zeros(nums[4], "f")
-    z = np.roots(n_e)
-    z_mp = np.where(z.real > 0, -z.real + 0j + 1j * z.imag, z)
-    slow = (np.abs(z_mp) < 0.3) & (np.abs(z_mp.imag) > 1e-12) & (-z_mp.real < slow_zeta_min * np.abs(z_mp))
-    wz = np.abs(z_mp[slow])
-    z_mp[slow] = -slow_zeta_min * wz + 1j * np.sign(z_mp[slow].imag) * wz * math.sqrt(1 - slow_zeta_min ** 2)
-    bad = z[(z.real > 0) | slow]
-    n_e_mp = np.real(np.poly(z_mp)) * n_e[0]
-    n_e_mp *= np.polyval(n_e, 0.0) / np.polyval(n_e_mp, 0.0)      # same static gain and sign
+    return den, nums
+
+
+def _assemble(den, nums, n_e_mp, lag, omega: float, zeta: float, delay_s: float):
+    """(num, den) of the generator that inverts ``n_e_mp`` (in place of N_e) over ``lag``:
+    u_ff = M D lag / N_e', x_r = P M N_x lag / N_e', n_t = P M."""
     w2 = omega * omega
     m_den = np.array([1.0, 2 * zeta * omega, w2])
     p_num, p_den = np.array([-delay_s / 2, 1.0]), np.array([delay_s / 2, 1.0])
     g_den = np.polymul(np.polymul(m_den, n_e_mp), p_den)
-    rows = [w2 * np.polymul(den, p_den)]                           # u_ff = M D / N_e
-    rows += [w2 * np.polymul(nums[i], p_num) for i in range(4)]    # V_r, alpha_r, q_r, theta_r
+    rows = [w2 * np.polymul(np.polymul(den, lag), p_den)]          # u_ff
+    rows += [w2 * np.polymul(np.polymul(nums[i], lag), p_num) for i in range(4)]   # V, alpha, q, theta
     rows += [w2 * np.polymul(n_e_mp, p_num)]                       # n_t = P M
     n = len(g_den)
     num = np.array([np.concatenate([np.zeros(n - len(r)), r]) for r in rows])
-    return num / g_den[0], g_den / g_den[0], bad
+    return num / g_den[0], g_den / g_den[0]
 
 
 def _lag_generator(plant: PlantModel, *, omega: float, zeta: float, speed_term_g_per_mps: float,
@@ -136,15 +149,7 @@ def _lag_generator(plant: PlantModel, *, omega: float, zeta: float, speed_term_g
     """``command_generator`` with the slow pair of G_e's zeros kept and lag-shaped (``slow_lag``):
     G_e = N_e / D with N_e = N_f q, the generator inverts N_f (right-half-plane zeros reflected)
     and replaces q by q (s + p) + d s over a numerator factor (s + p)."""
-    a, b = _plant_with_actuator(plant, actuator_bandwidth_rad_s)
-    c = np.zeros((5, 5))
-    c[:4, :4] = np.eye(4)
-    c[4, :4] = plant.c_nz[0]
-    c[4, 0] += speed_term_g_per_mps
-    c[4, 4] = plant.d_nz
-    den = np.real(np.poly(a))
-    nums = np.array([(np.real(np.poly(a - b @ c[i:i + 1])) - den)[1:] for i in range(5)])
-    nums[np.abs(nums) < 1e-12 * np.abs(nums).max(axis=1, keepdims=True)] = 0.0
+    den, nums = _open_loop_polys(plant, speed_term_g_per_mps, actuator_bandwidth_rad_s)
     n_e = np.trim_zeros(nums[4], "f")
     z = np.roots(n_e)
     pair = (np.abs(z) < 0.3) & (np.abs(z.imag) > 1e-12)
@@ -164,16 +169,7 @@ def _lag_generator(plant: PlantModel, *, omega: float, zeta: float, speed_term_g
     n_f_mp *= np.polyval(n_f, 0.0) / np.polyval(n_f_mp, 0.0)
     lead = n_e[0]                                                   # N_e = lead * n_f * q
     n_e_mp = lead * np.polymul(n_f_mp, q3)                          # replaces N_e (same static gain)
-    w2 = omega * omega
-    m_den = np.array([1.0, 2 * zeta * omega, w2])
-    p_num, p_den = np.array([-delay_s / 2, 1.0]), np.array([delay_s / 2, 1.0])
-    g_den = np.polymul(np.polymul(m_den, n_e_mp), p_den)
-    rows = [w2 * np.polymul(np.polymul(den, lag), p_den)]          # u_ff = M D (s + p) / N_e'
-    rows += [w2 * np.polymul(np.polymul(nums[i], lag), p_num) for i in range(4)]
-    rows += [w2 * np.polymul(n_e_mp, p_num)]                       # n_t = P M
-    n = len(g_den)
-    num = np.array([np.concatenate([np.zeros(n - len(r)), r]) for r in rows])
-    return num / g_den[0], g_den / g_den[0], bad
+    return (*_assemble(den, nums, n_e_mp, lag, omega, zeta, delay_s), bad)
 
 
 def law_point(model: SynthesisModel, k: np.ndarray, plant: PlantModel, *, command_model: TargetZeros,
