@@ -194,6 +194,57 @@ def run_sweep(points: list[SweepPoint], schedule_path: str | None = None, *, job
         return list(tqdm(it, total=len(work), desc="nonlinear sweep", unit="flight", disable=not progress))
 
 
+SHORT = {"overshoot_pct": "os", "error_5s_g": "e5", "sustained_error_g": "sus", "release_error_g": "rel",
+         "alpha_excess_deg": "alpha", "beta_max_deg": "beta", "bank_after_rollout_deg": "bank",
+         "aborted": "abort"}
+
+
+def write_sweep_map(rows: list[dict], path: Path) -> Path:
+    """PNG: one panel per manoeuvre over (Mach, altitude): the flights that meet every criterion,
+    those that miss one (labelled with the criteria missed, ``SHORT``), and what is not judged:
+    the tracking of a step above 20 deg alpha, a release that leaves the aircraft too slow for the
+    command below 20 deg alpha."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(2, 2, figsize=(12, 9), sharex=True, sharey=True)
+    for ax, kind in zip(axes.ravel(), MANOEUVRES, strict=True):
+        mine = [r for r in rows if r["manoeuvre"] == kind]
+        for label, pick, style in (
+                ("meets every criterion", lambda r: not r["failed"], dict(c="tab:green", marker="o")),
+                ("misses one", lambda r: bool(r["failed"]), dict(c="tab:red", marker="s"))):
+            sel = [r for r in mine if pick(r)]
+            ax.scatter([r["mach"] for r in sel], [r["altitude_m"] / 1000 for r in sel], s=36, label=label,
+                       **style)
+        apart = [r for r in mine if "release_error_infeasible_g" in r]
+        if apart:
+            ax.scatter([r["mach"] for r in apart], [r["altitude_m"] / 1000 for r in apart], s=110,
+                       facecolors="none", edgecolors="0.4", label="release not judged (too slow)")
+        steep = [r for r in mine if r.get("feasible") is False]
+        if steep:
+            ax.scatter([r["mach"] for r in steep], [r["altitude_m"] / 1000 for r in steep], s=30, c="k",
+                       marker="x", label=f"step above {FEASIBLE_ALPHA_DEG:g} deg alpha: tracking not judged")
+        for r in mine:
+            if r["failed"]:
+                ax.annotate(",".join(SHORT.get(c, c) for c in r["failed"].split()),
+                            (r["mach"], r["altitude_m"] / 1000), fontsize=6, xytext=(4, 3),
+                            textcoords="offset points")
+        ax.set_title(f"{kind}: {sum(not r['failed'] for r in mine)} of {len(mine)} meet every criterion",
+                     fontsize=10)
+        ax.grid(True, alpha=0.3)
+    for ax in axes[1]:
+        ax.set_xlabel("Mach")
+    for ax in axes[:, 0]:
+        ax.set_ylabel("altitude (km)")
+    axes[0, 0].legend(fontsize=7, loc="upper left")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
 def _strict_pass(row: dict) -> bool:
     """The flight meets every criterion with its release judged whatever the energy it is left with."""
     lim = CRITERIA["release_error_g"][0]
@@ -201,7 +252,8 @@ def _strict_pass(row: dict) -> bool:
 
 
 def write_sweep_report(rows: list[dict], out: Path) -> Path:
-    """``out``/sweep.csv (one row per flight) and sweep.md (worst case per criterion, where)."""
+    """``out``/sweep.csv (one row per flight), sweep.md (worst case per criterion, where) and
+    sweep_map.png (``write_sweep_map``)."""
     out.mkdir(parents=True, exist_ok=True)
     keys = ["index", "altitude_m", "mach", "xcg", "weight_factor", "manoeuvre", "aborted", "feasible",
             "release_feasible", "alpha_max_deg", *CRITERIA, "release_error_infeasible_g", "failed"]
@@ -233,6 +285,9 @@ def write_sweep_report(rows: list[dict], out: Path) -> Path:
                   f"error is up to {worst['release_error_infeasible_g']:.3g} g (#{worst['index']} "
                   f"{worst['manoeuvre']}). Judged like the others, "
                   f"{sum(_strict_pass(r) for r in rows)} of {len(rows)} flights would meet every criterion."]
+    write_sweep_map(rows, out / "sweep_map.png")
+    lines += ["", "![sweep map](sweep_map.png)", "",
+              "Labels: " + ", ".join(f"{v} = {k}" for k, v in SHORT.items()) + "."]
     aborted = [r for r in rows if r.get("aborted")]
     lines += ["", f"Aborted flights (envelope limit or no trim): {len(aborted)}."]
     lines += [f"- #{r['index']} {r['manoeuvre']}: {r['aborted']}" for r in aborted[:20]]

@@ -92,3 +92,19 @@ def test_cli_names_a_malformed_table(tmp_path, capsys, text, message):
     rc = sweep_main(["--clearance", str(p), "--out", str(tmp_path / "o"), "--quiet"])
     err = capsys.readouterr().err
     assert rc == 2 and message in err and len(err.strip().splitlines()) == 1, err
+
+
+def test_the_report_maps_every_flight_and_says_what_is_not_judged(tmp_path):
+    """sweep.md links sweep_map.png (a PNG is written), counts the flights meeting every criterion,
+    lists the releases not judged with their error and gives the strict count beside."""
+    from f16_sim.sweep import MANOEUVRES, write_sweep_report
+
+    base = {"index": 1, "altitude_m": 6000.0, "mach": 0.4, "xcg": 0.3, "weight_factor": 1.0, "aborted": ""}
+    rows = [base | {"manoeuvre": k, "failed": ""} for k in MANOEUVRES]
+    rows[0] |= {"feasible": False, "release_feasible": False, "release_error_infeasible_g": 0.12}
+    rows[1] |= {"feasible": True, "release_feasible": True, "release_error_g": 0.07,
+                "failed": "release_error_g"}
+    md = write_sweep_report(rows, tmp_path).read_text()
+    assert (tmp_path / "sweep_map.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert "![sweep map](sweep_map.png)" in md and "**3 of 4 flights meet every criterion.**" in md
+    assert "Releases not judged, 1" in md and "up to 0.12 g" in md and "2 of 4 flights would meet" in md
