@@ -6,7 +6,7 @@ the first seconds far below the 0.02 g 5-s criterion."""
 import numpy as np
 import pytest
 import scipy.signal as sg
-from f16_design.controller import _plant_with_actuator, command_generator, slow_lag
+from f16_design.controller import _open_loop_polys, command_generator, slow_lag
 
 DECAY = 0.007          # 1/s: the setting measured (the clearance's command-path limit is 0.005)
 
@@ -15,19 +15,14 @@ DECAY = 0.007          # 1/s: the setting measured (the clearance's command-path
 def slow_pair(ref_plant, cfg):
     """The slow complex pair of (Nz + c_V V) / elevator command at 15 000 ft / 500 ft/s
     (measured -0.0011 +- 0.0261j 1/s: zeta 0.04, nearly the neutral phugoid of an Nz law)."""
-    a, b = _plant_with_actuator(ref_plant, cfg.analysis.actuator_bandwidth_rad_s)
-    c = np.zeros(5)
-    c[:4] = ref_plant.c_nz[0]
-    c[0] += cfg.speed_term_g_per_mps
-    c[4] = ref_plant.d_nz
-    d0 = np.real(np.poly(a))
-    z = np.roots(np.trim_zeros((np.real(np.poly(a - b @ c[None, :])) - d0)[1:], "f"))
+    _, nums = _open_loop_polys(ref_plant, cfg.speed_term_g_per_mps, cfg.analysis.actuator_bandwidth_rad_s)
+    z = np.roots(np.trim_zeros(nums[4], "f"))
     return z[(np.abs(z) < 0.3) & (np.abs(z.imag) > 1e-12)]
 
 
 def test_the_lag_places_the_slow_poles_and_keeps_the_static_gain(slow_pair, cfg):
-    """R(s) = q (s + p) / (q (s + p) + d s): poles at or left of -decay (the design setting,
-    0.007 1/s measured, against the clearance's -0.005), R(0) = 1; 1 - R after a step is 0.0069 at 5 s
+    """R(s) = q (s + p) / (q (s + p) + d s): poles at or left of -decay (the setting
+    measured, 0.007 1/s, against the clearance's -0.005), R(0) = 1; 1 - R after a step is 0.0069 at 5 s
     (limit 0.01, half the 0.02 g criterion; re-damping the pair to zeta 0.25 gives 0.052)."""
     decay = DECAY
     q = np.real(np.poly(slow_pair))

@@ -279,9 +279,9 @@ def write_sweep_report(rows: list[dict], out: Path) -> Path:
     beyond = [r for r in rows if "release_error_infeasible_g" in r]
     if beyond:
         worst = max(beyond, key=lambda r: r["release_error_infeasible_g"])
-        lines += ["", f"Releases not judged, {len(beyond)}: in the 3 s after the release and later the "
-                  f"command needs more than {FEASIBLE_ALPHA_DEG:g} deg alpha at the speed the pull left "
-                  f"(the AoA limiter's on-board model), so the 1-g command is beyond the aircraft; their "
+        lines += ["", f"Releases not judged, {len(beyond)}: at some time from 3 s after the release on, "
+                  f"the command needs more than {FEASIBLE_ALPHA_DEG:g} deg alpha at the speed the pull left "
+                  f"(the AoA limiter's on-board model), so it is beyond the aircraft; their "
                   f"error is up to {worst['release_error_infeasible_g']:.3g} g (#{worst['index']} "
                   f"{worst['manoeuvre']}). Judged like the others, "
                   f"{sum(_strict_pass(r) for r in rows)} of {len(rows)} flights would meet every criterion."]
