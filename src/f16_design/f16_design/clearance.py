@@ -52,6 +52,7 @@ class ClearancePoint:
     qbar_pa: float = math.nan
     requirements: tuple[Requirement, ...] = ()
     clamped: tuple[str, ...] = ()   # scheduling variables outside the schedule's grid
+    corner_alpha_spread_deg: float = math.nan   # max - min 1-g trim alpha of the nodes it flies between
 
     @property
     def passed(self) -> bool:
@@ -110,7 +111,17 @@ def evaluate_point(args: tuple) -> ClearancePoint:
     fp = analyse_flown(gs, cfg, pt, (tr, plant, plant_an))
     p_s = float(isa1976(pt.altitude_m)[1])
     return ClearancePoint(index, pt, "", alpha_deg, tr.qbar_pa, fp.requirements,
-                          tuple(gs.clamped(p_s, tr.mach, pt.xcg, pt.weight_factor)))
+                          tuple(gs.clamped(p_s, tr.mach, pt.xcg, pt.weight_factor)),
+                          corner_alpha_spread_deg(gs, p_s, tr.mach, pt.xcg, pt.weight_factor))
+
+
+def corner_alpha_spread_deg(gs: GainSchedule, static_pressure_pa: float, mach: float, xcg: float,
+                            weight_factor: float) -> float:
+    """Spread (max - min, deg) of the 1-g trim alpha of the nodes the law interpolates between
+    at a flight condition: how different the aircraft are whose designs are blended there."""
+    a = [float(gs.fields["alpha_trim_rad"][k])
+         for k in gs.corners(static_pressure_pa, mach, xcg, weight_factor)]
+    return math.degrees(max(a) - min(a))
 
 
 @functools.lru_cache(maxsize=4)

@@ -28,7 +28,7 @@ def write_table(run: ClearanceRun, path: Path) -> None:
     """One row per draw: location, trim, status and, per requirement group, the worst value, its
     limit and where it occurs."""
     cols = ["index", "altitude_m", "mach", "xcg", "weight_factor", "alpha_trim_deg", "qbar_pa",
-            "status", "clamped"]
+            "status", "clamped", "corner_alpha_spread_deg"]
     for g in GROUPS:
         cols += [f"{g}_value", f"{g}_limit", f"{g}_passed", f"{g}_where"]
     with path.open("w", newline="") as f:
@@ -39,7 +39,7 @@ def write_table(run: ClearanceRun, path: Path) -> None:
             status = p.outside or ("pass" if p.passed else "FAIL")
             row = [p.index, f"{pt.altitude_m:.1f}", f"{pt.mach:.4f}", f"{pt.xcg:.4f}",
                    f"{pt.weight_factor:.4f}", f"{p.alpha_trim_deg:.3f}", f"{p.qbar_pa:.1f}", status,
-                   " ".join(p.clamped)]
+                   " ".join(p.clamped), f"{p.corner_alpha_spread_deg:.3f}"]
             for g in GROUPS:
                 r = p.worst(g)
                 row += (["", "", "", ""] if r is None else
@@ -51,6 +51,45 @@ def _where(p: ClearancePoint) -> str:
     pt = p.point
     return (f"h {pt.altitude_m:.0f} m, M {pt.mach:.3f}, xcg {pt.xcg:.3f}, W {pt.weight_factor:.3f} "
             f"(trim alpha {p.alpha_trim_deg:.1f} deg, qbar {p.qbar_pa / 1000:.1f} kPa)")
+
+
+# Bins of the shortfall-region table: (label, value of a point, bin edges, unit)
+REGION_BINS = (
+    ("1-g trim alpha", lambda p: p.alpha_trim_deg, (0.0, 5.0, 10.0, 12.0, math.inf), "deg"),
+    ("dynamic pressure", lambda p: p.qbar_pa / 1000.0, (0.0, 5.0, 10.0, math.inf), "kPa"),
+    ("trim-alpha spread of the nodes it flies between", lambda p: p.corner_alpha_spread_deg,
+     (0.0, 6.0, 9.0, 12.0, math.inf), "deg"),
+)
+
+
+def region_lines(ins: list[ClearancePoint]) -> list[str]:
+    """The shortfalls by region: points and failures per bin of trim alpha, dynamic pressure
+    and the trim-alpha spread of the cell's nodes, and the box the failing points span."""
+    fails = [p for p in ins if not p.passed]
+    if not fails:
+        return []
+    alpha, qbar = [p.alpha_trim_deg for p in fails], [p.qbar_pa / 1000.0 for p in fails]
+    lines = ["", "## Where the shortfalls are", "",
+             f"The {len(fails)} failing points lie at 1-g trim alpha {min(alpha):.1f}-{max(alpha):.1f} "
+             f"deg and qbar {min(qbar):.1f}-{max(qbar):.1f} kPa. "
+             "The spread is the max - min 1-g trim alpha of the grid nodes whose designs the law "
+             "blends at the point (its cell's corners).", "",
+             "| region | bin | points | fail | fail fraction | requirements failed there (points) |",
+             "|---|---|---|---|---|---|"]
+    for label, value, edges, unit in REGION_BINS:
+        for lo, hi in zip(edges[:-1], edges[1:]):
+            ps = [p for p in ins if lo <= value(p) < hi]
+            if not ps:
+                continue
+            bad = [p for p in ps if not p.passed]
+            groups: dict[str, int] = {}
+            for p in bad:
+                for g in sorted({r.group for r in p.requirements if not r.check.passed}):
+                    groups[g] = groups.get(g, 0) + 1
+            span = f">= {lo:g}" if math.isinf(hi) else f"{lo:g}-{hi:g}"
+            lines.append(f"| {label} | {span} {unit} | {len(ps)} | {len(bad)} | {len(bad) / len(ps):.0%} | "
+                         + (", ".join(f"{g} ({n})" for g, n in groups.items()) or "-") + " |")
+    return lines
 
 
 def write_maps(run: ClearanceRun, out: Path) -> list[str]:
@@ -147,6 +186,7 @@ def write_clearance_report(run: ClearanceRun, out: Path) -> Path:
                              f"at {r.where}"
                              for r in p.requirements if not r.check.passed)
             lines.append(f"| {p.index} | {_where(p)} | {what} |")
+    lines += region_lines(ins)
     clamped = [p for p in ins if p.clamped]
     if clamped:
         lines += ["", f"{len(clamped)} points lie outside the schedule's grid in "

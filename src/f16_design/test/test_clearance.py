@@ -141,3 +141,50 @@ def test_a_failing_requirement_is_reported_with_its_shortfall_and_location(cfg, 
         assert f"{c.value:.3g} deg (>= 70, short by {c.shortfall:.3g} deg) at {pm[0].where}" in row
         assert f"h {p.point.altitude_m:.0f} m, M {p.point.mach:.3f}" in row
     assert "**0 of 3 points meet every requirement.**" in text
+
+
+def test_the_report_names_the_region_of_the_shortfalls():
+    """The region table counts points and failures per bin (trim alpha, qbar, the trim-alpha
+    spread of the cell's nodes) and names the requirements failed there; the sentence gives the
+    box the failing points span. Synthetic points: two fail the phase margin at 11 deg / 3 kPa
+    in a cell spanning 10 deg of trim alpha, one fails the CAP at 13 deg, two pass at 3 deg."""
+    from f16_design.clearance import ClearancePoint
+    from f16_design.clearance_report import region_lines
+    from f16_design.requirements import Check, Requirement
+
+    def pt(i, alpha, qbar_kpa, spread, fail=None):
+        ok = Requirement("gain_margin", "actuator", Check("gain margin", 9.0, 6.0, ">=", "dB"))
+        bad = {"pm": Requirement("phase_margin", "alpha_rad", Check("phase margin", 40.0, 45.0, ">=", "deg")),
+               "cap": Requirement("cap", "pair", Check("CAP", 0.2, 0.28, ">=", "1/(g s^2)"))}
+        reqs = (ok,) + ((bad[fail],) if fail else ())
+        return ClearancePoint(i, GridPoint(5000.0, 0.3, 0.3, 1.0), "", alpha, 1000.0 * qbar_kpa, reqs,
+                              corner_alpha_spread_deg=spread)
+
+    ins = [pt(0, 11.0, 3.0, 10.0, "pm"), pt(1, 11.5, 3.5, 10.5, "pm"), pt(2, 13.0, 2.5, 4.0, "cap"),
+           pt(3, 3.0, 12.0, 4.0), pt(4, 3.5, 11.0, 3.0)]
+    text = "\n".join(region_lines(ins))
+    assert "The 3 failing points lie at 1-g trim alpha 11.0-13.0 deg and qbar 2.5-3.5 kPa." in text
+    assert "| 1-g trim alpha | 0-5 deg | 2 | 0 | 0% | - |" in text
+    assert "| 1-g trim alpha | 10-12 deg | 2 | 2 | 100% | phase_margin (2) |" in text
+    assert "| 1-g trim alpha | >= 12 deg | 1 | 1 | 100% | cap (1) |" in text
+    assert "| dynamic pressure | 0-5 kPa | 3 | 3 | 100% | phase_margin (2), cap (1) |" in text
+    assert "| trim-alpha spread of the nodes it flies between | 9-12 deg | 2 | 2 | 100% |" in text
+    assert "| trim-alpha spread of the nodes it flies between | 0-6 deg | 3 | 1 | 33% | cap (1) |" in text
+    assert region_lines(ins[3:]) == []
+
+
+def test_the_corner_spread_is_the_trim_alpha_range_of_the_cell(gs):
+    """At 9 505 m, M 0.456, xcg 0.297, W 0.941 (a failing point of the 300) the law blends the
+    16 nodes of its cell; the spread is the range of their 1-g trim alpha, here from the
+    7.5 deg of 9 144 m / M 0.5 / xcg 0.30 / W 0.9 to the 18.7 deg of 10 668 m / M 0.4 / xcg 0.25 /
+    W 1.05 (the nodes' trims, f16-design)."""
+    import numpy as np
+    from f16_design.clearance import corner_alpha_spread_deg
+    from f16_plant.atmosphere import isa1976
+
+    p_s = float(isa1976(9505.0)[1])
+    cs = gs.corners(p_s, 0.456, 0.297, 0.941)
+    assert len(cs) == 16
+    a = np.degrees([gs.fields["alpha_trim_rad"][k] for k in cs])
+    assert a.min() == pytest.approx(7.5, abs=0.1) and a.max() == pytest.approx(18.7, abs=0.1)
+    assert corner_alpha_spread_deg(gs, p_s, 0.456, 0.297, 0.941) == pytest.approx(a.max() - a.min(), abs=1e-9)

@@ -196,6 +196,21 @@ class GainSchedule:
             i += n
         return out
 
+    def corners(self, static_pressure_pa: float, mach: float, xcg: float, weight_factor: float
+                ) -> list[tuple[int, ...]]:
+        """Grid indices of the nodes ``at`` interpolates between at the flight condition (the
+        cell's 2^4 corners, fewer on a single-node axis; the edge cell outside the grid)."""
+        x = (static_pressure_pa, mach, xcg, weight_factor)
+        lo = []
+        for v, (name, _) in zip(x, VARIABLES):
+            ax = np.asarray(self.breakpoints[name], dtype=float)
+            if len(ax) == 1:
+                lo.append((0,))
+                continue
+            i = min(int(np.searchsorted(ax, min(max(v, ax[0]), ax[-1]), side="right")) - 1, len(ax) - 2)
+            lo.append((i, i + 1))
+        return [tuple(int(i) for i in c) for c in np.array(np.meshgrid(*lo, indexing="ij")).reshape(4, -1).T]
+
     def clamped(self, static_pressure_pa: float, mach: float, xcg: float, weight_factor: float
                 ) -> list[str]:
         """Names of the scheduling variables outside the grid (held at the edge)."""

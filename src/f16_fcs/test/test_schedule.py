@@ -69,6 +69,23 @@ def test_interpolation_is_multilinear_and_exact_on_affine_data():
     assert np.array_equal(node["generator_num"], gs.fields["generator_num"][1, 2, 0, 1])
 
 
+def test_corners_are_the_cell_the_interpolation_blends():
+    """``corners`` names the nodes of the point's cell (the single-node xcg axis once), and the
+    interpolated value is their multilinear blend: rebuilt from them it matches ``at``."""
+    gs = synthetic()
+    q = (45000.0, 0.43, 0.3, 1.05)
+    cs = gs.corners(*q)
+    assert sorted(cs) == [(0, i, 0, j) for i in (1, 2) for j in (0, 1)] + \
+        [(1, i, 0, j) for i in (1, 2) for j in (0, 1)]
+    ax = [gs.breakpoints[n] for n in BP]
+    lo = [min(c[d] for c in cs) for d in range(4)]
+    t = [0.0 if len(a) == 1 else (v - a[i]) / (a[i + 1] - a[i]) for v, a, i in zip(q, ax, lo)]
+    blend = sum(np.prod([t[d] if c[d] > lo[d] else 1.0 - t[d] for d in range(4)]) * gs.fields["qbar_pa"][c]
+                for c in cs)
+    assert blend == pytest.approx(gs.at(*q)["qbar_pa"], rel=1e-12)
+    assert len(gs.corners(20000.0, 0.7, 0.3, 2.0)) == 8          # outside: the edge cell
+
+
 def test_outside_the_grid_the_edge_is_held_and_reported():
     gs = synthetic()
     assert gs.clamped(20000.0, 0.45, 0.3, 1.1) == ["static_pressure_pa"]
