@@ -33,7 +33,7 @@ import numpy as np
 from f16_fcs.schedule import GainSchedule
 from f16_plant.atmosphere import isa1976
 
-from f16_design.analysis import PointAnalysis, analyse
+from f16_design.analysis import PointAnalysis, analyse, closed_loop
 from f16_design.config import ClearanceSettings, DesignConfig
 from f16_design.controller import LawPoint, linear_controller
 from f16_design.grid import GridPoint
@@ -53,6 +53,7 @@ class ClearancePoint:
     requirements: tuple[Requirement, ...] = ()
     clamped: tuple[str, ...] = ()   # scheduling variables outside the schedule's grid
     corner_alpha_spread_deg: float = math.nan   # max - min 1-g trim alpha of the nodes it flies between
+    height_mode: complex = complex(math.nan)     # 1/s, slowest feedback-loop root with the altitude state
 
     @property
     def passed(self) -> bool:
@@ -112,7 +113,47 @@ def evaluate_point(args: tuple) -> ClearancePoint:
     p_s = float(isa1976(pt.altitude_m)[1])
     return ClearancePoint(index, pt, "", alpha_deg, tr.qbar_pa, fp.requirements,
                           tuple(gs.clamped(p_s, tr.mach, pt.xcg, pt.weight_factor)),
-                          corner_alpha_spread_deg(gs, p_s, tr.mach, pt.xcg, pt.weight_factor))
+                          corner_alpha_spread_deg(gs, p_s, tr.mach, pt.xcg, pt.weight_factor),
+                          height_mode(gs, cfg, pt, tr, fp.law))
+
+
+def altitude_path_rad_per_m(gs: GainSchedule, pt: GridPoint, k_alpha: float) -> float:
+    """d(elevator)/dh (rad/m) of the flown law's altitude path at a trim point: the scheduled
+    trims (alpha, elevator) are interpolated at the measured static pressure and at the Mach of
+    the reference speed at the local speed of sound (``f16_fcs.longitudinal``, step 2), so the
+    elevator carries H(h) = K_alpha alpha_trim + elevator_trim; central difference over 10 m at
+    the trim speed."""
+    v = pt.airspeed_mps
+
+    def h_of(alt: float) -> float:
+        atm = isa1976(alt)
+        f = gs.at(float(atm[1]), v / float(atm[3]), pt.xcg, pt.weight_factor)
+        return k_alpha * float(f["alpha_trim_rad"]) + float(f["elevator_trim_rad"])
+    return (h_of(pt.altitude_m + 5.0) - h_of(pt.altitude_m - 5.0)) / 10.0
+
+
+def height_mode(gs: GainSchedule, cfg: DesignConfig, pt: GridPoint, tr, law: LawPoint) -> complex:
+    """The slowest root (1/s) of the feedback loop with the altitude state added to the analysis
+    plant (density and thrust change with height) and the law's altitude path
+    (``altitude_path_rad_per_m``, folded into the plant as an elevator input: it acts near
+    1e-3 rad/s, far below the actuator and the delay). The analysis model of the design and of
+    the requirements above has no altitude state: an Nz-command law without altitude feedback
+    leaves the height neutral to first order, and this root is what the gradients with
+    altitude make of it."""
+    from f16_design.synthesis import PlantModel
+    from f16_plant import linearize, nominal
+
+    params = nominal().with_weight_factor(pt.weight_factor).with_xcg(pt.xcg)
+    ls = linearize(tr, params).longitudinal(include_lef=True, include_altitude=True)
+    io = list(ls.output_labels).index("nz_g")
+    a, b = np.array(ls.A, dtype=float), np.asarray(ls.B, dtype=float)[:, :1]
+    c, d = np.array(ls.C, dtype=float)[io:io + 1, :], float(np.asarray(ls.D)[io, 0])
+    e_h = altitude_path_rad_per_m(gs, pt, float(law.k_plant[1]))
+    a[:, -1] += b[:, 0] * e_h
+    c[0, -1] += d * e_h
+    fb = linear_controller(law).feedback_part()
+    lam = np.linalg.eigvals(closed_loop(PlantModel(a, b, c, d, tr.airspeed_mps), fb, cfg.analysis)[0])
+    return complex(lam[np.argmax(lam.real)])
 
 
 def corner_alpha_spread_deg(gs: GainSchedule, static_pressure_pa: float, mach: float, xcg: float,

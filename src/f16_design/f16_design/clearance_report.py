@@ -28,7 +28,7 @@ def write_table(run: ClearanceRun, path: Path) -> None:
     """One row per draw: location, trim, status and, per requirement group, the worst value, its
     limit and where it occurs."""
     cols = ["index", "altitude_m", "mach", "xcg", "weight_factor", "alpha_trim_deg", "qbar_pa",
-            "status", "clamped", "corner_alpha_spread_deg"]
+            "status", "clamped", "corner_alpha_spread_deg", "height_mode_real_1_s", "height_mode_imag_rad_s"]
     for g in GROUPS:
         cols += [f"{g}_value", f"{g}_limit", f"{g}_passed", f"{g}_where"]
     with path.open("w", newline="") as f:
@@ -39,7 +39,8 @@ def write_table(run: ClearanceRun, path: Path) -> None:
             status = p.outside or ("pass" if p.passed else "FAIL")
             row = [p.index, f"{pt.altitude_m:.1f}", f"{pt.mach:.4f}", f"{pt.xcg:.4f}",
                    f"{pt.weight_factor:.4f}", f"{p.alpha_trim_deg:.3f}", f"{p.qbar_pa:.1f}", status,
-                   " ".join(p.clamped), f"{p.corner_alpha_spread_deg:.3f}"]
+                   " ".join(p.clamped), f"{p.corner_alpha_spread_deg:.3f}",
+                   f"{p.height_mode.real:.6g}", f"{p.height_mode.imag:.6g}"]
             for g in GROUPS:
                 r = p.worst(g)
                 row += (["", "", "", ""] if r is None else
@@ -90,6 +91,32 @@ def region_lines(ins: list[ClearancePoint]) -> list[str]:
             lines.append(f"| {label} | {span} {unit} | {len(ps)} | {len(bad)} | {len(bad) / len(ps):.0%} | "
                          + (", ".join(f"{g} ({n})" for g, n in groups.items()) or "-") + " |")
     return lines
+
+
+def height_lines(ins: list[ClearancePoint], limit_1_s: float) -> list[str]:
+    """The height mode at every point (``clearance.height_mode``): not a requirement row, since the
+    analysis model has no altitude state; the worst root, the median and how many points would
+    meet ``limit_1_s``."""
+    hs = [p for p in ins if math.isfinite(p.height_mode.real)]
+    if not hs:
+        return []
+    worst = max(hs, key=lambda p: p.height_mode.real)
+    re = np.array([p.height_mode.real for p in hs])
+    n_ok, n_unstable = int(np.sum(re <= limit_1_s)), int(np.sum(re >= 0.0))
+    lam = worst.height_mode
+    t2 = math.log(2) / max(abs(lam.real), 1e-12)        # s, to double (unstable) or half amplitude
+    return ["", "## Height mode (with the altitude state; not in the table above)", "",
+            "The analysis model above has no altitude state. Added, with the law's altitude path (the "
+            "scheduled trims are interpolated at the measured static pressure), the feedback loop's slowest "
+            f"root is the height mode: at the {len(hs)} points {re.min():.2g} to {re.max():.2g} 1/s "
+            f"(median {np.median(re):.2g}), worst {lam.real:.3g}{lam.imag:+.3g}j 1/s at {_where(worst)}. "
+            f"{n_ok} of {len(hs)} points have it at or left of {limit_1_s:g} 1/s, {n_unstable} unstable. "
+            "An Nz-command law without altitude feedback leaves the height neutral to first order; the "
+            "density and thrust gradients with altitude make this slow root of it (time to "
+            f"{'double' if lam.real > 0 else 'half'} amplitude {t2:.3g} s "
+            "at the worst point). The stability requirement "
+            "above is checked without the altitude state; the law has no altitude feedback to move this root "
+            "further left, by design: it commands g, and the height is the pilot's (or an autopilot's)."]
 
 
 def write_maps(run: ClearanceRun, out: Path) -> list[str]:
@@ -176,6 +203,8 @@ def write_clearance_report(run: ClearanceRun, out: Path) -> Path:
         n_ok = sum(p2.worst(g).check.passed for p2 in have)
         lines.append(f"| {title} | {n_ok}/{len(have)} | {r.check.value:.4g} {r.check.unit} | "
                      f"{r.check.sense} {r.check.limit:g} | {r.where} | {_where(p)} |")
+    stab = [r.check.limit for p in ins for r in p.requirements if r.group == "stability"]
+    lines += height_lines(ins, stab[0] if stab else 0.0)
     fails = [p for p in ins if not p.passed]
     if fails:
         lines += ["", "## Points that fail", "",

@@ -188,3 +188,41 @@ def test_the_corner_spread_is_the_trim_alpha_range_of_the_cell(gs):
     a = np.degrees([gs.fields["alpha_trim_rad"][k] for k in cs])
     assert a.min() == pytest.approx(7.5, abs=0.1) and a.max() == pytest.approx(18.7, abs=0.1)
     assert corner_alpha_spread_deg(gs, p_s, 0.456, 0.297, 0.941) == pytest.approx(a.max() - a.min(), abs=1e-9)
+
+
+def test_the_height_mode_comes_from_the_altitude_state_and_the_trims_altitude_path(gs, cfg):
+    """At 9 037 m, M 0.487, xcg 0.30, W 1.0 the loop without the altitude state (the requirement
+    table's model) has its slowest root at -0.0168 1/s. With the altitude state the height mode
+    appears at -0.0039 1/s, and the law's altitude path (trims at the measured static pressure,
+    -1.5e-5 rad of elevator per metre) moves it to -0.0033 1/s. Expected values from an
+    independent build (the linearisation's altitude column folded in by hand, d/dp at fixed
+    Mach: -0.00388 and -0.00321 1/s); the tolerance covers the Mach term this one adds."""
+    from unittest import mock
+
+    import f16_design.clearance as clearance
+    from f16_design.design import plant_at
+
+    pt = GridPoint(9037.0, 0.487, 0.30, 1.0)
+    tr, plant, plant_an = plant_at(pt)
+    fp = analyse_flown(gs, cfg, pt, (tr, plant, plant_an))
+    assert max(fp.analysis.feedback_eigenvalues.real) == pytest.approx(-0.0168, abs=5e-4)
+    e_h = clearance.altitude_path_rad_per_m(gs, pt, float(fp.law.k_plant[1]))
+    assert e_h == pytest.approx(-1.5e-5, rel=0.1)
+    lam = clearance.height_mode(gs, cfg, pt, tr, fp.law)
+    assert lam.imag == 0.0 and lam.real == pytest.approx(-0.0032, abs=3e-4)
+    with mock.patch.object(clearance, "altitude_path_rad_per_m", return_value=0.0):
+        bare = clearance.height_mode(gs, cfg, pt, tr, fp.law)
+    assert bare.real == pytest.approx(-0.00388, abs=1e-4)
+
+
+def test_the_report_gives_the_height_mode_apart_with_its_worst_point():
+    from f16_design.clearance import ClearancePoint
+    from f16_design.clearance_report import height_lines
+
+    ins = [ClearancePoint(i, GridPoint(1000.0 * (i + 1), 0.4, 0.3, 1.0), "", 5.0, 8000.0, (),
+                          height_mode=complex(v)) for i, v in enumerate((-0.006, -0.002, 1e-4))]
+    text = "\n".join(height_lines(ins, -0.005))
+    assert "at the 3 points -0.006 to 0.0001 1/s (median -0.002)" in text
+    assert "worst 0.0001+0j 1/s at h 3000 m" in text
+    assert "1 of 3 points have it at or left of -0.005 1/s, 1 unstable" in text
+    assert "time to double amplitude 6.93e+03 s" in text
