@@ -24,8 +24,7 @@ margins of the analysis model unchanged. Past the onset the alpha term is a feed
 and q into the command (the shipped alpha_gain 11.5 g/rad), active only there and not in the
 analysis model; the turn and full-aft flights are its evidence. The integral sees the limited
 command as its reference, so anti-windup stays as it is. As speed decays in a sustained pull the
-limit falls with qbar, which keeps
-alpha at the limit in a low-energy turn.
+limit falls with qbar, which keeps alpha at the limit in a low-energy turn.
 """
 
 from __future__ import annotations
