@@ -238,7 +238,8 @@ def write_report(run: DesignRun, out_dir: str | Path, schedule_path: str | Path)
          "Table III's 4.5 dB / 30 deg for that band; disk GM >= 6 dB at the actuator input; zeta_sp "
          "0.35..1.30; CAP 0.28..3.6 1/(g s^2); every slow oscillatory mode zeta >= 0.04. Between the nodes "
          "the same requirements are checked at seeded random points by `f16-clear` (its report: "
-         "`docs/clearance/clearance.md`).", "",
+         "`docs/clearance/clearance.md`). The analysis model has no altitude state; the height mode it "
+         "leaves out (slower than the stability requirement at most points) is in the clearance report.", "",
          "## Worst cases over the envelope", "", "| quantity | worst | where |", "|---|---|---|"]
     L += [f"| {q} | {v:.3g} | {w} |" for q, v, w in worst_cases(run)]
     L += ["", f"## Every loop break at the published point, {pub.point} (500 ft/s)", "",

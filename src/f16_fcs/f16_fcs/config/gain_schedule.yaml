@@ -18,6 +18,7 @@ metadata:
     elevator_max_rad: 0.087266463
     lp_crossover_rad_s: 0.5
     generator_slow_zeta_min: 0.25
+    generator_slow_decay_min_per_s: 0.0
     actuator_bandwidth_rad_s: 20.2
     pade_order: 5
     sensors:
