@@ -226,3 +226,54 @@ def run_clearance(schedule_path: str | Path, cfg: DesignConfig, st: ClearanceSet
                 raise ValueError("the clearance box is almost entirely outside the trimmable envelope")
     bar.close()
     return ClearanceRun(st, str(schedule_path), points, time.perf_counter() - t0)
+
+
+def explain_point(gs: GainSchedule, cfg: DesignConfig, pt: GridPoint) -> list[str]:
+    """Why the flown law passes or fails at ``pt`` (Markdown lines): the requirements the
+    interpolated law misses there, the same aircraft flown with each corner node's gains alone
+    (``GainSchedule.corners``; filled nodes marked), and a point design of its own with the
+    shipped tuning (``f16_design.design.design_point``). Raises ValueError (TrimError,
+    EnvelopeError) where the point does not trim."""
+    from f16_design.design import design_point, plant_at
+
+    tr, plant, plant_an = plant_at(pt)
+    n_a = n_alpha_g_per_rad(plant.a, plant.airspeed_mps)
+    c_v = gs.constants["speed_term_g_per_mps"]
+
+    def missed(law: LawPoint, an: PointAnalysis | None = None) -> str:
+        an = an or analyse(plant_an, linear_controller(law), cfg.analysis, n_alpha=n_a,
+                           speed_term_g_per_mps=c_v)
+        bad = sorted((r for r in requirement_checks(an, cfg.requirements, law=law, n_alpha=n_a)
+                      if not r.check.passed), key=lambda r: r.normalised_excess)
+        text = "; ".join(f"{r.check.name} {r.check.value:.3g} {r.check.unit}".strip() for r in bad[:3])
+        more = f"; and {len(bad) - 3} more" if len(bad) > 3 else ""
+        return f"{len(bad)}: {text}{more}" if bad else "-"
+
+    x = (float(isa1976(pt.altitude_m)[1]), tr.mach, pt.xcg, pt.weight_factor)
+    corners = gs.corners(*x)
+    axes = [np.asarray(gs.breakpoints[n], dtype=float) for n in gs.breakpoints]
+    lo = [min(k[d] for k in corners) for d in range(4)]
+    t = [0.0 if len(a) == 1 else (min(max(v, a[0]), a[-1]) - a[i]) / (a[i + 1] - a[i])
+         for v, a, i in zip(x, axes, lo)]
+    records = {tuple(r["index"]): r for r in gs.points}
+    flown = analyse_flown(gs, cfg, pt, (tr, plant, plant_an)).law
+    lines = [f"# Why the flown law passes or fails at {pt} (1-g trim alpha {math.degrees(tr.alpha_rad):.1f} "
+             f"deg, qbar {tr.qbar_pa / 1000:.1f} kPa)", "",
+             "| law flown on this aircraft | weight in the blend | node's 1-g trim alpha (deg) | "
+             "requirements missed (worst first) |", "|---|---|---|---|",
+             f"| the schedule, interpolated (what flies) | - | - | {missed(flown)} |"]
+    for k in corners:
+        fields = {n: (v if np.ndim(v) else float(v)) for n, v in ((n, gs.fields[n][k]) for n in gs.fields)}
+        weight = float(np.prod([t[d] if k[d] > lo[d] else 1.0 - t[d] for d in range(4)]))
+        r = records.get(k, {})
+        node = (f"h {r.get('altitude_m', math.nan):.0f} m, M {r.get('mach', math.nan):g}, xcg "
+                f"{r.get('xcg', math.nan):g}, W {r.get('weight_factor', math.nan):g}; {r.get('status', '?')}")
+        lines.append(f"| corner node ({node}) | {weight:.3f} | "
+                     f"{math.degrees(float(gs.fields['alpha_trim_rad'][k])):.1f} | "
+                     f"{missed(LawPoint.from_schedule(fields, gs.constants))} |")
+    pd = design_point(pt, cfg)
+    c = pd.candidate
+    lines.append(f"| a point design of its own (CAP target {c.cap_target:g}, a/theta2 {c.a_over_theta2:g}, "
+                 f"weight scale {c.weight_scale:g}) | - | {math.degrees(tr.alpha_rad):.1f} | "
+                 f"{missed(pd.law, pd.analysis)} |")
+    return lines

@@ -226,3 +226,24 @@ def test_the_report_gives_the_height_mode_apart_with_its_worst_point():
     assert "worst 0.0001+0j 1/s at h 3000 m" in text
     assert "1 of 3 points have it at or left of -0.005 1/s, 1 unstable" in text
     assert "time to double amplitude 6.93e+03 s" in text
+
+
+def test_explain_shows_the_blend_its_corners_and_a_point_design(capsys, tmp_path):
+    """``f16-clear --explain`` at the worst phase-margin point of the 300: the interpolated law
+    misses 4 requirements (PM 37.4 deg at the alpha break first), 4 of the 16 corner nodes' gains
+    alone meet everything on this aircraft, their blend weights sum to 1, and a point design of
+    its own meets everything (measured 2026-12-18). A point that does not trim is refused in one
+    line with exit 2, and nothing is written."""
+    rc = clear_main(["--explain", "9505", "0.456", "0.297", "0.941", "--out", str(tmp_path / "o")])
+    out = capsys.readouterr().out
+    assert rc == 0 and not (tmp_path / "o").exists()
+    rows = [line for line in out.splitlines() if line.startswith("| corner node")]
+    assert len(rows) == 16
+    assert sum(float(r.split("|")[2]) for r in rows) == pytest.approx(1.0, abs=16 * 5e-4)   # 3 decimals each
+    assert sum(r.rstrip().endswith("| - |") for r in rows) == 4
+    flown = next(line for line in out.splitlines() if line.startswith("| the schedule, interpolated"))
+    assert "| 4: phase margin at alpha_rad sensor" in flown and "37.4 deg" in flown
+    assert next(line for line in out.splitlines() if "point design of its own" in line).endswith("| - |")
+    rc = clear_main(["--explain", "12000", "0.2", "0.3", "1.0"])
+    err = capsys.readouterr().err
+    assert rc == 2 and "--explain 12000 0.2 0.3 1: no trim" in err and len(err.strip().splitlines()) == 1

@@ -29,6 +29,10 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--points", type=int, default=None,
                    help="points inside the envelope (default: the config's 'clearance.points')")
     p.add_argument("--seed", type=int, default=None, help="random seed (default: the config's)")
+    p.add_argument("--explain", type=float, nargs=4, metavar=("ALTITUDE_M", "MACH", "XCG", "WEIGHT"),
+                   help="instead of the sample: at this one point, the requirements the interpolated law "
+                        "misses, the same aircraft flown with each corner node's gains alone, and a point "
+                        "design of its own (Markdown to stdout)")
     add_batch_args(p, "out/clearance")
     return p
 
@@ -54,6 +58,8 @@ def main(argv: list[str] | None = None) -> int:
             raise ConfigError(f"{args.config}: no 'clearance' block")
         st = dataclasses.replace(st, points=args.points or st.points,
                                  seed=st.seed if args.seed is None else args.seed)
+        if args.explain:
+            return _explain(args, cfg)
         args.out.mkdir(parents=True, exist_ok=True)
         if not os.access(args.out, os.W_OK):
             raise OSError(f"output directory {args.out} is not writable")
@@ -67,6 +73,27 @@ def main(argv: list[str] | None = None) -> int:
     print(f"{n_pass}/{len(ins)} points meet every requirement ({len(run.points) - len(ins)} draws outside "
           f"the envelope); {run.wall_time_s:.1f} s; report: {md}")
     return 0 if n_pass == len(ins) else 1
+
+
+def _explain(args, cfg) -> int:
+    import math
+
+    from f16_fcs.schedule import load_schedule
+
+    from f16_design.clearance import explain_point
+    from f16_design.grid import GridPoint
+
+    h, mach, xcg, w = args.explain
+    if not all(math.isfinite(v) for v in args.explain):
+        print(f"f16-clear: --explain needs four finite numbers, got {args.explain}", file=sys.stderr)
+        return 2
+    try:
+        lines = explain_point(load_schedule(args.schedule), cfg, GridPoint(h, mach, xcg, w))
+    except ValueError as e:                                   # TrimError, EnvelopeError
+        print(f"f16-clear: --explain {h:g} {mach:g} {xcg:g} {w:g}: {str(e).splitlines()[0]}", file=sys.stderr)
+        return 2
+    print("\n".join(lines))
+    return 0
 
 
 if __name__ == "__main__":
