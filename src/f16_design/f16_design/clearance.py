@@ -161,7 +161,7 @@ def corner_alpha_spread_deg(gs: GainSchedule, static_pressure_pa: float, mach: f
     """Spread (max - min, deg) of the 1-g trim alpha of the nodes the law interpolates between
     at a flight condition: how different the aircraft are whose designs are blended there."""
     a = [float(gs.fields["alpha_trim_rad"][k])
-         for k in gs.corners(static_pressure_pa, mach, xcg, weight_factor)]
+         for k, _ in gs.corners(static_pressure_pa, mach, xcg, weight_factor)]
     return math.degrees(max(a) - min(a))
 
 
@@ -249,12 +249,7 @@ def explain_point(gs: GainSchedule, cfg: DesignConfig, pt: GridPoint) -> list[st
         more = f"; and {len(bad) - 3} more" if len(bad) > 3 else ""
         return f"{len(bad)}: {text}{more}" if bad else "-"
 
-    x = (float(isa1976(pt.altitude_m)[1]), tr.mach, pt.xcg, pt.weight_factor)
-    corners = gs.corners(*x)
-    axes = [np.asarray(gs.breakpoints[n], dtype=float) for n in gs.breakpoints]
-    lo = [min(k[d] for k in corners) for d in range(4)]
-    t = [0.0 if len(a) == 1 else (min(max(v, a[0]), a[-1]) - a[i]) / (a[i + 1] - a[i])
-         for v, a, i in zip(x, axes, lo)]
+    p_s = float(isa1976(pt.altitude_m)[1])
     records = {tuple(r["index"]): r for r in gs.points}
     flown = analyse_flown(gs, cfg, pt, (tr, plant, plant_an)).law
     lines = [f"# Why the flown law passes or fails at {pt} (1-g trim alpha {math.degrees(tr.alpha_rad):.1f} "
@@ -262,15 +257,14 @@ def explain_point(gs: GainSchedule, cfg: DesignConfig, pt: GridPoint) -> list[st
              "| law flown on this aircraft | weight in the blend | node's 1-g trim alpha (deg) | "
              "requirements missed (worst first) |", "|---|---|---|---|",
              f"| the schedule, interpolated (what flies) | - | - | {missed(flown)} |"]
-    for k in corners:
-        fields = {n: (v if np.ndim(v) else float(v)) for n, v in ((n, gs.fields[n][k]) for n in gs.fields)}
-        weight = float(np.prod([t[d] if k[d] > lo[d] else 1.0 - t[d] for d in range(4)]))
+    for k, weight in gs.corners(p_s, tr.mach, pt.xcg, pt.weight_factor):
+        node_law = LawPoint.from_schedule(gs.at(*(gs.breakpoints[n][i] for n, i in zip(gs.breakpoints, k))),
+                                          gs.constants)              # at a node: the node's own numbers
         r = records.get(k, {})
         node = (f"h {r.get('altitude_m', math.nan):.0f} m, M {r.get('mach', math.nan):g}, xcg "
                 f"{r.get('xcg', math.nan):g}, W {r.get('weight_factor', math.nan):g}; {r.get('status', '?')}")
         lines.append(f"| corner node ({node}) | {weight:.3f} | "
-                     f"{math.degrees(float(gs.fields['alpha_trim_rad'][k])):.1f} | "
-                     f"{missed(LawPoint.from_schedule(fields, gs.constants))} |")
+                     f"{math.degrees(float(gs.fields['alpha_trim_rad'][k])):.1f} | {missed(node_law)} |")
     pd = design_point(pt, cfg)
     c = pd.candidate
     lines.append(f"| a point design of its own (CAP target {c.cap_target:g}, a/theta2 {c.a_over_theta2:g}, "

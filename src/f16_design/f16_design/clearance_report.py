@@ -203,8 +203,8 @@ def write_clearance_report(run: ClearanceRun, out: Path) -> Path:
         n_ok = sum(p2.worst(g).check.passed for p2 in have)
         lines.append(f"| {title} | {n_ok}/{len(have)} | {r.check.value:.4g} {r.check.unit} | "
                      f"{r.check.sense} {r.check.limit:g} | {r.where} | {_where(p)} |")
-    stab = [r.check.limit for p in ins for r in p.requirements if r.group == "stability"]
-    lines += height_lines(ins, stab[0] if stab else 0.0)
+    stab = next((r.check.limit for p in ins for r in p.requirements if r.group == "stability"), 0.0)
+    lines += height_lines(ins, stab)
     fails = [p for p in ins if not p.passed]
     if fails:
         lines += ["", "## Points that fail", "",

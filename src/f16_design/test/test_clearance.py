@@ -185,7 +185,7 @@ def test_the_corner_spread_is_the_trim_alpha_range_of_the_cell(gs):
     p_s = float(isa1976(9505.0)[1])
     cs = gs.corners(p_s, 0.456, 0.297, 0.941)
     assert len(cs) == 16
-    a = np.degrees([gs.fields["alpha_trim_rad"][k] for k in cs])
+    a = np.degrees([gs.fields["alpha_trim_rad"][k] for k, _ in cs])
     assert a.min() == pytest.approx(7.5, abs=0.1) and a.max() == pytest.approx(18.7, abs=0.1)
     assert corner_alpha_spread_deg(gs, p_s, 0.456, 0.297, 0.941) == pytest.approx(a.max() - a.min(), abs=1e-9)
 

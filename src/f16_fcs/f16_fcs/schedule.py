@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import copy
 import functools
+import itertools
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -197,19 +198,22 @@ class GainSchedule:
         return out
 
     def corners(self, static_pressure_pa: float, mach: float, xcg: float, weight_factor: float
-                ) -> list[tuple[int, ...]]:
-        """Grid indices of the nodes ``at`` interpolates between at the flight condition (the
-        cell's 2^4 corners, fewer on a single-node axis; the edge cell outside the grid)."""
+                ) -> list[tuple[tuple[int, ...], float]]:
+        """(grid index, weight) of the nodes ``at`` blends at the flight condition: the cell's 2^4
+        corners (fewer on a single-node axis; the edge cell, held, outside the grid) and their
+        multilinear weights, which sum to 1."""
         x = (static_pressure_pa, mach, xcg, weight_factor)
-        lo = []
+        per_axis = []
         for v, (name, _) in zip(x, VARIABLES):
             ax = np.asarray(self.breakpoints[name], dtype=float)
             if len(ax) == 1:
-                lo.append((0,))
+                per_axis.append(((0, 1.0),))
                 continue
-            i = min(int(np.searchsorted(ax, min(max(v, ax[0]), ax[-1]), side="right")) - 1, len(ax) - 2)
-            lo.append((i, i + 1))
-        return [tuple(int(i) for i in c) for c in np.array(np.meshgrid(*lo, indexing="ij")).reshape(4, -1).T]
+            v = min(max(v, ax[0]), ax[-1])
+            i = min(int(np.searchsorted(ax, v, side="right")) - 1, len(ax) - 2)
+            t = (v - ax[i]) / (ax[i + 1] - ax[i])
+            per_axis.append(((i, 1.0 - t), (i + 1, t)))
+        return [(tuple(i for i, _ in c), math.prod(w for _, w in c)) for c in itertools.product(*per_axis)]
 
     def clamped(self, static_pressure_pa: float, mach: float, xcg: float, weight_factor: float
                 ) -> list[str]:

@@ -70,19 +70,23 @@ def test_interpolation_is_multilinear_and_exact_on_affine_data():
 
 
 def test_corners_are_the_cell_the_interpolation_blends():
-    """``corners`` names the nodes of the point's cell (the single-node xcg axis once), and the
-    interpolated value is their multilinear blend: rebuilt from them it matches ``at``."""
+    """``corners`` names the nodes of the point's cell (the single-node xcg axis once) with their
+    multilinear weights, by hand here (t = 0.5 in static pressure, 0.3 in Mach, 0.25 in weight);
+    the blend with those weights is what ``at`` (the compiled interpolation) gives, inside the
+    grid and outside it, where the edge cell is held."""
     gs = synthetic()
     q = (45000.0, 0.43, 0.3, 1.05)
-    cs = gs.corners(*q)
-    assert sorted(cs) == [(0, i, 0, j) for i in (1, 2) for j in (0, 1)] + \
-        [(1, i, 0, j) for i in (1, 2) for j in (0, 1)]
-    ax = [gs.breakpoints[n] for n in BP]
-    lo = [min(c[d] for c in cs) for d in range(4)]
-    t = [0.0 if len(a) == 1 else (v - a[i]) / (a[i + 1] - a[i]) for v, a, i in zip(q, ax, lo)]
-    blend = sum(np.prod([t[d] if c[d] > lo[d] else 1.0 - t[d] for d in range(4)]) * gs.fields["qbar_pa"][c]
-                for c in cs)
-    assert blend == pytest.approx(gs.at(*q)["qbar_pa"], rel=1e-12)
+    got = dict(gs.corners(*q))
+    tp, tm, tw = 0.5, 0.3, 0.25                             # fraction towards the upper node
+    want = {(ip, im, 0, iw): (tp if ip else 1 - tp) * (tm if im == 2 else 1 - tm) * (tw if iw else 1 - tw)
+            for ip in (0, 1) for im in (1, 2) for iw in (0, 1)}
+    assert got.keys() == want.keys()
+    assert all(got[k] == pytest.approx(want[k], rel=1e-12) for k in want)
+    for x in (q, (20000.0, 0.7, 0.3, 2.0)):
+        cs = gs.corners(*x)
+        assert sum(w for _, w in cs) == pytest.approx(1.0, rel=1e-12)
+        blend = sum(w * gs.fields["qbar_pa"][k] for k, w in cs)
+        assert blend == pytest.approx(gs.at(*x)["qbar_pa"], rel=1e-12)
     assert len(gs.corners(20000.0, 0.7, 0.3, 2.0)) == 8          # outside: the edge cell
 
 
