@@ -8,14 +8,17 @@ flown by the offline runner with sensor noise off:
 - ``turn4g``: roll to about 75 deg of bank, a 4 g command (3 g increment) for 8 s while the speed
   bleeds, roll back out.
 
-Criteria (``CRITERIA``): overshoot <= 15 % and |error| <= 0.02 g 5 s after a feasible step
-(the step's alpha stays below 20 deg; only the step is held 5 s, the 2 g pull is released at
-3 s); sustained-g tracking |error| <= 0.05 g over the last 0.1 s of a feasible held command
-(item 5); |Nz - command| <= 0.05 g from 3 s after a release to the end, judged where the aircraft
-can make the command at alpha <= 20 deg over that time (``_load_available_g``; a release that
-left it too slow for 1 g below 20 deg is reported apart, with its error); alpha <=
-limit + 2 deg; no departure: |beta| <= 5 deg, bank within 5 deg of wings level from 6 s after the
-roll-out to the end (18.2-22 s). Each run is a pure function of (point, manoeuvre).
+Criteria (``CRITERIA``): overshoot <= 15 % of a step whose alpha stays below 20 deg;
+|error| <= 0.02 g 5 s after the step (only the step is held 5 s, the 2 g pull is released at
+3 s); sustained-g tracking |error| <= 0.05 g over the last 0.1 s of the held command (item 5);
+|Nz - command| <= 0.05 g from 3 s after a release to the end; alpha <= limit + 2 deg; no
+departure: |beta| <= 5 deg, bank within 5 deg of wings level from 6 s after the roll-out to the
+end (18.2-22 s). The three tracking errors (``APART``) are judged where the aircraft could make
+the command at alpha <= 20 deg at every sample of their window (from the step to 5 s after it;
+the whole hold; from 3 s after the release on) at the speed it flies (``_load_available_g``,
+the AoA limiter's on-board model: issue 11 asks for tracking "while the aircraft can still
+produce the load (alpha below ~20 deg)"); elsewhere the error is reported apart, with its
+size, and in the strict count. Each run is a pure function of (point, manoeuvre).
 """
 
 from __future__ import annotations
@@ -42,6 +45,10 @@ CRITERIA = {                                   # name -> (limit, sense, unit)
     "beta_max_deg": (5.0, "<=", "deg"),
     "bank_after_rollout_deg": (5.0, "<=", "deg"),
 }
+# a tracking criterion judged only where the aircraft could make the command at FEASIBLE_ALPHA_DEG
+# or less; elsewhere its error goes in this column, reported apart
+APART = {"error_5s_g": "error_5s_infeasible_g", "sustained_error_g": "sustained_error_infeasible_g",
+         "release_error_g": "release_error_infeasible_g"}
 
 
 @dataclass(frozen=True)
@@ -143,12 +150,20 @@ def fly_point(args: tuple[SweepPoint, str, str | None]) -> dict:
         feasible = alpha[held].max() < FEASIBLE_ALPHA_DEG
         row["feasible"] = bool(feasible)
         if feasible:
+            # the tracking errors are judged where the aircraft could make the command at
+            # FEASIBLE_ALPHA_DEG or less from the step to the time judged (the on-board model at the
+            # flown speed): a law that tracks badly flies low alpha, so the flown alpha alone
+            # would judge a command beyond the aircraft
+            can = _load_available_g(r, pt, held) >= cmd[held]
+            t_held = t[held]
             row["overshoot_pct"] = float(100.0 * (nz[held].max() - 1.0 - amp) / amp)
             if t_rel - 1.0 >= 5.0:                    # held at least 5 s
                 k = (t >= 5.95) & (t < 6.05)
-                row["error_5s_g"] = float(abs(np.mean(nz[k] - cmd[k])))
+                ok = bool(np.all(can[t_held < 6.05]))
+                row["error_5s_g" if ok else "error_5s_infeasible_g"] = float(abs(np.mean(nz[k] - cmd[k])))
             k = (t >= t_rel - 0.1) & (t < t_rel)
-            row["sustained_error_g"] = float(abs(np.mean(nz[k] - cmd[k])))
+            row["sustained_error_g" if np.all(can) else "sustained_error_infeasible_g"] = float(
+                abs(np.mean(nz[k] - cmd[k])))
         after = t >= t_rel + 3.0
         if np.any(after):
             err = float(np.max(np.abs(nz[after] - cmd[after])))
@@ -218,10 +233,10 @@ def write_sweep_map(rows: list[dict], path: Path) -> Path:
             sel = [r for r in mine if pick(r)]
             ax.scatter([r["mach"] for r in sel], [r["altitude_m"] / 1000 for r in sel], s=36, label=label,
                        **style)
-        apart = [r for r in mine if "release_error_infeasible_g" in r]
+        apart = [r for r in mine if any(a in r for a in APART.values())]
         if apart:
             ax.scatter([r["mach"] for r in apart], [r["altitude_m"] / 1000 for r in apart], s=110,
-                       facecolors="none", edgecolors="0.4", label="release not judged (too slow)")
+                       facecolors="none", edgecolors="0.4", label="tracking not judged (too slow)")
         steep = [r for r in mine if r.get("feasible") is False]
         if steep:
             ax.scatter([r["mach"] for r in steep], [r["altitude_m"] / 1000 for r in steep], s=30, c="k",
@@ -246,9 +261,9 @@ def write_sweep_map(rows: list[dict], path: Path) -> Path:
 
 
 def _strict_pass(row: dict) -> bool:
-    """The flight meets every criterion with its release judged whatever the energy it is left with."""
-    lim = CRITERIA["release_error_g"][0]
-    return not row["failed"] and row.get("release_error_infeasible_g", 0.0) <= lim
+    """The flight meets every criterion with each tracking error judged whatever the energy the
+    aircraft has (``APART``)."""
+    return not row["failed"] and all(row.get(a, 0.0) <= CRITERIA[c][0] for c, a in APART.items())
 
 
 def write_sweep_report(rows: list[dict], out: Path) -> Path:
@@ -256,7 +271,7 @@ def write_sweep_report(rows: list[dict], out: Path) -> Path:
     sweep_map.png (``write_sweep_map``)."""
     out.mkdir(parents=True, exist_ok=True)
     keys = ["index", "altitude_m", "mach", "xcg", "weight_factor", "manoeuvre", "aborted", "feasible",
-            "release_feasible", "alpha_max_deg", *CRITERIA, "release_error_infeasible_g", "failed"]
+            "release_feasible", "alpha_max_deg", *CRITERIA, *APART.values(), "failed"]
     with (out / "sweep.csv").open("w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
         w.writeheader()
@@ -276,14 +291,18 @@ def write_sweep_report(rows: list[dict], out: Path) -> Path:
                  f"M {worst['mach']:.3f}, xcg {worst['xcg']:.3f}, W {worst['weight_factor']:.3f}")
         lines.append(f"| {c} | {sense} {lim:g} {unit} | {sum(r[c] <= lim for r in have)}/{len(have)} | "
                      f"{worst[c]:.3g} {unit} | {where} |")
-    beyond = [r for r in rows if "release_error_infeasible_g" in r]
-    if beyond:
-        worst = max(beyond, key=lambda r: r["release_error_infeasible_g"])
-        lines += ["", f"Releases not judged, {len(beyond)}: at some time from 3 s after the release on, "
-                  f"the command needs more than {FEASIBLE_ALPHA_DEG:g} deg alpha at the speed the pull left "
-                  f"(the AoA limiter's on-board model), so it is beyond the aircraft; their "
-                  f"error is up to {worst['release_error_infeasible_g']:.3g} g (#{worst['index']} "
-                  f"{worst['manoeuvre']}). Judged like the others, "
+    apart = []
+    for c, a in APART.items():
+        beyond = [r for r in rows if a in r]
+        if beyond:
+            worst = max(beyond, key=lambda r: r[a])
+            apart.append(f"{c} of {len(beyond)} (up to {worst[a]:.3g} g, #{worst['index']} "
+                         f"{worst['manoeuvre']})")
+    if apart:
+        lines += ["", "Not judged, where at some time of the window judged (from the step to 5 s after it; "
+                  "the whole hold; from 3 s after the release on) the command needs more than "
+                  f"{FEASIBLE_ALPHA_DEG:g} deg alpha at the speed flown (the AoA limiter's on-board "
+                  f"model), so it is beyond the aircraft: {'; '.join(apart)}. Judged like the others, "
                   f"{sum(_strict_pass(r) for r in rows)} of {len(rows)} flights would meet every criterion."]
     write_sweep_map(rows, out / "sweep_map.png")
     lines += ["", "![sweep map](sweep_map.png)", "",

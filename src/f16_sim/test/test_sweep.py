@@ -68,6 +68,19 @@ def test_a_release_into_a_state_too_slow_for_the_command_is_reported_apart():
     assert row["release_feasible"] is True and "release_error_infeasible_g" not in row
 
 
+def test_tracking_beyond_the_aircraft_is_reported_apart_not_judged():
+    """Sweep point #37 (2 560 m, M 0.307, xcg 0.369, W 1.0; 1-g trim alpha 9 deg): the 0.5 g step
+    held 8 s bleeds 101 -> 79 m/s, where 1.5 g needs more than 20 deg alpha (the flown alpha stays
+    at 17.5 deg because Nz has fallen to 1.18 g): its sustained error (measured 0.31 g) is kept
+    apart; 5 s after the step (91 m/s) the aircraft could still make the command and the error
+    there is judged. At the published point the whole hold is judged."""
+    slow = fly_point((SweepPoint(37, 2560.3, 0.3069, 0.3689, 0.9956), "step", None))
+    assert "sustained_error_g" not in slow and slow["sustained_error_infeasible_g"] > 0.05
+    assert "sustained_error_g" not in slow["failed"] and "error_5s_g" in slow
+    row = fly_point((PUBLISHED, "step", None))
+    assert "sustained_error_infeasible_g" not in row and "error_5s_infeasible_g" not in row
+
+
 def test_full_aft_stick_at_the_published_point_reports_the_aoa_excess():
     row = fly_point((PUBLISHED, "full_aft", None))
     assert row["alpha_excess_deg"] == pytest.approx(row["alpha_max_deg"] - 25.0, abs=0.01)
@@ -96,15 +109,20 @@ def test_cli_names_a_malformed_table(tmp_path, capsys, text, message):
 
 def test_the_report_maps_every_flight_and_says_what_is_not_judged(tmp_path):
     """sweep.md links sweep_map.png (a PNG is written), counts the flights meeting every criterion,
-    lists the releases not judged with their error and gives the strict count beside."""
+    lists each tracking error not judged with its size and gives the strict count beside."""
     from f16_sim.sweep import MANOEUVRES, write_sweep_report
 
     base = {"index": 1, "altitude_m": 6000.0, "mach": 0.4, "xcg": 0.3, "weight_factor": 1.0, "aborted": ""}
     rows = [base | {"manoeuvre": k, "failed": ""} for k in MANOEUVRES]
-    rows[0] |= {"feasible": False, "release_feasible": False, "release_error_infeasible_g": 0.12}
+    rows[0] |= {"feasible": True, "release_feasible": False, "release_error_infeasible_g": 0.12,
+                "sustained_error_infeasible_g": 0.31}
     rows[1] |= {"feasible": True, "release_feasible": True, "release_error_g": 0.07,
                 "failed": "release_error_g"}
+    rows[2] |= {"error_5s_infeasible_g": 0.01}
     md = write_sweep_report(rows, tmp_path).read_text()
     assert (tmp_path / "sweep_map.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert "![sweep map](sweep_map.png)" in md and "**3 of 4 flights meet every criterion.**" in md
-    assert "Releases not judged, 1" in md and "up to 0.12 g" in md and "2 of 4 flights would meet" in md
+    assert "release_error_g of 1 (up to 0.12 g, #1 step)" in md
+    assert "sustained_error_g of 1 (up to 0.31 g, #1 step)" in md
+    assert "error_5s_g of 1 (up to 0.01 g, #1 full_aft)" in md
+    assert "2 of 4 flights would meet" in md          # rows 0 (0.12, 0.31) and 1 fail; row 2 is within
