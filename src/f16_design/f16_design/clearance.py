@@ -24,6 +24,7 @@ design nodes are tuned against):
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import math
 from dataclasses import dataclass
@@ -33,12 +34,26 @@ import numpy as np
 from f16_fcs.schedule import GainSchedule
 from f16_plant.atmosphere import isa1976
 
-from f16_design.analysis import PointAnalysis, analyse, closed_loop
+from f16_design.analysis import PointAnalysis, analyse, closed_loop, step_metrics
 from f16_design.config import ClearanceSettings, DesignConfig
 from f16_design.controller import LawPoint, linear_controller
 from f16_design.grid import GridPoint
 from f16_design.handling import n_alpha_g_per_rad
 from f16_design.requirements import GROUPS, Requirement, requirement_checks
+
+
+@dataclass(frozen=True)
+class Tracking:
+    """Nz - command (g per g of a command step) of the analysis model's step response at 3 and 5 s:
+    the flown law, and the flown law with the command generator inverted from the point's own
+    plant (``own_generator_step``): the part of the flown error that the interpolation of the
+    generator between the nodes makes. Not a clearance requirement: the issue's 0.02 g 5 s after a
+    0.5 g step is judged by the nonlinear sweep (``f16_sim.sweep``); it is 0.04 per g here."""
+
+    flown_3s_g: float
+    flown_5s_g: float
+    own_generator_3s_g: float
+    own_generator_5s_g: float
 
 
 @dataclass(frozen=True)
@@ -54,6 +69,7 @@ class ClearancePoint:
     clamped: tuple[str, ...] = ()   # scheduling variables outside the schedule's grid
     corner_alpha_spread_deg: float = math.nan   # max - min 1-g trim alpha of the nodes it flies between
     height_mode: complex = complex(math.nan)     # 1/s, slowest feedback-loop root with the altitude state
+    tracking: Tracking | None = None             # the linear 1-g step of the flown law (not a requirement)
 
     @property
     def passed(self) -> bool:
@@ -114,7 +130,35 @@ def evaluate_point(args: tuple) -> ClearancePoint:
     return ClearancePoint(index, pt, "", alpha_deg, tr.qbar_pa, fp.requirements,
                           tuple(gs.clamped(p_s, tr.mach, pt.xcg, pt.weight_factor)),
                           corner_alpha_spread_deg(gs, p_s, tr.mach, pt.xcg, pt.weight_factor),
-                          height_mode(gs, cfg, pt, tr, fp.law))
+                          height_mode(gs, cfg, pt, tr, fp.law), tracking(fp, cfg, plant, plant_an))
+
+
+def _errors_3_5_s(step) -> tuple[float, float]:
+    t = step.t_s
+    return float(np.interp(3.0, t, step.nz_g) - 1.0), float(np.interp(5.0, t, step.nz_g) - 1.0)
+
+
+def own_generator_step(fp: FlownPoint, cfg: DesignConfig, plant, plant_an):
+    """The analysis model's 1-g step of the flown law with its command generator replaced by the
+    one the design would invert at this point (``controller.command_generator`` on the point's
+    own plant, the flown command model and the design's generator settings)."""
+    from f16_design.controller import command_generator
+
+    law = fp.law
+    num, den, _ = command_generator(plant, omega=law.model_omega_rad_s, zeta=law.model_zeta,
+                                    speed_term_g_per_mps=law.speed_term_g_per_mps, delay_s=law.delay_s,
+                                    actuator_bandwidth_rad_s=law.actuator_bandwidth_rad_s,
+                                    slow_zeta_min=cfg.generator_slow_zeta_min,
+                                    slow_decay_min=cfg.generator_slow_decay_min_per_s)
+    own = dataclasses.replace(law, generator_num=num, generator_den=den)
+    a, b_r, c_out, _, _ = closed_loop(plant_an, linear_controller(own), cfg.analysis)
+    return step_metrics(a, b_r, c_out, cfg.analysis)
+
+
+def tracking(fp: FlownPoint, cfg: DesignConfig, plant, plant_an) -> Tracking:
+    """``Tracking`` at a flown point."""
+    return Tracking(*_errors_3_5_s(fp.analysis.step),
+                    *_errors_3_5_s(own_generator_step(fp, cfg, plant, plant_an)))
 
 
 def altitude_path_rad_per_m(gs: GainSchedule, pt: GridPoint, k_alpha: float) -> float:

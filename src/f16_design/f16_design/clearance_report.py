@@ -16,6 +16,10 @@ import numpy as np  # noqa: E402
 from f16_design.clearance import GROUPS, ClearancePoint, ClearanceRun  # noqa: E402
 from f16_design.report import _save  # noqa: E402
 
+TRACKING_FIELDS = ("flown_3s_g", "flown_5s_g", "own_generator_3s_g", "own_generator_5s_g")
+TRACKING_COLUMNS = tuple(f"step_error_{f}" for f in TRACKING_FIELDS)
+TRACKING_LIMIT_PER_G = 0.04      # issue 11 item 7: 0.02 g 5 s after a 0.5 g step
+
 
 def _excess_norm(p: ClearancePoint, g: str) -> float:
     r = p.worst(g)
@@ -28,7 +32,8 @@ def write_table(run: ClearanceRun, path: Path) -> None:
     """One row per draw: location, trim, status and, per requirement group, the worst value, its
     limit and where it occurs."""
     cols = ["index", "altitude_m", "mach", "xcg", "weight_factor", "alpha_trim_deg", "qbar_pa",
-            "status", "clamped", "corner_alpha_spread_deg", "height_mode_real_1_s", "height_mode_imag_rad_s"]
+            "status", "clamped", "corner_alpha_spread_deg", "height_mode_real_1_s", "height_mode_imag_rad_s",
+            *TRACKING_COLUMNS]
     for g in GROUPS:
         cols += [f"{g}_value", f"{g}_limit", f"{g}_passed", f"{g}_where"]
     with path.open("w", newline="") as f:
@@ -41,6 +46,8 @@ def write_table(run: ClearanceRun, path: Path) -> None:
                    f"{pt.weight_factor:.4f}", f"{p.alpha_trim_deg:.3f}", f"{p.qbar_pa:.1f}", status,
                    " ".join(p.clamped), f"{p.corner_alpha_spread_deg:.3f}",
                    f"{p.height_mode.real:.6g}", f"{p.height_mode.imag:.6g}"]
+            tr = p.tracking
+            row += ([""] * 4 if tr is None else [f"{getattr(tr, f):.5g}" for f in TRACKING_FIELDS])
             for g in GROUPS:
                 r = p.worst(g)
                 row += (["", "", "", ""] if r is None else
@@ -117,6 +124,45 @@ def height_lines(ins: list[ClearancePoint], limit_1_s: float) -> list[str]:
             "at the worst point). The stability requirement "
             "above is checked without the altitude state; the law has no altitude feedback to move this root "
             "further left, by design: it commands g, and the height is the pilot's (or an autopilot's)."]
+
+
+def tracking_lines(ins: list[ClearancePoint]) -> list[str]:
+    """The linear 1-g step of the flown law at every point (``clearance.Tracking``), and what part
+    of its error the command generator's interpolation between the nodes makes."""
+    ts = [p for p in ins if p.tracking is not None]
+    if not ts:
+        return []
+    lim = TRACKING_LIMIT_PER_G
+
+    def summary(field: str) -> str:
+        e = np.array([getattr(p.tracking, field) for p in ts])
+        return (f"{e.min():+.3f} to {e.max():+.3f} (median {np.median(e):+.3f})")
+
+    def n_ok(field: str, sel=ts) -> int:
+        return sum(abs(getattr(p.tracking, field)) <= lim for p in sel)
+
+    lines = ["", "## Command tracking of the flown law (linear; not a clearance requirement)", "",
+             "Nz - command of the analysis model's response to a 1-g command step, per g. The issue's "
+             f"tracking requirement (0.02 g 5 s after a 0.5 g step, judged on the nonlinear aircraft by "
+             f"`f16-sweep`) is {lim:g} per g here. *Own generator*: the flown law with its command "
+             "generator inverted from the point's own plant, as the design does at a node; the "
+             "difference is what the multilinear blend of the nodes' generators costs.", "",
+             f"| law | at 3 s | at 5 s | points within {lim:g} per g at 5 s |", "|---|---|---|---|",
+             f"| flown (interpolated) | {summary('flown_3s_g')} | {summary('flown_5s_g')} | "
+             f"{n_ok('flown_5s_g')}/{len(ts)} |",
+             f"| flown, own generator | {summary('own_generator_3s_g')} | {summary('own_generator_5s_g')} | "
+             f"{n_ok('own_generator_5s_g')}/{len(ts)} |", "",
+             "| trim-alpha spread of the nodes it flies between | points | flown within | "
+             "own generator within |",
+             "|---|---|---|---|"]
+    edges = next(e for label, _, e, _ in REGION_BINS if label.startswith("trim-alpha spread"))
+    for lo, hi in zip(edges[:-1], edges[1:]):
+        sel = [p for p in ts if lo <= p.corner_alpha_spread_deg < hi]
+        if sel:
+            rng = f">= {lo:g}" if math.isinf(hi) else f"{lo:g}-{hi:g}"
+            lines.append(f"| {rng} deg | {len(sel)} | {n_ok('flown_5s_g', sel)} | "
+                         f"{n_ok('own_generator_5s_g', sel)} |")
+    return lines
 
 
 def write_maps(run: ClearanceRun, out: Path) -> list[str]:
@@ -216,6 +262,7 @@ def write_clearance_report(run: ClearanceRun, out: Path) -> Path:
                              for r in p.requirements if not r.check.passed)
             lines.append(f"| {p.index} | {_where(p)} | {what} |")
     lines += region_lines(ins)
+    lines += tracking_lines(ins)
     clamped = [p for p in ins if p.clamped]
     if clamped:
         lines += ["", f"{len(clamped)} points lie outside the schedule's grid in "

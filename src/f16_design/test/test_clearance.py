@@ -247,3 +247,53 @@ def test_explain_shows_the_blend_its_corners_and_a_point_design(capsys, tmp_path
     rc = clear_main(["--explain", "12000", "0.2", "0.3", "1.0"])
     err = capsys.readouterr().err
     assert rc == 2 and "--explain 12000 0.2 0.3 1: no trim" in err and len(err.strip().splitlines()) == 1
+
+
+def test_the_linear_tracking_of_the_flown_law_and_with_its_own_generator(gs, cfg, node):
+    """``clearance.tracking``: Nz - command per g of the analysis model's 1-g step at 3 and 5 s.
+    At a node the flown generator is the node's own, so both variants are the same and the 5-s
+    value is the step metrics' one (-0.211 per g at 6 096 m, M 0.3, W 0.9: the shipped design's
+    own tracking there). At 8 177 m, M 0.501, xcg 0.317, W 1.148 (sweep point #3, its cell's
+    nodes 5.9 deg of trim alpha apart) the blend of the corners' generators costs about 0.1 per g
+    at 3 s: flown -0.150, own generator -0.053 (measured 2026-12-18; 0.005 covers the analysis'
+    round-off across machines, far below the 0.097 difference the test is about)."""
+    from f16_design.clearance import tracking
+    from f16_design.design import plant_at
+
+    rec, _ = node
+    for pt, want in ((GridPoint(rec["altitude_m"], rec["mach"], rec["xcg"], rec["weight_factor"]), None),
+                     (GridPoint(8176.6, 0.5011, 0.3170, 1.1478), (-0.150, -0.141, -0.053, -0.084))):
+        tr, plant, plant_an = plant_at(pt)
+        fp = analyse_flown(gs, cfg, pt, (tr, plant, plant_an))
+        t = tracking(fp, cfg, plant, plant_an)
+        assert t.flown_5s_g == pytest.approx(fp.analysis.step.error_at_5s_g, abs=1e-6)
+        if want is None:
+            assert (t.own_generator_3s_g, t.own_generator_5s_g) == pytest.approx(
+                (t.flown_3s_g, t.flown_5s_g), abs=1e-6)
+            assert t.flown_5s_g == pytest.approx(-0.211, abs=0.005)
+        else:
+            got = (t.flown_3s_g, t.flown_5s_g, t.own_generator_3s_g, t.own_generator_5s_g)
+            assert got == pytest.approx(want, abs=0.005)
+
+
+def test_the_report_gives_the_linear_tracking_apart_by_corner_spread():
+    """Synthetic points: the table gives the range and median of each variant and how many are
+    within 0.04 per g at 5 s (the issue's 0.02 g after a 0.5 g step), overall and by the
+    trim-alpha spread of the cell's nodes."""
+    from f16_design.clearance import ClearancePoint, Tracking
+    from f16_design.clearance_report import tracking_lines
+
+    def pt(i, spread, flown5, own5):
+        return ClearancePoint(i, GridPoint(5000.0, 0.3, 0.3, 1.0), "", 5.0, 8000.0, (),
+                              corner_alpha_spread_deg=spread, tracking=Tracking(-0.05, flown5, -0.02, own5))
+
+    ins = [pt(0, 3.0, -0.03, -0.01), pt(1, 4.0, -0.05, -0.03), pt(2, 10.0, 0.30, -0.02),
+           pt(3, 13.0, -0.2, -0.1)]
+    text = "\n".join(tracking_lines(ins))
+    assert ("| flown (interpolated) | -0.050 to -0.050 (median -0.050) | -0.200 to +0.300 (median -0.040) "
+            "| 1/4 |") in text
+    assert ("| flown, own generator | -0.020 to -0.020 (median -0.020) | -0.100 to -0.010 (median -0.025) "
+            "| 3/4 |") in text
+    assert "| 0-6 deg | 2 | 1 | 2 |" in text and "| 9-12 deg | 1 | 0 | 1 |" in text
+    assert "| >= 12 deg | 1 | 0 | 0 |" in text and "6-9 deg" not in text
+    assert tracking_lines([]) == []
