@@ -161,26 +161,37 @@ def tracking(fp: FlownPoint, cfg: DesignConfig, plant, plant_an) -> Tracking:
                     *_errors_3_5_s(own_generator_step(fp, cfg, plant, plant_an)))
 
 
-def altitude_path_rad_per_m(gs: GainSchedule, pt: GridPoint, k_alpha: float) -> float:
-    """d(elevator)/dh (rad/m) of the flown law's altitude path at a trim point: the scheduled
-    trims (alpha, elevator) are interpolated at the measured static pressure and at the Mach of
-    the reference speed at the local speed of sound (``f16_fcs.longitudinal``, step 2), so the
-    elevator carries H(h) = K_alpha alpha_trim + elevator_trim; central difference over 10 m at
-    the trim speed."""
+def _trim_field_slope_per_m(gs: GainSchedule, pt: GridPoint, value) -> float:
+    """d/dh (per m) of ``value(fields)`` of the schedule interpolated as the law takes its trims:
+    at the measured static pressure and the Mach of the reference speed at the local speed of
+    sound (``f16_fcs.longitudinal``, step 2); central difference over 10 m at the trim speed."""
     v = pt.airspeed_mps
 
-    def h_of(alt: float) -> float:
+    def at(alt: float) -> float:
         atm = isa1976(alt)
-        f = gs.at(float(atm[1]), v / float(atm[3]), pt.xcg, pt.weight_factor)
-        return k_alpha * float(f["alpha_trim_rad"]) + float(f["elevator_trim_rad"])
-    return (h_of(pt.altitude_m + 5.0) - h_of(pt.altitude_m - 5.0)) / 10.0
+        return value(gs.at(float(atm[1]), v / float(atm[3]), pt.xcg, pt.weight_factor))
+    return (at(pt.altitude_m + 5.0) - at(pt.altitude_m - 5.0)) / 10.0
+
+
+def altitude_path_rad_per_m(gs: GainSchedule, pt: GridPoint, k_alpha: float) -> float:
+    """d(elevator)/dh (rad/m) of the flown law's altitude path at a trim point: the elevator
+    carries H(h) = K_alpha alpha_trim + elevator_trim of the trims interpolated with altitude."""
+    return _trim_field_slope_per_m(
+        gs, pt, lambda f: k_alpha * float(f["alpha_trim_rad"]) + float(f["elevator_trim_rad"]))
+
+
+def nz_reference_path_g_per_m(gs: GainSchedule, pt: GridPoint) -> float:
+    """d(nz_trim)/dh (g/m): the law measures Nz from the scheduled trim reading, which moves with
+    altitude (gravity and the trim alpha), so its Nz input carries -this x dh."""
+    return _trim_field_slope_per_m(gs, pt, lambda f: float(f["nz_trim_g"]))
 
 
 def height_mode(gs: GainSchedule, cfg: DesignConfig, pt: GridPoint, tr, law: LawPoint) -> complex:
     """The slowest root (1/s) of the feedback loop with the altitude state added to the analysis
-    plant (density and thrust change with height) and the law's altitude path
+    plant (density and thrust change with height) and the law's altitude paths
     (``altitude_path_rad_per_m``, folded into the plant as an elevator input: it acts near
-    1e-3 rad/s, far below the actuator and the delay). The analysis model of the design and of
+    1e-3 rad/s, far below the actuator and the delay; ``nz_reference_path_g_per_m`` into its
+    Nz output). The analysis model of the design and of
     the requirements above has no altitude state: an Nz-command law without altitude feedback
     leaves the height neutral to first order, and this root is what the gradients with
     altitude make of it."""
@@ -194,7 +205,7 @@ def height_mode(gs: GainSchedule, cfg: DesignConfig, pt: GridPoint, tr, law: Law
     c, d = np.array(ls.C, dtype=float)[io:io + 1, :], float(np.asarray(ls.D)[io, 0])
     e_h = altitude_path_rad_per_m(gs, pt, float(law.k_plant[1]))
     a[:, -1] += b[:, 0] * e_h
-    c[0, -1] += d * e_h
+    c[0, -1] += d * e_h - nz_reference_path_g_per_m(gs, pt)
     fb = linear_controller(law).feedback_part()
     lam = np.linalg.eigvals(closed_loop(PlantModel(a, b, c, d, tr.airspeed_mps), fb, cfg.analysis)[0])
     return complex(lam[np.argmax(lam.real)])

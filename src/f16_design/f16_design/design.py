@@ -66,6 +66,7 @@ class PointDesign:
     alpha_trim_rad: float
     elevator_trim_rad: float
     throttle_trim: float
+    nz_trim_g: float                          # the accelerometer in the trim (g): the law's 1-g reference
     n_alpha_g_per_rad: float
     inv_t_theta2_rad_s: float
     candidate: Candidate
@@ -298,7 +299,7 @@ def design_point(point: GridPoint, cfg: DesignConfig, *, results: list[Candidate
             break
     r, zs, w, law, an, checks = best
     p_s = float(isa1976(point.altitude_m)[1])
-    return PointDesign(point, tr.qbar_pa, tr.mach, p_s, tr.alpha_rad, tr.elevator_rad, tr.throttle,
+    return PointDesign(point, tr.qbar_pa, tr.mach, p_s, tr.alpha_rad, tr.elevator_rad, tr.throttle, tr.nz_g,
                        n_alpha_g_per_rad(own.a, own.airspeed_mps),      # the node's own aircraft
                        -float(own.a[1, 1]), r.candidate, zs, w, law, an, checks, results, partner)
 

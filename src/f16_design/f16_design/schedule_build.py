@@ -42,7 +42,8 @@ def point_fields(d: PointDesign) -> dict[str, np.ndarray]:
     law = d.law
     out = {n: np.asarray(getattr(law, n), dtype=float) for n in POINT_FIELDS if n in _LAW_FIELDS}
     out.update(alpha_trim_rad=np.asarray(d.alpha_trim_rad), elevator_trim_rad=np.asarray(d.elevator_trim_rad),
-               throttle_trim=np.asarray(d.throttle_trim), qbar_pa=np.asarray(d.qbar_pa))
+               throttle_trim=np.asarray(d.throttle_trim), qbar_pa=np.asarray(d.qbar_pa),
+               nz_trim_g=np.asarray(d.nz_trim_g))
     return out
 
 

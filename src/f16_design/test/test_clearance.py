@@ -193,14 +193,20 @@ def test_the_corner_spread_is_the_trim_alpha_range_of_the_cell(gs):
 def test_the_height_mode_comes_from_the_altitude_state_and_the_trims_altitude_path(gs, cfg):
     """At 9 037 m, M 0.487, xcg 0.30, W 1.0 the loop without the altitude state (the requirement
     table's model) has its slowest root at -0.0168 1/s. With the altitude state the height mode
-    appears at -0.0039 1/s, and the law's altitude path (trims at the measured static pressure,
-    -1.5e-5 rad of elevator per metre) moves it to -0.0033 1/s. Expected values from an
+    appears at -0.0039 1/s, and the law's elevator altitude path (trims at the measured static
+    pressure, -1.5e-5 rad of elevator per metre) moves it to -0.0033 1/s. Expected values from an
     independent build (the linearisation's altitude column folded in by hand, d/dp at fixed
-    Mach: -0.00388 and -0.00321 1/s); the tolerance covers the Mach term this one adds."""
+    Mach: -0.00388 and -0.00321 1/s); the tolerance covers the Mach term this one adds. The Nz
+    reference path (the scheduled trim reading, -2.1e-6 g/m; the true trims' -3.3e-6 g/m, the
+    schedule's multilinear slope between its nodes is what flies) moves it to -0.0029 1/s
+    (measured 2026-12-18)."""
     from unittest import mock
 
     import f16_design.clearance as clearance
     from f16_design.design import plant_at
+    from f16_plant.trim import trim
+
+    from f16_plant import nominal
 
     pt = GridPoint(9037.0, 0.487, 0.30, 1.0)
     tr, plant, plant_an = plant_at(pt)
@@ -208,10 +214,18 @@ def test_the_height_mode_comes_from_the_altitude_state_and_the_trims_altitude_pa
     assert max(fp.analysis.feedback_eigenvalues.real) == pytest.approx(-0.0168, abs=5e-4)
     e_h = clearance.altitude_path_rad_per_m(gs, pt, float(fp.law.k_plant[1]))
     assert e_h == pytest.approx(-1.5e-5, rel=0.1)
+    n_h = clearance.nz_reference_path_g_per_m(gs, pt)
+    up, down = (trim(nominal(), altitude_m=pt.altitude_m + d, airspeed_mps=pt.airspeed_mps)
+                for d in (5.0, -5.0))
+    true_slope = (up.nz_g - down.nz_g) / 10.0
+    assert true_slope == pytest.approx(-3.26e-6, rel=0.05)
+    assert 0.5 * true_slope > n_h > 1.5 * true_slope and n_h == pytest.approx(-2.14e-6, rel=0.05)
     lam = clearance.height_mode(gs, cfg, pt, tr, fp.law)
-    assert lam.imag == 0.0 and lam.real == pytest.approx(-0.0032, abs=3e-4)
-    with mock.patch.object(clearance, "altitude_path_rad_per_m", return_value=0.0):
-        bare = clearance.height_mode(gs, cfg, pt, tr, fp.law)
+    assert lam.imag == 0.0 and lam.real == pytest.approx(-0.0029, abs=3e-4)
+    with mock.patch.object(clearance, "nz_reference_path_g_per_m", return_value=0.0):
+        assert clearance.height_mode(gs, cfg, pt, tr, fp.law).real == pytest.approx(-0.00321, abs=3e-4)
+        with mock.patch.object(clearance, "altitude_path_rad_per_m", return_value=0.0):
+            bare = clearance.height_mode(gs, cfg, pt, tr, fp.law)
     assert bare.real == pytest.approx(-0.00388, abs=1e-4)
 
 

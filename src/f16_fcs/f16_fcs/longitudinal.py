@@ -8,10 +8,14 @@ Each frame of ``dt_s`` (default 10 ms, 100 Hz):
    the scheduled 1-g trim alpha (taken as in step 2), q, theta minus its value at engagement
    (a steady climb angle is absorbed by the integral; no washout: the synthesis model has none,
    and a 4 s washout left the speed mode unstable at 1-g trim alpha above 9 deg, issue 11),
-   Nz - 1 g;
+   Nz minus the scheduled trim reading nz_trim (the accelerometer in the 1-g level trim,
+   (g(h)/g0) cos(alpha_trim): 0.987 at 8 200 m and 8.2 deg; against 1.0 the integral wound the
+   difference in, and hands off the aircraft left its trim: 154 -> 141 m/s and +74 m in 120 s
+   at 8 177 m, M 0.50, issue 11, measured 2026-12-18; -0.6 m/s and +4 m with nz_trim), so a
+   command n_c is an increment over level flight;
 2. every ``reschedule_s`` the law's numbers are interpolated at the measured static pressure and
    Mach (and the configured xcg and weight) and the discrete blocks are rebuilt, states kept;
-   the two trim values (alpha, elevator) are interpolated at the same static pressure and the
+   the three trim values (alpha, elevator, nz) are interpolated at the same static pressure and the
    Mach of the speed V_t = V - b tanh((V - V_ref) / b) (``discrete.trim_mach``; b =
    ``trim_speed_band_mps``, fcs.yaml), i.e. at the reference speed to first order. Taken at
    the measured Mach they would move with the airspeed, a speed feedback of
@@ -99,7 +103,8 @@ class LongitudinalLaw:
         f = self.gs.at(ps_pa, mach, self.st.xcg, self.st.weight_factor)
         m_t = trim_mach(mach, v_mps, self.v_ref, self.st.trim_speed_band_mps)
         ft = self.gs.at(ps_pa, m_t, self.st.xcg, self.st.weight_factor)
-        f["alpha_trim_rad"], f["elevator_trim_rad"] = ft["alpha_trim_rad"], ft["elevator_trim_rad"]
+        for name in ("alpha_trim_rad", "elevator_trim_rad", "nz_trim_g"):
+            f[name] = ft[name]
         law = LawPoint.from_schedule(f, self.gs.constants)
         ag, bg, cg, dg = realise_matrices(law.generator_num, law.generator_den)
         aw, bw, cw, dw = realise_matrices(law.shaping_num, law.shaping_den)
@@ -139,7 +144,7 @@ class LongitudinalLaw:
     def _demand(self, yf: np.ndarray, n_c: float, *, advance: bool):
         f, law = self.fields, self.law
         dy = np.array([yf[0] - self.v_ref, yf[1] - f["alpha_trim_rad"], yf[2], yf[3] - self.theta_ref,
-                       yf[4] - 1.0])
+                       yf[4] - f["nz_trim_g"]])
         nc = np.array([n_c])
         g = self.gen.output(nc)
         u_ff, x_r, n_t = g[0], g[1:5], float(self.tgt.output(nc)[0])

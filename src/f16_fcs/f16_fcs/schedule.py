@@ -32,7 +32,7 @@ from pydantic import Field as PydField
 from f16_fcs import compiled_schedule
 
 SCHEMA = "f16_gain_schedule"
-SCHEMA_VERSION = 3            # 2: theta washout constant; 3: no theta washout
+SCHEMA_VERSION = 4            # 2: theta washout constant; 3: no theta washout; 4: nz_trim_g
 DEFAULT_SCHEDULE = Path(__file__).resolve().parent / "config" / "gain_schedule.yaml"
 
 VARIABLES: tuple[tuple[str, str], ...] = (
@@ -53,6 +53,7 @@ POINT_FIELDS: dict[str, tuple[str, tuple[int, ...]]] = {
     "model_zeta": ("1", ()),
     "alpha_trim_rad": ("rad", ()),
     "elevator_trim_rad": ("rad", ()),
+    "nz_trim_g": ("g", ()),                 # the accelerometer in the 1-g level trim: (g(h)/g0) cos(alpha)
     "throttle_trim": ("1", ()),
     "qbar_pa": ("Pa", ()),
 }
@@ -72,6 +73,7 @@ BREAKPOINT_RANGES: dict[str, tuple[float, float]] = {
     "weight_factor": (0.3, 3.0)}
 FIELD_RANGES: dict[str, tuple[float, float]] = {
     "alpha_trim_rad": (-math.radians(10.0), math.radians(45.0)), "throttle_trim": (0.0, 1.0),
+    "nz_trim_g": (0.5, 1.1),
     "qbar_pa": (1.0, 100000.0), "model_omega_rad_s": (0.1, 50.0), "model_zeta": (0.05, 2.0)}
 MEASUREMENTS = ("vt_mps", "alpha_rad", "q_rps", "theta_rad", "nz_g")
 GENERATOR_OUTPUTS = ("elevator_ff_rad", "vt_ref_mps", "alpha_ref_rad", "q_ref_rps", "theta_ref_rad",

@@ -46,7 +46,7 @@ def test_interpolation_equals_regular_grid_interpolator(gs):
 def law_and_engage(gs, **kw):
     f = gs.at(PS, M, 0.30, 1.0)
     law = LongitudinalLaw(gs, LongitudinalSettings(**kw))
-    y0 = np.array([152.4, f["alpha_trim_rad"], 0.0, 0.08, 1.0, PS, M])
+    y0 = np.array([152.4, f["alpha_trim_rad"], 0.0, 0.08, f["nz_trim_g"], PS, M])   # the trim reading
     law.engage(y0, f["elevator_trim_rad"])
     return law, y0, f
 
@@ -277,7 +277,7 @@ def test_the_trims_are_taken_at_the_reference_speed_for_small_speed_changes(gs, 
     v_t = y[0] - band * math.tanh(dv / band)
     want = gs.at(PS, y[6] * v_t / y[0], 0.30, 1.0)
     measured = gs.at(PS, y[6], 0.30, 1.0)
-    for name in ("alpha_trim_rad", "elevator_trim_rad"):
+    for name in ("alpha_trim_rad", "elevator_trim_rad", "nz_trim_g"):
         assert law.fields[name] == pytest.approx(want[name], abs=1e-12), name
         share = (law.fields[name] - f[name]) / (measured[name] - f[name])
         assert share == pytest.approx((v_t - y0[0]) / dv, abs=1e-6), name

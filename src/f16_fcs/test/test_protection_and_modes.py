@@ -62,7 +62,7 @@ def test_generator_target_stays_on_a_sustained_command_while_the_gains_move(gs):
     own and kept at the equilibrium of the command it flies.)"""
     f = gs.at(PS, 0.40, 0.30, 1.0)
     law = LongitudinalLaw(gs, LongitudinalSettings(reschedule_s=0.2))
-    y0 = np.array([152.4, f["alpha_trim_rad"], 0.0, 0.08, 1.0, PS, 0.40])
+    y0 = np.array([152.4, f["alpha_trim_rad"], 0.0, 0.08, f["nz_trim_g"], PS, 0.40])
     law.engage(y0, f["elevator_trim_rad"])
     target = []
     for k in range(1500):
@@ -108,7 +108,7 @@ def test_anti_windup_bounds_the_integral_and_releases_the_stop(gs):
     is reversed the elevator leaves the stop within 0.3 s."""
     f = gs.at(PS, M, 0.30, 1.0)
     law = LongitudinalLaw(gs, LongitudinalSettings())
-    y0 = np.array([152.4, f["alpha_trim_rad"], 0.0, 0.08, 1.0, PS, M])
+    y0 = np.array([152.4, f["alpha_trim_rad"], 0.0, 0.08, f["nz_trim_g"], PS, M])   # the trim reading
     law.engage(y0, f["elevator_trim_rad"])
     while not law.saturated:
         law.step(y0, 10.0)

@@ -29,7 +29,8 @@ def synthetic() -> GainSchedule:
     # physically plausible values where the loader checks them (still affine in the variables)
     for name, (scale, offset) in {"alpha_trim_rad": (0.02, 0.0), "elevator_trim_rad": (-0.02, 0.0),
                                   "throttle_trim": (0.1, 0.0), "qbar_pa": (1000.0, 0.0),
-                                  "model_omega_rad_s": (1.0, 0.0), "model_zeta": (0.1, 0.3)}.items():
+                                  "model_omega_rad_s": (1.0, 0.0), "model_zeta": (0.1, 0.3),
+                                  "nz_trim_g": (0.01, 0.95)}.items():
         fields[name] = scale * base + offset
     for name, order in (("generator_den", 7), ("shaping_den", 3)):   # (s + 1)^order, scaled
         fields[name] = (1.0 + 0.01 * base)[..., None] * np.poly(-np.ones(order))
@@ -119,7 +120,7 @@ def _edit(doc, path, value=None, delete=False):
     (("fields", "k_shaping", "shape"), [2, 3, 1, 2, 3, 1], False, "field 'k_shaping' has shape"),
     (("constants", "delay_s", "unit"), "ms", False, "unit mismatch in 'constants.delay_s'"),
     (("constants", "delay_s"), None, True, "missing key 'constants.delay_s'"),
-    (("schema_version",), 1, False, "'schema_version' must be 3"),
+    (("schema_version",), 1, False, "'schema_version' must be 4"),
     (("schema",), "something_else", False,
      "'schema' = 'something_else': Input should be 'f16_gain_schedule'"),
     (("fields", "k_plant", "shape"), 5, False, "'fields.k_plant.shape' = 5: Input should be a valid list"),

@@ -56,7 +56,7 @@ PROGRESS_FRAMES = 500
  C_FPG, C_HAS_FORCE, C_SPEED_REF,
  C_LKP, C_LKPHI, C_LKR, C_LWO, C_LKBETA, C_LBANK, C_LQREF, C_LGSMAX, C_LLIMA, C_LLIMR,
  C_AKP, C_AKI, C_PALIM, C_PLEAD, C_PONSET, C_PGAIN, C_PNZMAX, C_PNZMIN, C_PMASS, C_PSW,
- C_XCG, C_WF, C_TWO, C_HAS_EST, C_TAU, C_CDISC, C_CVLIM, C_TBAND, N_C) = range(53)
+ C_XCG, C_WF, C_TWO, C_HAS_EST, C_TAU, C_CDISC, C_CVLIM, C_TBAND, C_NZTRIM, N_C) = range(54)
 _INPUT_INDEX = np.array([IS[n] for n in INPUTS])
 _WIDTH = max(len(v) for v in CHANNEL_INDEX.values())
 _TOPIC_CH = np.array([np.pad(ix, (0, _WIDTH - len(ix)), constant_values=-1)     # each topic's channels,
@@ -162,7 +162,7 @@ def _reschedule(ps, mach, vt, s, c, sched, lon, lon_k):
     trims = np.empty_like(flat)
     csch.interpolate(table, axes, lens, np.array([ps, trim_mach(mach, vt, s[S_VREF], c[C_TBAND]), c[C_XCG],
                                                   c[C_WF]]), trims)
-    c[C_ATRIM], c[C_ETRIM] = trims[off[11]], trims[off[12]]
+    c[C_ATRIM], c[C_ETRIM], c[C_NZTRIM] = trims[off[11]], trims[off[12]], trims[off[13]]
 
 
 @njit(cache=True)
@@ -291,7 +291,8 @@ def loop(s, c, plant, sens, hold, fcs, lon, lon_k, pilot, rec, est, flt, sched):
             y5 = d[:5].copy()
             yf = lti_output(fl_c, fl_x, fl_d, y5)
             fl_x[:] = lti_next(fl_phi, fl_x, fl_gam, y5)
-            dy = np.array([yf[0] - s[S_VREF], yf[1] - c[C_ATRIM], yf[2], yf[3] - s[S_THREF], yf[4] - 1.0])
+            dy = np.array([yf[0] - s[S_VREF], yf[1] - c[C_ATRIM], yf[2], yf[3] - s[S_THREF],
+                           yf[4] - c[C_NZTRIM]])
             nc = np.array([n_c])
             g = lti_output(g_c, g_x, g_d, nc)
             u_ff, x_r = g[0], g[1:5]
@@ -446,7 +447,7 @@ def _lon_arrays(lon) -> tuple:
 def _lon_constants(c: np.ndarray, lon) -> tuple:
     law, f = lon.law, lon.fields
     c[C_KED], c[C_KDD], c[C_KI] = law.k_elevator_dev, law.k_delay_dev, law.k_integral
-    c[C_ATRIM], c[C_ETRIM] = f["alpha_trim_rad"], f["elevator_trim_rad"]
+    c[C_ATRIM], c[C_ETRIM], c[C_NZTRIM] = f["alpha_trim_rad"], f["elevator_trim_rad"], f["nz_trim_g"]
     return (np.ascontiguousarray(law.k_plant, dtype=float), np.ascontiguousarray(law.k_shaping, dtype=float))
 
 
@@ -577,7 +578,7 @@ def _schedule_arrays(gs, lon) -> tuple:
         k += int(np.prod(shp)) if shp else 1
     names = ("k_plant", "k_elevator_dev", "k_delay_dev", "k_shaping", "k_integral", "shaping_num",
              "shaping_den", "generator_num", "generator_den", "model_omega_rad_s", "model_zeta",
-             "alpha_trim_rad", "elevator_trim_rad")
+             "alpha_trim_rad", "elevator_trim_rad", "nz_trim_g")
     gen_cols = int(np.asarray(lon.law.generator_num).shape[1])
     den_len, sh_shape = np.asarray(lon.law.generator_den).shape[0], np.asarray(lon.law.shaping_num).shape
     if den_len != gen_cols or sh_shape != (4,):
