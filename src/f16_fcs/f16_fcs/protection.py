@@ -17,8 +17,9 @@ alpha and q). Measured in the low-energy 4 g turn at 1.5 / 6.1 / 9.1 km: peak al
 with 5.7 g/rad and no lead; 26.2 / 25.1 / 25.1 deg with 11.5 g/rad and T_lead 0.3 s. The pilot's
 command increment is clipped to Nz_alpha_lim - 1 and to the g limits, scaled for weight above
 the design weight (n_max W = constant): n_max = 9 g * min(1, W_design / W), n_min = -3 g * min(1,
-W_design / W). The law flies the increment over its trim reading nz_trim (0.96-1.0 g, ``f16_fcs.
-longitudinal``), so the total it commands is up to 1 - nz_trim below these limits (conservative). Below the onset (alpha + T_lead q < alpha_lim - onset; with the shipped onset 0,
+W_design / W). The law flies the increment over its trim reading nz_trim (0.93-1.0 g,
+``f16_fcs.longitudinal``), so the total it commands is up to 1 - nz_trim below these limits
+(conservative). Below the onset (alpha + T_lead q < alpha_lim - onset; with the shipped onset 0,
 below the limit itself) the limit moves only with qbar, elevator and q (slow, or inside the
 command path), not with the measured alpha, so it adds no fast feedback path and leaves the
 margins of the analysis model unchanged. Past the onset the alpha term is a feedback of alpha
