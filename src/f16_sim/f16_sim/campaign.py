@@ -190,9 +190,9 @@ def dispersed_scenario(scenario_path: str, params: dict[str, float], sensor_seed
 def criteria_of(r, alpha_limit_deg: float, nz_limit_g: float) -> dict[str, float]:
     """The flight criteria's values of one flight (``FLIGHT_CRITERIA``; NaN where one does not
     apply)."""
-    from f16_sim.metrics import step_metrics
+    from f16_sim.metrics import level_reading_g, step_metrics
 
-    t, nz, cmd = r["t_s"], r["nz_g"], 1.0 + r["nz_cmd_limited_g"]
+    t, nz, cmd = r["t_s"], r["nz_g"], level_reading_g(r) + r["nz_cmd_limited_g"]
     out = dict.fromkeys(FLIGHT_CRITERIA, math.nan)
     out["aborted"] = float(bool(r.aborted))
     if len(t) < 2:

@@ -30,6 +30,13 @@ def step_metrics(r: RunResult, start_s: float, amplitude: float, window_s: float
             f"error_at_{window_s:g}s_g": err}
 
 
+def level_reading_g(r: RunResult) -> float:
+    """The accelerometer's Nz (g) in the flight's 1-g level trim, (g(h)/g0) cos(alpha): 0.987 at
+    8 200 m and 8.2 deg of alpha. The law's reference (``nz_trim_g`` of the schedule): a command
+    is an increment over it, so a tracking error is Nz - (this + command)."""
+    return float(r.trim["nz_g"])
+
+
 def longest_true_s(mask: np.ndarray, dt_s: float) -> float:
     best = run = 0
     for m in mask:

@@ -130,7 +130,7 @@ def run(sc: Scenario, schedule: GainSchedule | None = None, *, progress=None,
     for k, n in enumerate(RECORD_EXTRA[1:], start=1):
         signals[n] = rec_e[:j, k]
     trim_info = {"alpha_rad": tr.alpha_rad, "elevator_rad": tr.elevator_rad, "throttle": tr.throttle,
-                 "qbar_pa": tr.qbar_pa, "mach": tr.mach}
+                 "qbar_pa": tr.qbar_pa, "mach": tr.mach, "nz_g": tr.nz_g}
     return RunResult(sc, signals, sim.aborted, trim_info, time.perf_counter() - t_wall, sim.flags_seen)
 
 

@@ -138,7 +138,10 @@ def fly_point(args: tuple[SweepPoint, str, str | None]) -> dict:
     except ValueError as e:                           # TrimError, EnvelopeError at the start
         return row | {"aborted": f"{type(e).__name__}: {str(e).splitlines()[0]}"}
     row["aborted"] = r.aborted
-    t, nz, cmd = r["t_s"], r["nz_g"], 1.0 + r["nz_cmd_limited_g"]
+    from f16_sim.metrics import level_reading_g
+
+    level = level_reading_g(r)
+    t, nz, cmd = r["t_s"], r["nz_g"], level + r["nz_cmd_limited_g"]
     alpha = np.degrees(r["alpha_rad"])
     limit = math.degrees(load_fcs_config().protection.alpha_limit_rad)
     row["alpha_max_deg"] = float(alpha.max())
@@ -156,7 +159,7 @@ def fly_point(args: tuple[SweepPoint, str, str | None]) -> dict:
             # would judge a command beyond the aircraft
             can = _load_available_g(r, pt, held) >= cmd[held]
             t_held = t[held]
-            row["overshoot_pct"] = float(100.0 * (nz[held].max() - 1.0 - amp) / amp)
+            row["overshoot_pct"] = float(100.0 * (nz[held].max() - level - amp) / amp)
             if t_rel - 1.0 >= 5.0:                    # held at least 5 s
                 k = (t >= 5.95) & (t < 6.05)
                 ok = bool(np.all(can[t_held < 6.05]))

@@ -4,7 +4,7 @@ import dataclasses
 
 import numpy as np
 import pytest
-from f16_sim.metrics import oscillation_growth, run_metrics, step_metrics
+from f16_sim.metrics import level_reading_g, oscillation_growth, run_metrics, step_metrics
 from f16_sim.runner import run
 from f16_sim.scenario import load_scenario, parse
 
@@ -119,7 +119,7 @@ def test_5g_pullup_release_meets_the_requirement(gs, name):
     """Issue 11 item 5: Nz within 0.05 g of the command from 3 s after the release on (low qbar
     measured 0.047 g; 0.062 g with the trims at the measured Mach)."""
     r = run(load_scenario(name), gs)
-    t, nz, cmd = r["t_s"], r["nz_g"], 1.0 + r["nz_cmd_limited_g"]
+    t, nz, cmd = r["t_s"], r["nz_g"], level_reading_g(r) + r["nz_cmd_limited_g"]
     after = t > 7.0
     assert np.max(np.abs(nz[after] - cmd[after])) <= 0.05
 
