@@ -23,8 +23,8 @@ def test_small_step_matches_the_linear_prediction():
     0.01 g (10 % of the step) of the linear analysis model flying the same interpolated law,
     over the 4 s after the step. The tolerance covers the 100 Hz sample-and-hold and the split
     delay against a Pade-5 80 ms delay (a few 0.001 g in the rise), the aerodynamic and thrust
-    nonlinearity over the 0.6 deg alpha change, and the 1-g reference (the accelerometer reads
-    0.995 g in the trim, which the integral trims away at 0.002 g/s)."""
+    nonlinearity over the 0.6 deg alpha change. The law measures Nz from the scheduled trim
+    reading (0.997 g here), as the linear model does from the trim."""
     gs = load_schedule()
     cfg = load_design_config(actuator_bandwidth_rad_s=nominal().elevator.bandwidth_rad_s)
     T, p, rho, a, _ = isa1976(H)

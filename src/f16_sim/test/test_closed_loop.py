@@ -37,7 +37,8 @@ def test_nz_step_overshoot_and_rise(gs):
 
 
 @pytest.mark.xfail(strict=True, reason="issue 11 open, measured 2026-12-17 with the trims at the "
-                   "reference speed (the law the clearance analyses): -0.041 g (the cleared design's slow "
+                   "reference speed (the law the clearance analyses): -0.041 g; -0.045 g on 12-18 with Nz "
+                   "from the trim reading (the cleared design's slow "
                    "command path, -0.054 g per g in the linear analysis, and an amplitude-dependent part). "
                    "0.001 g before, with the trims at the measured Mach, whose speed feedback left the "
                    "phugoid neutral")
@@ -113,11 +114,13 @@ def test_5g_pullup(gs, name):
 @pytest.mark.parametrize("name", [
     "pullup_5g_low_qbar",
     pytest.param("pullup_5g_high_qbar", marks=pytest.mark.xfail(
-        strict=True, reason="issue 11 open, measured 2026-12-17: 0.090 g, 8 s after the release, in a "
-        "41-deg zoom climb bleeding 5.9 m/s^2 (0.112 g with the trims at the measured Mach)"))])
+        strict=True, reason="issue 11 open, measured 2026-12-18: 0.091 g (0.090 g on 12-17), 8 s after "
+        "the release, in a 41-deg zoom climb bleeding 5.9 m/s^2 (0.112 g with the trims at the measured "
+        "Mach)"))])
 def test_5g_pullup_release_meets_the_requirement(gs, name):
     """Issue 11 item 5: Nz within 0.05 g of the command from 3 s after the release on (low qbar
-    measured 0.047 g; 0.062 g with the trims at the measured Mach)."""
+    measured 0.046 g from the trim reading, 2026-12-18; 0.062 g with the trims at the measured Mach,
+    2026-12-17)."""
     r = run(load_scenario(name), gs)
     t, nz, cmd = r["t_s"], r["nz_g"], level_reading_g(r) + r["nz_cmd_limited_g"]
     after = t > 7.0
@@ -134,7 +137,8 @@ def test_off_nominal_cg_and_weight_fly_stable(gs, name):
 
 
 @pytest.mark.xfail(strict=True, reason="issue 11 open, measured 2026-12-17 with the trims at the reference "
-                   "speed: aft CG -0.039 g, +20 % weight -0.051 g (-0.008 / -0.003 g with the trims at the "
+                   "speed: aft CG -0.039 g, +20 % weight -0.051 g (2026-12-18, Nz from the trim "
+                   "reading: -0.042 / -0.056 g) (-0.008 / -0.003 g with the trims at the "
                    "measured Mach, whose speed feedback the clearance did not see)")
 @pytest.mark.parametrize("name", ["nz_step_aft_cg", "nz_step_heavy"])
 def test_off_nominal_step_error_at_5_s_meets_the_requirement(gs, name):

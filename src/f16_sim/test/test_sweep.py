@@ -17,8 +17,9 @@ def test_points_are_the_inside_rows_of_the_clearance_table(tmp_path):
 
 
 def test_the_published_point_step_is_judged_by_its_criteria():
-    """0.5 g step at 15 000 ft / 500 ft/s (measured: overshoot 1 %, error 0.041 g at 5 s): feasible,
-    within the 15 % overshoot criterion, and each criterion it misses is listed in ``failed``."""
+    """0.5 g step at 15 000 ft / 500 ft/s (measured 2026-12-18: overshoot 0.8 %, error 0.040 g at
+    5 s): feasible, within the 15 % overshoot criterion, and each criterion it misses is listed in
+    ``failed``."""
     row = fly_point((PUBLISHED, "step", None))
     assert row["feasible"] and not row["aborted"]
     assert row["overshoot_pct"] <= CRITERIA["overshoot_pct"][0]
@@ -26,9 +27,9 @@ def test_the_published_point_step_is_judged_by_its_criteria():
         assert (c in row["failed"].split()) == (row[c] > CRITERIA[c][0]), c
 
 
-@pytest.mark.xfail(strict=True, reason="issue 11 open, measured 2026-12-17: 0.041 g with the trims at the "
-                   "reference speed (0.001 g with the trims at the measured Mach, a speed feedback the "
-                   "clearance did not see)")
+@pytest.mark.xfail(strict=True, reason="issue 11 open, measured 2026-12-18: 0.040 g (12-17: 0.041 g) with "
+                   "the trims at the reference speed (0.001 g with the trims at the measured Mach, a "
+                   "speed feedback the clearance did not see)")
 def test_the_published_point_step_meets_the_5_s_criterion():
     row = fly_point((PUBLISHED, "step", None))
     assert row["error_5s_g"] <= CRITERIA["error_5s_g"][0]
