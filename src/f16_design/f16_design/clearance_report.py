@@ -113,8 +113,9 @@ def height_lines(ins: list[ClearancePoint], limit_1_s: float) -> list[str]:
     lam = worst.height_mode
     t2 = math.log(2) / max(abs(lam.real), 1e-12)        # s, to double (unstable) or half amplitude
     return ["", "## Height mode (with the altitude state; not in the table above)", "",
-            "The analysis model above has no altitude state. Added, with the law's altitude path (the "
-            "scheduled trims are interpolated at the measured static pressure), the feedback loop's slowest "
+            "The analysis model above has no altitude state. Added, with the law's altitude paths (the "
+            "scheduled trims, and the trim reading it measures Nz from, are interpolated at the measured "
+            "static pressure), the feedback loop's slowest "
             f"root is the height mode: at the {len(hs)} points {re.min():.2g} to {re.max():.2g} 1/s "
             f"(median {np.median(re):.2g}), worst {lam.real:.3g}{lam.imag:+.3g}j 1/s at {_where(worst)}. "
             f"{n_ok} of {len(hs)} points have it at or left of {limit_1_s:g} 1/s, {n_unstable} unstable. "
