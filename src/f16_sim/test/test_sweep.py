@@ -37,7 +37,8 @@ def test_the_published_point_step_meets_the_5_s_criterion():
 
 def test_the_2g_pull_has_no_5_s_error_and_its_sustained_error_is_measured_at_the_end_of_the_hold():
     """The 2 g pull is released 3 s after its step: its tracking is judged by the sustained-g
-    criterion over the last 0.1 s of the hold (2.9-3.0 s after the step), not as a 5-s error."""
+    criterion over the last 0.1 s of the hold (2.9-3.0 s after the step), not as a 5-s error, and
+    measured from the flight's 1-g trim reading (0.997 g here), the law's reference."""
     from f16_plant.atmosphere import isa1976
     from f16_sim.runner import run
     from f16_sim.scenario import parse
@@ -52,7 +53,7 @@ def test_the_2g_pull_has_no_5_s_error_and_its_sustained_error_is_measured_at_the
                    "inputs": [{"channel": "nz_cmd_g", "kind": "pulse", "start_s": 1.0, "duration_s": 3.0,
                                "amplitude": 1.0}], "sensors": {"noise": False}}), load_schedule())
     k = (r["t_s"] >= 3.9) & (r["t_s"] < 4.0)
-    expected = abs((r["nz_g"][k] - 1.0 - r["nz_cmd_limited_g"][k]).mean())
+    expected = abs((r["nz_g"][k] - r.trim["nz_g"] - r["nz_cmd_limited_g"][k]).mean())
     assert row["sustained_error_g"] == pytest.approx(expected, abs=1e-9)
     assert ("sustained_error_g" in row["failed"]) == (row["sustained_error_g"] > 0.05)
 
