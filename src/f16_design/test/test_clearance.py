@@ -198,7 +198,7 @@ def test_the_height_mode_comes_from_the_altitude_state_and_the_trims_altitude_pa
     independent build (the linearisation's altitude column folded in by hand, d/dp at fixed
     Mach: -0.00388 and -0.00321 1/s); the tolerance covers the Mach term this one adds. The Nz
     reference path (the scheduled trim reading, -2.1e-6 g/m; the true trims' -3.3e-6 g/m, the
-    schedule's multilinear slope between its nodes is what flies) moves it to -0.0029 1/s
+    schedule's multilinear slope between its nodes is what flies) moves it to -0.00286 1/s
     (measured 2026-12-18)."""
     from unittest import mock
 
@@ -221,7 +221,7 @@ def test_the_height_mode_comes_from_the_altitude_state_and_the_trims_altitude_pa
     assert true_slope == pytest.approx(-3.26e-6, rel=0.05)
     assert 0.5 * true_slope > n_h > 1.5 * true_slope and n_h == pytest.approx(-2.14e-6, rel=0.05)
     lam = clearance.height_mode(gs, cfg, pt, tr, fp.law)
-    assert lam.imag == 0.0 and lam.real == pytest.approx(-0.0029, abs=3e-4)
+    assert lam.imag == 0.0 and lam.real == pytest.approx(-0.00286, abs=1e-4)
     with mock.patch.object(clearance, "nz_reference_path_g_per_m", return_value=0.0):
         assert clearance.height_mode(gs, cfg, pt, tr, fp.law).real == pytest.approx(-0.00321, abs=3e-4)
         with mock.patch.object(clearance, "altitude_path_rad_per_m", return_value=0.0):

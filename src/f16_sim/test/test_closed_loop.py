@@ -69,6 +69,25 @@ def test_the_stick_free_phugoid_decays_at_the_cleared_rate(gs):
     assert late / early <= np.exp(-0.005 * 490.0), (early, late)
 
 
+def test_hands_off_the_aircraft_holds_its_trim(gs):
+    """No input for 120 s at 8 177 m, M 0.50, xcg 0.317, W 1.148 (sweep point #3; trim alpha
+    8.2 deg, the accelerometer reads 0.987 g in the level trim): the speed stays within 2 m/s and
+    the altitude within 30 m of the trim (measured 2026-12-18: -0.6 m/s, +4 m). With the law's
+    Nz measured from 1.0 instead of the trim reading the integral wound the 0.013 g in: -12.6 m/s
+    and +74 m in 120 s (-13.5 m/s and -437 m in 600 s; at 6 208 m, M 0.34, 106 -> 62 m/s)."""
+    from f16_plant.atmosphere import isa1976
+
+    sc = parse({"schema_version": 1, "name": "hands_off", "duration_s": 120.0,
+                "initial": {"altitude_m": 8176.6, "airspeed_mps": 0.5011 * float(isa1976(8176.6)[3]),
+                            "xcg": 0.317, "weight_factor": 1.1478},
+                "inputs": [], "sensors": {"noise": False}})
+    r = run(sc, gs)
+    assert not r.aborted
+    v, h = r["vt_mps"], r["alt_m"]
+    assert r.trim["nz_g"] == pytest.approx(0.987, abs=0.001)
+    assert np.max(np.abs(v - v[0])) <= 2.0 and np.max(np.abs(h - h[0])) <= 30.0, (v[-1] - v[0], h[-1] - h[0])
+
+
 def test_speed_sweep_stick_free(gs):
     """Throttle ramp at 3 km from 120 m/s, stick free: |Nz - 1| < 0.2 g, no growing
     oscillation, and no transient above 0.05 g (Nz high-passed by a 2 s moving average) within
