@@ -6,8 +6,8 @@ schedule's interpolated law at the same point (``f16_design.clearance.analyse_fl
 
 Stable: 0.3 g doublet, then Nz within 0.1 g of 1 g over the last 3 s of 20 s. Unstable: Nz off
 1 g by more than 0.5 g over the last 3 s (a divergence into a surface-limited oscillation).
-Measured here: 0.8 x leaves at most 0.067 g, 1.25 x at least 0.85 g; gain-increase margins
-16.2-16.4 dB at 11.2-11.4 rad/s, delay margins 0.43-0.50 s."""
+Measured here (2026-12-18): 0.8 x leaves at most 0.075 g, 1.25 x at least 1.09 g; gain-increase
+margins 16.2-16.4 dB, delay margins 0.43-0.51 s."""
 
 import logging
 

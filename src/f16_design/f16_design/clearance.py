@@ -134,8 +134,7 @@ def evaluate_point(args: tuple) -> ClearancePoint:
 
 
 def _errors_3_5_s(step) -> tuple[float, float]:
-    t = step.t_s
-    return float(np.interp(3.0, t, step.nz_g) - 1.0), float(np.interp(5.0, t, step.nz_g) - 1.0)
+    return float(np.interp(3.0, step.t_s, step.nz_g) - 1.0), float(step.error_at_5s_g)
 
 
 def own_generator_step(fp: FlownPoint, cfg: DesignConfig, plant, plant_an):

@@ -31,6 +31,7 @@ from pathlib import Path
 
 import numpy as np
 
+from f16_sim.metrics import level_reading_g
 from f16_sim.runner import run
 from f16_sim.scenario import parse
 
@@ -138,8 +139,6 @@ def fly_point(args: tuple[SweepPoint, str, str | None]) -> dict:
     except ValueError as e:                           # TrimError, EnvelopeError at the start
         return row | {"aborted": f"{type(e).__name__}: {str(e).splitlines()[0]}"}
     row["aborted"] = r.aborted
-    from f16_sim.metrics import level_reading_g
-
     level = level_reading_g(r)
     t, nz, cmd = r["t_s"], r["nz_g"], level + r["nz_cmd_limited_g"]
     alpha = np.degrees(r["alpha_rad"])
