@@ -11,7 +11,9 @@ flown by the offline runner with sensor noise off:
 Criteria (``CRITERIA``): overshoot <= 15 % of a step whose alpha stays below 20 deg;
 |error| <= 0.02 g 5 s after the step (only the step is held 5 s, the 2 g pull is released at
 3 s); sustained-g tracking |error| <= 0.05 g over the last 0.1 s of the held command (item 5);
-|Nz - command| <= 0.05 g from 3 s after a release to the end; alpha <= limit + 2 deg; no
+|Nz - command| <= 0.05 g from 3 s after a release to the end (a 3 s window: the step's
+flight ends at 15 s, the pull's at 10 s; later the 1-g hold in the climb drifts, README);
+alpha <= limit + 2 deg; no
 departure: |beta| <= 5 deg, bank within 5 deg of wings level from 6 s after the roll-out to the
 end (18.2-22 s). The three tracking errors (``APART``) are judged where the aircraft could make
 the command at alpha <= 20 deg at every sample of their window (from the step to 5 s after it;
@@ -293,6 +295,12 @@ def write_sweep_report(rows: list[dict], out: Path) -> Path:
                  f"M {worst['mach']:.3f}, xcg {worst['xcg']:.3f}, W {worst['weight_factor']:.3f}")
         lines.append(f"| {c} | {sense} {lim:g} {unit} | {sum(r[c] <= lim for r in have)}/{len(have)} | "
                      f"{worst[c]:.3g} {unit} | {where} |")
+    windows = [f"{k} {_inputs(k)[1] - _inputs(k)[2] - 3.0:g} s" for k in MANOEUVRES
+               if math.isfinite(_inputs(k)[2])]
+    lines += ["", "release_error_g is judged from 3 s after the release to the end of the flight "
+              f"({', '.join(windows)}); later errors are not measured (a 1-g command held in the "
+              "climb drifts on: README, "
+              "\"The release windows are finite\")."]
     apart = []
     for c, a in APART.items():
         beyond = [r for r in rows if a in r]

@@ -137,9 +137,11 @@ def test_5g_pullup(gs, name):
         "the release, in a 41-deg zoom climb bleeding 5.9 m/s^2 (0.112 g with the trims at the measured "
         "Mach)"))])
 def test_5g_pullup_release_meets_the_requirement(gs, name):
-    """Issue 11 item 5: Nz within 0.05 g of the command from 3 s after the release on (low qbar
-    measured 0.046 g from the trim reading, 2026-12-18; 0.062 g with the trims at the measured Mach,
-    2026-12-17)."""
+    """Issue 11 item 5: Nz within 0.05 g of the command from 3 s after the release (at 4 s) to the
+    scenario's end at 12 s (low qbar measured 0.046 g from the trim reading, 2026-12-18; 0.062 g
+    with the trims at the measured Mach, 2026-12-17). The window is finite: flown on, the 1-g
+    command held in the 50-60 deg climb bleeds the speed and the error grows (-0.066 g at 13 s,
+    -0.30 g at 15 s at 70 m/s; README, "The release windows are finite")."""
     r = run(load_scenario(name), gs)
     t, nz, cmd = r["t_s"], r["nz_g"], level_reading_g(r) + r["nz_cmd_limited_g"]
     after = t > 7.0

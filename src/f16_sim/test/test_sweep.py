@@ -111,7 +111,8 @@ def test_cli_names_a_malformed_table(tmp_path, capsys, text, message):
 
 def test_the_report_maps_every_flight_and_says_what_is_not_judged(tmp_path):
     """sweep.md links sweep_map.png (a PNG is written), counts the flights meeting every criterion,
-    lists each tracking error not judged with its size and gives the strict count beside."""
+    lists each tracking error not judged with its size and gives the strict count beside, and
+    states how long after a release the error is judged."""
     from f16_sim.sweep import MANOEUVRES, write_sweep_report
 
     base = {"index": 1, "altitude_m": 6000.0, "mach": 0.4, "xcg": 0.3, "weight_factor": 1.0, "aborted": ""}
@@ -128,3 +129,5 @@ def test_the_report_maps_every_flight_and_says_what_is_not_judged(tmp_path):
     assert "sustained_error_g of 1 (up to 0.31 g, #1 step)" in md
     assert "error_5s_g of 1 (up to 0.01 g, #1 full_aft)" in md
     assert "2 of 4 flights would meet" in md          # rows 0 (0.12, 0.31) and 1 fail; row 2 is within
+    # the release windows, from the manoeuvres' durations: step 15 - 9 - 3 s, pull 10 - 4 - 3 s
+    assert "to the end of the flight (step 3 s, pull2g 3 s)" in md
