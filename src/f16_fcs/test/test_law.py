@@ -109,6 +109,23 @@ def test_anti_windup_releases_the_elevator_quickly(gs):
     assert t_off * 0.01 < 0.5
 
 
+def test_saturated_deviation_models_follow_the_applied_surface_not_the_demand(gs):
+    """On the stop, the actuator and delay deviation models are driven by the feedback part that
+    is actually applied, (command - trim - u_ff), so they stay on the real surface. After 5 s of a
+    10 g command with frozen measurements, both are within 0.005 rad of it. Following a ramp
+    of that part at |dv/dt| 0.011 rad/s (u_ff still moving), their lag is |dv/dt| (tau/2 +
+    2/omega_a) = 0.0015 rad. Driven by the demand, they would sit at its feedback part, 0.73 rad
+    away (measured 2026-12-18)."""
+    law, y0, _ = law_and_engage(gs)
+    for _ in range(500):
+        law.step(y0, 10.0)
+    yf = law.filters.output(np.asarray(y0[:5], dtype=float))
+    _, u_ff, _, fb_demand = law._demand(yf, 10.0, advance=False)
+    applied = (law.cmd - law.fields["elevator_trim_rad"] - u_ff) / law.gain_scale
+    assert law.saturated and abs(fb_demand - applied) > 0.1
+    assert np.max(np.abs(law.dev.x - applied)) < 0.005, (law.dev.x, applied)
+
+
 def sample(**over):
     d = {"vt_mps": 152.4, "alpha_rad": 0.0791, "q_rps": 0.0, "theta_rad": 0.0791, "nz_g": 0.995,
          "ps_pa": PS, "mach": M, "p_rps": 0.0, "r_rps": 0.0, "phi_rad": 0.0,
