@@ -89,6 +89,28 @@ def nz_at_alpha(alpha_rad: float, qbar_pa: float, vt_mps: float, ps_pa: float, e
     return -qbar_pa * s_m2 * cz / (mass_kg * G0_MPS2)
 
 
+@njit(cache=True)
+def limit_command(n_c_g: float, n_a_g: float, alpha_rad: float, q_rps: float, alpha_limit_rad: float,
+                  alpha_onset_rad: float, alpha_gain_g_per_rad: float, alpha_lead_s: float,
+                  nz_max_g: float, nz_min_g: float) -> tuple[float, int, float]:
+    """(limited command increment g, active bits, load factor at the AoA limit g) of the module
+    docstring, from the model's load factor ``n_a_g`` at the AoA limit (``nz_at_alpha``), the
+    measured alpha (rad) and pitch rate (rad/s) and the weight-scaled total limits (g). Compiled,
+    so ``EnvelopeProtection.limit`` and the compiled loop run the same arithmetic."""
+    excess = alpha_rad + alpha_lead_s * q_rps - (alpha_limit_rad - alpha_onset_rad)
+    if excess > 0.0:                       # the model's error and the entry overshoot
+        n_a_g -= alpha_gain_g_per_rad * excess
+    hi_alpha, hi_g, lo_g = n_a_g - 1.0, nz_max_g - 1.0, nz_min_g - 1.0
+    out, active = n_c_g, 0
+    if out > hi_g:
+        out, active = hi_g, G_MAX
+    if out > hi_alpha:
+        out, active = hi_alpha, AOA_LIMIT
+    if out < lo_g:
+        out, active = lo_g, G_MIN
+    return out, active, n_a_g
+
+
 class EnvelopeProtection:
     """Clips the Nz command increment (g) to the AoA and g limits of the module docstring."""
 
@@ -115,19 +137,12 @@ class EnvelopeProtection:
         qbar = 0.5 * GAMMA_AIR * ps_pa * mach * mach
         n_a = self.nz_at_alpha_limit(qbar, vt_mps, ps_pa, elevator_rad, q_rps)
         st = self.st
-        excess = alpha_rad + st.alpha_lead_s * q_rps - (st.alpha_limit_rad - st.alpha_onset_rad)
-        if excess > 0.0:                       # the model's error and the entry overshoot
-            n_a -= self.st.alpha_gain_g_per_rad * excess
-        self.nz_alpha_limit_g = n_a
-        hi_alpha, hi_g, lo_g = n_a - 1.0, self.nz_max_g - 1.0, self.nz_min_g - 1.0
-        out, self.active = n_c_g, 0
-        if out > hi_g:
-            out, self.active = hi_g, G_MAX
-        if out > hi_alpha:
-            out, self.active = hi_alpha, AOA_LIMIT
-        if out < lo_g:
-            out, self.active = lo_g, G_MIN
+        out, active, self.nz_alpha_limit_g = limit_command(
+            float(n_c_g), n_a, float(alpha_rad), float(q_rps), st.alpha_limit_rad, st.alpha_onset_rad,
+            st.alpha_gain_g_per_rad, st.alpha_lead_s, self.nz_max_g, self.nz_min_g)
+        self.active = int(active)
         return float(out)
 
 
-__all__ = ["AOA_LIMIT", "G_MAX", "G_MIN", "EnvelopeProtection", "ProtectionSettings", "nz_at_alpha"]
+__all__ = ["AOA_LIMIT", "G_MAX", "G_MIN", "EnvelopeProtection", "ProtectionSettings", "limit_command",
+           "nz_at_alpha"]

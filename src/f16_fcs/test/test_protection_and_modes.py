@@ -35,6 +35,11 @@ def test_g_limits_and_their_weight_scaling():
         assert p.limit(20.0, **kw) == pytest.approx(hi - 1.0) and p.active == G_MAX
         assert p.limit(-20.0, **kw) == pytest.approx(lo - 1.0) and p.active == G_MIN
         assert p.limit(0.5, **kw) == 0.5 and p.active == 0
+        # at the boundary: 0.01 g over the limit is clipped, 0.01 g under is flown as commanded
+        assert p.limit(hi - 0.99, **kw) == pytest.approx(hi - 1.0) and p.active == G_MAX
+        assert p.limit(hi - 1.01, **kw) == hi - 1.01 and p.active == 0
+        assert p.limit(lo - 1.01, **kw) == pytest.approx(lo - 1.0) and p.active == G_MIN
+        assert p.limit(lo - 0.99, **kw) == lo - 0.99 and p.active == 0
 
 
 @pytest.mark.parametrize(("h", "v"), [(1524.0, 90.0), (6096.0, 110.0), (9144.0, 140.0)])

@@ -28,7 +28,7 @@ import math
 import numpy as np
 from f16_fcs.discrete import lti_next, lti_output, rate_limit, trim_mach
 from f16_fcs.fcs import ENGAGE_FADE_S, EXCURSION_HYSTERESIS, INPUTS
-from f16_fcs.protection import AOA_LIMIT, G_MAX, G_MIN, nz_at_alpha
+from f16_fcs.protection import limit_command, nz_at_alpha
 from f16_fcs.schedule import VARIABLES
 from f16_plant.atmosphere import GAMMA_AIR
 from f16_plant.plant import derivative, evaluate, rk4_step_from
@@ -271,18 +271,8 @@ def loop(s, c, plant, sens, hold, fcs, lon, lon_k, pilot, rec, est, flt, sched):
             qbar = 0.5 * GAMMA_AIR * ps * mach * mach
             a_lim = c[C_PALIM]
             n_a = nz_at_alpha(a_lim, qbar, vt, ps, s[S_CMD], q_m, fprm, c[C_PSW], c[C_PMASS])
-            excess = al + c[C_PLEAD] * q_m - (a_lim - c[C_PONSET])
-            if excess > 0.0:
-                n_a -= c[C_PGAIN] * excess
-            s[S_NALIM] = n_a
-            hi_alpha, hi_g, lo_g = n_a - 1.0, c[C_PNZMAX] - 1.0, c[C_PNZMIN] - 1.0
-            active = 0
-            if n_c > hi_g:
-                n_c, active = hi_g, G_MAX
-            if n_c > hi_alpha:
-                n_c, active = hi_alpha, AOA_LIMIT
-            if n_c < lo_g:
-                n_c, active = lo_g, G_MIN
+            n_c, active, s[S_NALIM] = limit_command(n_c, n_a, al, q_m, a_lim, c[C_PONSET], c[C_PGAIN],
+                                                    c[C_PLEAD], c[C_PNZMAX], c[C_PNZMIN])
             s[S_PROT], s[S_NZLIM] = active, n_c
             # the longitudinal law (f16_fcs.longitudinal.LongitudinalLaw.step / _demand)
             if s[S_LT] - s[S_TSCHED] >= c[C_RESCHED] - 1e-9:
