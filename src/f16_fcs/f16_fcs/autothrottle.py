@@ -9,6 +9,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from numba import njit
+
 
 @dataclass(frozen=True)
 class AutothrottleGains:
@@ -27,9 +29,20 @@ class Autothrottle:
         self.throttle_0, self.i, self.v_ref = throttle, 0.0, v_ref_mps
 
     def step(self, v_mps: float) -> float:
-        err = self.v_ref - v_mps
-        demand = self.throttle_0 + self.g.k_p_per_mps * err + self.i
-        cmd = min(max(demand, 0.0), 1.0)
-        if cmd == demand or (cmd > demand) == (err > 0):
-            self.i += self.dt * self.g.k_i_per_m * err
+        """Throttle command (0-1) at the measured airspeed ``v_mps`` (m/s)."""
+        cmd, self.i = throttle_step(self.throttle_0, self.i, self.v_ref, v_mps, self.g.k_p_per_mps,
+                                    self.g.k_i_per_m, self.dt)
         return cmd
+
+
+@njit(cache=True)
+def throttle_step(throttle_0: float, i: float, v_ref_mps: float, v_mps: float, k_p_per_mps: float,
+                  k_i_per_m: float, dt_s: float) -> tuple[float, float]:
+    """(throttle command 0-1, next integral state) of the module docstring's law; the one
+    implementation, for ``Autothrottle.step`` and the compiled loop (``f16_sim.compiled_loop``)."""
+    err = v_ref_mps - v_mps
+    demand = throttle_0 + k_p_per_mps * err + i
+    cmd = min(max(demand, 0.0), 1.0)
+    if cmd == demand or (cmd > demand) == (err > 0):
+        i += dt_s * k_i_per_m * err
+    return cmd, i

@@ -33,6 +33,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from numba import njit
+
 
 @dataclass(frozen=True)
 class LateralGains:
@@ -71,14 +73,31 @@ class LateralSas:
         stability-axis roll-rate command; ``qbar_pa`` None flies the reference gains."""
         g = self.g
         k = 1.0 if qbar_pa is None else g.scale(qbar_pa)
-        ca, sa = math.cos(alpha_rad), math.sin(alpha_rad)
-        p_s, r_s = p_rps * ca + r_rps * sa, r_rps * ca - p_rps * sa
-        self.phi_ref += p_cmd_rps * self.dt
-        if abs(theta_rad) > g.bank_hold_pitch_rad:
-            self.phi_ref = phi_rad
-        da = k * (g.k_p * (p_s - p_cmd_rps) + g.k_phi * (phi_rad - self.phi_ref))
-        r_w = r_s - self.r_lp
-        self.r_lp += self.dt / g.washout_s * r_w
-        dr = k * (g.k_r * r_w - g.k_beta * beta_rad)
-        lim_a, lim_r = g.aileron_limit_rad, g.rudder_limit_rad
-        return min(max(da, -lim_a), lim_a), min(max(dr, -lim_r), lim_r)
+        da, dr, self.phi_ref, self.r_lp = sas_step(
+            self.phi_ref, self.r_lp, p_rps, r_rps, phi_rad, p_cmd_rps, alpha_rad, beta_rad, theta_rad, k,
+            g.k_p, g.k_phi, g.k_r, g.washout_s, g.k_beta, g.bank_hold_pitch_rad,
+            g.aileron_limit_rad, g.rudder_limit_rad, self.dt)
+        return da, dr
+
+
+@njit(cache=True)
+def sas_step(phi_ref_rad: float, r_lp_rps: float, p_rps: float, r_rps: float, phi_rad: float,
+             p_cmd_rps: float, alpha_rad: float, beta_rad: float, theta_rad: float, k: float,
+             k_p: float, k_phi: float, k_r: float, washout_s: float, k_beta: float,
+             bank_hold_pitch_rad: float, aileron_limit_rad: float, rudder_limit_rad: float,
+             dt_s: float) -> tuple[float, float, float, float]:
+    """One frame of the module docstring's law: (aileron rad, rudder rad, next phi_ref rad,
+    next washout state rad/s). ``k`` is k(qbar); the gains are ``LateralGains``' fields. The one
+    implementation, for ``LateralSas.step`` and the compiled loop (``f16_sim.compiled_loop``)."""
+    ca, sa = math.cos(alpha_rad), math.sin(alpha_rad)
+    p_s, r_s = p_rps * ca + r_rps * sa, r_rps * ca - p_rps * sa
+    phi_ref_rad += p_cmd_rps * dt_s
+    if abs(theta_rad) > bank_hold_pitch_rad:
+        phi_ref_rad = phi_rad
+    da = k * (k_p * (p_s - p_cmd_rps) + k_phi * (phi_rad - phi_ref_rad))
+    r_w = r_s - r_lp_rps
+    r_lp_rps += dt_s / washout_s * r_w
+    dr = k * (k_r * r_w - k_beta * beta_rad)
+    da = min(max(da, -aileron_limit_rad), aileron_limit_rad)
+    dr = min(max(dr, -rudder_limit_rad), rudder_limit_rad)
+    return da, dr, phi_ref_rad, r_lp_rps

@@ -26,8 +26,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from f16_fcs.autothrottle import throttle_step
 from f16_fcs.discrete import lti_next, lti_output, rate_limit, trim_mach
 from f16_fcs.fcs import ENGAGE_FADE_S, EXCURSION_HYSTERESIS, INPUTS
+from f16_fcs.lateral import sas_step
 from f16_fcs.protection import limit_command, nz_at_alpha
 from f16_fcs.schedule import VARIABLES
 from f16_plant.atmosphere import GAMMA_AIR
@@ -311,27 +313,14 @@ def loop(s, c, plant, sens, hold, fcs, lon, lon_k, pilot, rec, est, flt, sched):
             qbar_l = 0.5 * GAMMA_AIR * ps * mach ** c[C_TWO]   # libm pow, as CPython's ** 2 (not x * x)
             kq = c[C_LQREF] / max(qbar_l, 1.0)
             kq = min(max(kq, 1.0 / c[C_LGSMAX]), c[C_LGSMAX])
-            ca, sa = math.cos(al), math.sin(al)
-            pr, rr, phi = d[_P], d[_R], d[_PHI]
-            p_s, r_s = pr * ca + rr * sa, rr * ca - pr * sa
-            p_cmd = p_roll[j]
-            s[S_PHIREF] += p_cmd * fdt
-            if abs(d[_TH]) > c[C_LBANK]:
-                s[S_PHIREF] = phi
-            da = kq * (c[C_LKP] * (p_s - p_cmd) + c[C_LKPHI] * (phi - s[S_PHIREF]))
-            r_w = r_s - s[S_RLP]
-            s[S_RLP] += fdt / c[C_LWO] * r_w
-            dr = kq * (c[C_LKR] * r_w - c[C_LKBETA] * d[_BE])
-            da = min(max(da, -c[C_LLIMA]), c[C_LLIMA])
-            dr = min(max(dr, -c[C_LLIMR]), c[C_LLIMR])
+            da, dr, s[S_PHIREF], s[S_RLP] = sas_step(
+                s[S_PHIREF], s[S_RLP], d[_P], d[_R], d[_PHI], p_roll[j], al, d[_BE], d[_TH], kq,
+                c[C_LKP], c[C_LKPHI], c[C_LKR], c[C_LWO], c[C_LKBETA], c[C_LBANK], c[C_LLIMA], c[C_LLIMR],
+                fdt)
             # the throttle (f16_fcs.autothrottle.Autothrottle.step, or the pilot's)
             if s[S_ATON] != 0.0:
-                err = s[S_AT_VREF] - vt
-                dem = s[S_AT_T0] + c[C_AKP] * err + s[S_AT_I]
-                cmd_t = min(max(dem, 0.0), 1.0)
-                if cmd_t == dem or (cmd_t > dem) == (err > 0):
-                    s[S_AT_I] += fdt * c[C_AKI] * err
-                s[S_THR] = cmd_t
+                s[S_THR], s[S_AT_I] = throttle_step(s[S_AT_T0], s[S_AT_I], s[S_AT_VREF], vt, c[C_AKP],
+                                                    c[C_AKI], fdt)
             elif math.isfinite(p_thr[j]):
                 s[S_THR] = min(max(p_thr[j], 0.0), 1.0)
             # scheduling-variable excursions (FlightControlSystem._track_excursions)
