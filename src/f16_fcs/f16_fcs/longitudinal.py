@@ -48,6 +48,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 from f16_fcs.discrete import DiscreteLti, input_filters, rate_limit, trim_mach
 from f16_fcs.law_linear import LawPoint, realise_matrices, target_filter_tf
@@ -148,12 +149,11 @@ class LongitudinalLaw:
         nc = np.array([n_c])
         g = self.gen.output(nc)
         u_ff, x_r, n_t = g[0], g[1:5], float(self.tgt.output(nc)[0])
-        lim_t = self.st.speed_term_limit_g
-        e = dy[4] + min(max(self.c_v * dy[0], -lim_t), lim_t) - n_t
+        e = tracked_error_g(dy[4], dy[0], self.c_v, self.st.speed_term_limit_g, n_t)
         ev = np.array([e])
         w = float(self.w.output(ev)[0])
-        u_fb = (-law.k_plant @ (dy[:4] - x_r) - law.k_elevator_dev * self.dev.x[0]
-                - law.k_delay_dev * self.dev.x[1] - law.k_shaping @ self.w.x - self.u_i)
+        u_fb = feedback_rad(dy, x_r, self.dev.x, self.w.x, self.u_i, law.k_plant, law.k_elevator_dev,
+                            law.k_delay_dev, law.k_shaping)
         if advance:
             self.gen.advance(nc)
             self.tgt.advance(nc)
@@ -174,14 +174,10 @@ class LongitudinalLaw:
         self.filters.advance(y5)
         u, u_ff, w, _ = self._demand(yf, n_c, advance=True)
         self.n_c_last = float(n_c)
-        trim = self.fields["elevator_trim_rad"]
-        demand = trim + u
-        limited = rate_limit(self.cmd, demand, self.de_min, self.de_max, self.de_rate, dt)
-        self.saturated = abs(limited - demand) > 1e-12
-        du_i = dt * self.law.k_integral * w
-        if not (self.saturated and (-du_i) * (demand - limited) > 0):
-            self.u_i += du_i
-        self.dev.advance(np.array([((limited - trim) - u_ff) / self.gain_scale]))   # applied feedback
+        limited, self.saturated, self.u_i, applied_fb = limit_and_integrate(
+            self.cmd, self.fields["elevator_trim_rad"], u, u_ff, w, self.u_i, self.law.k_integral,
+            self.gain_scale, self.de_min, self.de_max, self.de_rate, dt)
+        self.dev.advance(np.array([applied_fb]))
         self.cmd = limited
         self.t += dt
         return limited
@@ -189,3 +185,39 @@ class LongitudinalLaw:
     def stick_to_nz(self, force_n: float) -> float:
         """Pilot stick force (N, pull positive) to the Nz command increment (g)."""
         return force_n / self.force_per_g
+
+
+# -- one frame's arithmetic: the one implementation, for ``LongitudinalLaw`` and the compiled loop
+# (``f16_sim.compiled_loop``), so the two cannot drift apart ----------------------------------------
+@njit(cache=True)
+def tracked_error_g(dnz_g: float, dv_mps: float, c_v_g_per_mps: float, speed_term_limit_g: float,
+                    n_t_g: float) -> float:
+    """e = dNz + sat(c_V dV) - n_t (g), step 3 of the module docstring."""
+    return dnz_g + min(max(c_v_g_per_mps * dv_mps, -speed_term_limit_g), speed_term_limit_g) - n_t_g
+
+
+@njit(cache=True)
+def feedback_rad(dy: np.ndarray, x_r: np.ndarray, dev_x: np.ndarray, w_x: np.ndarray, u_i_rad: float,
+                 k_plant: np.ndarray, k_elevator_dev: float, k_delay_dev: float,
+                 k_shaping: np.ndarray) -> float:
+    """The feedback part of step 4 (rad): -K_p (dy - x_r) - K_a d_a - K_d d_d - K_w x_w - u_I, with
+    dy the deviations [dV, dalpha, q, dtheta, ...] and x_r the generator's reference states."""
+    return (np.dot(-k_plant, dy[:4] - x_r) - k_elevator_dev * dev_x[0] - k_delay_dev * dev_x[1]
+            - np.dot(k_shaping, w_x) - u_i_rad)
+
+
+@njit(cache=True)
+def limit_and_integrate(previous_rad: float, trim_rad: float, u_rad: float, u_ff_rad: float, w: float,
+                        u_i_rad: float, k_integral: float, gain_scale: float, de_min_rad: float,
+                        de_max_rad: float, de_rate_rad_s: float,
+                        dt_s: float) -> tuple[float, bool, float, float]:
+    """Steps 4-5 of the module docstring: (elevator command rad, position- and rate-limited; whether
+    the limit is active; the next integral u_I rad; the applied feedback part rad that drives the
+    actuator and delay models d_a, d_d)."""
+    demand = trim_rad + u_rad
+    limited = rate_limit(previous_rad, demand, de_min_rad, de_max_rad, de_rate_rad_s, dt_s)
+    saturated = abs(limited - demand) > 1e-12
+    du_i = dt_s * k_integral * w
+    if not (saturated and (-du_i) * (demand - limited) > 0):
+        u_i_rad += du_i
+    return limited, saturated, u_i_rad, ((limited - trim_rad) - u_ff_rad) / gain_scale

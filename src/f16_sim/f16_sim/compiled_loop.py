@@ -27,9 +27,10 @@ import math
 
 import numpy as np
 from f16_fcs.autothrottle import throttle_step
-from f16_fcs.discrete import lti_next, lti_output, rate_limit, trim_mach
+from f16_fcs.discrete import lti_next, lti_output, trim_mach
 from f16_fcs.fcs import ENGAGE_FADE_S, EXCURSION_HYSTERESIS, INPUTS
 from f16_fcs.lateral import sas_step
+from f16_fcs.longitudinal import feedback_rad, limit_and_integrate, tracked_error_g
 from f16_fcs.protection import limit_command, nz_at_alpha
 from f16_fcs.schedule import VARIABLES
 from f16_plant.atmosphere import GAMMA_AIR
@@ -289,24 +290,19 @@ def loop(s, c, plant, sens, hold, fcs, lon, lon_k, pilot, rec, est, flt, sched):
             g = lti_output(g_c, g_x, g_d, nc)
             u_ff, x_r = g[0], g[1:5]
             n_t = lti_output(t_c, t_x, t_d, nc)[0]
-            e = dy[4] + min(max(c[C_CV] * dy[0], -c[C_CVLIM]), c[C_CVLIM]) - n_t
+            e = tracked_error_g(dy[4], dy[0], c[C_CV], c[C_CVLIM], n_t)
             ev = np.array([e])
             w = lti_output(w_c, w_x, w_d, ev)[0]
-            u_fb = (np.dot(-k_plant, dy[:4] - x_r) - c[C_KED] * d_x[0] - c[C_KDD] * d_x[1]
-                    - np.dot(k_shaping, w_x) - s[S_UI])
+            u_fb = feedback_rad(dy, x_r, d_x, w_x, s[S_UI], k_plant, c[C_KED], c[C_KDD], k_shaping)
             g_x[:] = lti_next(g_phi, g_x, g_gam, nc)
             t_x[:] = lti_next(t_phi, t_x, t_gam, nc)
             w_x[:] = lti_next(w_phi, w_x, w_gam, ev)
             u = u_ff + c[C_GSCALE] * u_fb
             s[S_NCLAST] = n_c
-            trim = c[C_ETRIM]
-            demand = trim + u
-            limited = rate_limit(s[S_CMD], demand, c[C_DEMIN], c[C_DEMAX], c[C_DERATE], fdt)
-            sat = abs(limited - demand) > 1e-12
-            du_i = fdt * c[C_KI] * w
-            if not (sat and (-du_i) * (demand - limited) > 0):
-                s[S_UI] += du_i
-            d_x[:] = lti_next(d_phi, d_x, d_gam, np.array([((limited - trim) - u_ff) / c[C_GSCALE]]))
+            limited, sat, s[S_UI], applied_fb = limit_and_integrate(
+                s[S_CMD], c[C_ETRIM], u, u_ff, w, s[S_UI], c[C_KI], c[C_GSCALE], c[C_DEMIN], c[C_DEMAX],
+                c[C_DERATE], fdt)
+            d_x[:] = lti_next(d_phi, d_x, d_gam, np.array([applied_fb]))
             s[S_CMD], s[S_SAT] = limited, 1.0 if sat else 0.0
             s[S_LT] += fdt
             # the lateral SAS (f16_fcs.lateral.LateralSas.step)
