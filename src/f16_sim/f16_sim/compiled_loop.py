@@ -17,7 +17,9 @@ Which flights it flies (``eligible``): every flight without transport faults (me
 added latency on the sensor link, which the Python path flies), with or without sensor faults and
 the AoA estimator (``f16_sim.compiled_estimator``). The arithmetic is the Python path's,
 operation for operation; the small matrix products are the shared
-``f16_fcs.discrete.lti_output`` / ``lti_next``.
+``f16_fcs.discrete.lti_output`` / ``lti_next``, and the law's arithmetic is the FCS's own compiled
+steps, not a copy: ``f16_fcs.longitudinal`` (tracked error, feedback sum, limit and anti-windup),
+``f16_fcs.lateral.sas_step``, ``f16_fcs.autothrottle.throttle_step``, ``f16_fcs.protection``.
 ``tests/test_compiled_loop.py`` checks equality bit for bit on every shipped scenario it flies.
 """
 
