@@ -15,7 +15,7 @@ import f16_design
 from f16_design.config import DEFAULT_DESIGN, DesignConfig, load_design_config
 from f16_design.design import PointDesign, break_partners, common_candidate, design_point_safe, evaluate_safe
 from f16_design.grid import DEFAULT_GRID, DesignGrid, SkippedPoint, load_grid, trim_grid
-from f16_design.schedule_build import CellCheck, build_schedule, cell_centre_checks
+from f16_design.schedule_build import CellCheck, ScheduleBuildError, build_schedule, cell_centre_checks
 from f16_plant import nominal
 
 
@@ -65,7 +65,14 @@ def run_design(grid_path: str | Path = DEFAULT_GRID, design_path: str | Path = D
             "filter_realisation": "scipy.signal.tf2ss (controllable canonical)",
             "model_settings": _settings_record(cfg),
             "common_candidate": vars(common) if common else None}
-    schedule = build_schedule(grid, designs, cfg, meta)
+    try:
+        schedule = build_schedule(grid, designs, cfg, meta)
+    except ScheduleBuildError as e:
+        failed = [s for s in skipped if s.reason.startswith("design failed")]
+        first = f"; first: {failed[0].point}: {failed[0].reason[:160]}" if failed else ""
+        raise ScheduleBuildError(f"{e} ({len(designs)} of {len(designs) + len(skipped)} grid nodes "
+                                 f"designed: {len(skipped) - len(failed)} do not trim at 1 g within the "
+                                 f"grid's alpha limit, {len(failed)} failed their design{first})") from None
     # cell centres are checked inside the flight envelope (the clearance's 1-g trim alpha limit);
     # the grid's own limit may be higher so that nodes just beyond the envelope are designed
     envelope = cfg.clearance.trim_alpha_max_deg if cfg.clearance else grid.trim_alpha_max_deg

@@ -75,11 +75,16 @@ def _f(x: float) -> float | str:
     return round(x, 6) if math.isfinite(x) else ("inf" if x > 0 else "-inf" if x < 0 else "nan")
 
 
+class ScheduleBuildError(ValueError):
+    """The designs do not make a schedule (nothing designed, or a node with no designed node on its
+    Mach or altitude line to fill it from); the message names the node."""
+
+
 def build_schedule(grid: DesignGrid, designs: list[PointDesign], cfg: DesignConfig,
                    metadata: dict) -> GainSchedule:
-    """The schedule on the grid's nodes; raises if nothing was designed."""
+    """The schedule on the grid's nodes; ``ScheduleBuildError`` if the designs cannot fill it."""
     if not designs:
-        raise ValueError("no grid point was designed: nothing to schedule")
+        raise ScheduleBuildError("no grid point was designed: nothing to schedule")
     shape = (len(grid.altitude_m), len(grid.mach), len(grid.xcg), len(grid.weight_factor))
     by_index = {_index(grid, d.point): d for d in designs}
     first = point_fields(designs[0])
@@ -103,7 +108,8 @@ def build_schedule(grid: DesignGrid, designs: list[PointDesign], cfg: DesignConf
             continue
         src = _nearest(idx, by_index, shape)
         if src is None:
-            raise ValueError(f"grid node {pt} has no designed neighbour to fill it from")
+            raise ScheduleBuildError(f"grid node {pt} has no designed node on its Mach or altitude line "
+                                     "to fill it from")
         for n in POINT_FIELDS:
             fields[n][idx] = fields[n][src]
         records.append(base | {"status": "filled", "filled_from": list(src), "passed": None})

@@ -69,3 +69,21 @@ def test_cli_reports_a_bad_config_without_traceback(tmp_path):
                         "--quiet", "--schedule", str(tmp_path / "s.yaml")], capture_output=True, text=True)
     assert r.returncode == 2
     assert "missing key 'synthesis.delay_s'" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_cli_says_in_one_line_when_the_designs_cannot_fill_the_grid(tmp_path):
+    """A grid whose every node is beyond 1-g trim within its alpha limit (11-12 km at Mach 0.2:
+    qbar near 1 kPa) designs nothing: exit 1, one line naming why, no schedule written, no
+    traceback (the same path as a node with no designed node on its Mach or altitude line)."""
+    grid = tmp_path / "grid.yaml"
+    grid.write_text(yaml.safe_dump({"schema_version": 1, "altitude_m": [11000.0, 12192.0],
+                                    "mach": [0.2, 0.22], "xcg": [0.30, 0.35], "weight_factor": [1.0],
+                                    "trim_alpha_max_deg": 15.0}))
+    out = tmp_path / "s.yaml"
+    r = subprocess.run([sys.executable, "-m", "f16_design.cli.design_cli", "--grid", str(grid), "--quiet",
+                        "--no-report", "--schedule", str(out)], capture_output=True, text=True)
+    assert r.returncode == 1, r.stderr
+    assert "Traceback" not in r.stderr and len(r.stderr.strip().splitlines()) == 1, r.stderr
+    assert "no schedule written: no grid point was designed" in r.stderr
+    assert "0 of 8 grid nodes designed: 8 do not trim" in r.stderr
+    assert not out.exists()

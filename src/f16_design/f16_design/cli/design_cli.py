@@ -18,7 +18,9 @@ from f16_design.grid import DEFAULT_GRID
 def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="f16-design", description=__doc__,
-        epilog="Example: f16-design --jobs 2   (regenerates the shipped schedule and out/design/report.md)")
+        epilog="Example: f16-design --jobs 2   (regenerates the shipped schedule and out/design/report.md). "
+               "Exit 0 with a schedule written; 1 when the designs cannot fill the grid (one line naming "
+               "the node; nothing written); 2 on a usage or input error.")
     p.add_argument("--grid", type=Path, default=DEFAULT_GRID, help="design grid YAML (default: %(default)s)")
     p.add_argument("--config", type=Path, default=DEFAULT_DESIGN,
                    help="design settings YAML: synthesis, analysis, requirements, tuning "
@@ -40,12 +42,16 @@ def main(argv: list[str] | None = None) -> int:
     if args.jobs < 1:
         parser().error("--jobs must be at least 1")
     from f16_design.run import run_design  # heavy imports after --help
+    from f16_design.schedule_build import ScheduleBuildError
 
     try:
         run = run_design(args.grid, args.config, jobs=args.jobs, progress=not args.quiet)
     except (ConfigError, FileNotFoundError) as e:
         print(f"f16-design: {e}", file=sys.stderr)
         return 2
+    except ScheduleBuildError as e:      # the settings design too few nodes: no schedule is written
+        print(f"f16-design: no schedule written: {e}", file=sys.stderr)
+        return 1
     args.schedule.parent.mkdir(parents=True, exist_ok=True)
     run.schedule.save(args.schedule)
     n_pass = sum(d.passed for d in run.designs)
