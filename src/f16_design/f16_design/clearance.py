@@ -155,9 +155,16 @@ def own_generator_step(fp: FlownPoint, cfg: DesignConfig, plant, plant_an):
 
 
 def tracking(fp: FlownPoint, cfg: DesignConfig, plant, plant_an) -> Tracking:
-    """``Tracking`` at a flown point."""
-    return Tracking(*_errors_3_5_s(fp.analysis.step),
-                    *_errors_3_5_s(own_generator_step(fp, cfg, plant, plant_an)))
+    """``Tracking`` at a flown point; the own-generator columns NaN where the design's generator
+    settings give no generator on the point's own plant (a lag-shaped slow pair that cannot be
+    placed, ``controller.slow_lag``): a diagnostic, so it does not stop the clearance."""
+    from f16_design.controller import SlowLagError
+
+    try:
+        own = _errors_3_5_s(own_generator_step(fp, cfg, plant, plant_an))
+    except SlowLagError:
+        own = (math.nan, math.nan)
+    return Tracking(*_errors_3_5_s(fp.analysis.step), *own)
 
 
 def _trim_field_slope_per_m(gs: GainSchedule, pt: GridPoint, value) -> float:

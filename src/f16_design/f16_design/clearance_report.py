@@ -137,7 +137,13 @@ def tracking_lines(ins: list[ClearancePoint]) -> list[str]:
 
     def summary(field: str) -> str:
         e = np.array([getattr(p.tracking, field) for p in ts])
-        return (f"{e.min():+.3f} to {e.max():+.3f} (median {np.median(e):+.3f})")
+        nan = int(np.isnan(e).sum())
+        e = e[~np.isnan(e)]
+        if not e.size:
+            return f"none computable ({nan} points)"
+        return (f"{e.min():+.3f} to {e.max():+.3f} (median {np.median(e):+.3f})"
+                + (f"; not computable at {nan} points (no generator of the design's settings there)"
+                   if nan else ""))
 
     def n_ok(field: str, sel=ts) -> int:
         return sum(abs(getattr(p.tracking, field)) <= lim for p in sel)

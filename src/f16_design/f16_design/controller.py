@@ -36,6 +36,10 @@ def _plant_with_actuator(plant: PlantModel, wa: float):
     return a, b
 
 
+class SlowLagError(ValueError):
+    """No lag shaping places the slow generator pair left of the required decay (``slow_lag``)."""
+
+
 def slow_lag(q: np.ndarray, decay_min: float, omega: float) -> tuple[float, float]:
     """(p, d) of the lag shaping of a slow factor q(s) = s^2 + q1 s + q0 of the command generator:
     its poles are the roots of q(s)(s + p) + d s, all at or left of -``decay_min`` (1/s), and
@@ -72,7 +76,7 @@ def _slow_lag(q1: float, q0: float, decay_min: float, omega: float) -> tuple[flo
             if best is None or hi < abs(best[1]):
                 best = (float(p), float(sign * hi))
     if best is None:
-        raise ValueError(f"no lag shaping places the slow generator pair {np.roots(q)} left of "
+        raise SlowLagError(f"no lag shaping places the slow generator pair {np.roots(q)} left of "
                          f"-{decay_min} 1/s")
     return best
 

@@ -53,6 +53,7 @@ class CandidateResult:
     zeta_sp: float
     worst_gain_margin_db: float
     worst_phase_margin_deg: float
+    error: str = ""                    # why the candidate could not be designed, if it could not
 
 
 @dataclass(frozen=True)
@@ -171,8 +172,9 @@ def evaluate_candidates(point: GridPoint, cfg: DesignConfig, partner: GridPoint 
                               n_alpha=n_alpha_g_per_rad(p.a, p.airspeed_mps),
                               speed_term_g_per_mps=cfg.speed_term_g_per_mps, full=False)
                       for p in plants_an[1:]]
-        except (ValueError, np.linalg.LinAlgError):   # e.g. an ill-conditioned Riccati problem
-            results.append(CandidateResult(cand, False, math.inf, math.nan, math.nan, -math.inf, -math.inf))
+        except (ValueError, np.linalg.LinAlgError) as e:   # e.g. an ill-conditioned Riccati problem
+            results.append(CandidateResult(cand, False, math.inf, math.nan, math.nan, -math.inf, -math.inf,
+                                           f"{type(e).__name__}: {e}"))
             continue
         feasible, shortfall = True, 0.0
         for a in [an, *others]:
@@ -287,7 +289,10 @@ def design_point(point: GridPoint, cfg: DesignConfig, *, results: list[Candidate
     ranked = feasible + sorted((r for r in results if not r.feasible and math.isfinite(r.shortfall)),
                                key=lambda r: (r.shortfall, pref(r)))
     if not ranked:
-        raise ValueError("no tuning candidate could be solved (every Riccati problem failed)")
+        errors = sorted({r.error for r in results if r.error})
+        raise ValueError(f"no tuning candidate could be designed ({len(results)} tried): "
+                         + "; ".join(errors[:2]) + (f"; and {len(errors) - 2} other errors" if len(errors) > 2
+                                                    else ""))
     best = None
     for r in ranked:                               # full analysis; the disk margin decides last
         zs, w, law, an = design_candidate(plant, cfg, r.candidate, full=True, analysis_plant=plant_an,

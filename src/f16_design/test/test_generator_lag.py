@@ -3,6 +3,9 @@
 the command-path requirement, the reference's static gain that of the target, and its error in
 the first seconds far below the 0.02 g 5-s criterion."""
 
+import dataclasses
+import math
+
 import numpy as np
 import pytest
 import scipy.signal as sg
@@ -57,3 +60,36 @@ def test_the_lag_generator_references_obey_the_plant_and_reach_the_target(ref_pl
     np.testing.assert_allclose(s * x, ref_plant.a @ x + np.outer(ref_plant.b[:, 0], de), rtol=1e-6, atol=1e-8)
     y_r = ref_plant.c_nz[0] @ x + ref_plant.d_nz * de + cfg.speed_term_g_per_mps * h[1]
     assert abs(y_r[0] / h[5][0] - 1.0) < 1e-6
+
+
+UNPLACEABLE = 0.05     # 1/s: beyond the lag shaping at 15 000 ft / 500 ft/s (0.02 fails at 31 nodes)
+
+
+def test_a_design_that_cannot_be_lag_shaped_says_so(ref_point, cfg):
+    """Every candidate fails on the lag shaping: the design's error is that, not a generic one
+    (it said "every Riccati problem failed" before 2026-12-23, with the slow_lag error swallowed)."""
+    from f16_design.design import design_point
+
+    bad = dataclasses.replace(cfg, generator_slow_decay_min_per_s=UNPLACEABLE)
+    with pytest.raises(ValueError, match=r"no tuning candidate could be designed \(36 tried\): SlowLagError: "
+                                         r"no lag shaping places the slow generator pair .* left of -0.05"):
+        design_point(ref_point, bad)
+
+
+def test_the_clearance_runs_on_when_its_own_generator_diagnostic_cannot_be_built(cfg):
+    """The clearance's own-generator tracking column (a diagnostic, not a requirement) is NaN where
+    the settings give no generator, the report says at how many points, and the requirements are
+    still checked (it raised out of ``f16-clear`` before 2026-12-23)."""
+    from f16_design.clearance import run_clearance
+    from f16_design.clearance_report import tracking_lines
+
+    from f16_fcs import DEFAULT_SCHEDULE
+
+    bad = dataclasses.replace(cfg, generator_slow_decay_min_per_s=UNPLACEABLE)
+    st = dataclasses.replace(cfg.clearance, points=2)
+    run = run_clearance(DEFAULT_SCHEDULE, bad, st, jobs=1, progress=False)
+    assert len(run.inside) == 2
+    for p in run.inside:
+        assert math.isnan(p.tracking.own_generator_5s_g) and math.isfinite(p.tracking.flown_5s_g)
+        assert p.requirements and all(math.isfinite(r.check.value) for r in p.requirements)
+    assert any("none computable (2 points)" in line for line in tracking_lines(run.inside))
