@@ -170,3 +170,28 @@ def test_every_package_declares_what_its_code_imports():
         if need - declared:
             missing[pkg.name] = sorted(need - declared)
     assert missing == {}
+
+
+# the offline libraries the flight graph does not need: python-control (with scipy.signal and
+# matplotlib, about 2.4 s of import each time a process starts, measured 2026-12-23)
+OFFLINE_ONLY = ("control", "matplotlib", "scipy.signal", "dask")
+GRAPH_MODULES = ("f16_nodes.plant_node", "f16_nodes.controller_node", "f16_nodes.estimator_node",
+                 "f16_nodes.scenario_node", "f16_bringup.recorder_node", "f16_bringup.launcher")
+
+
+def test_the_graph_processes_start_without_the_offline_libraries():
+    """Each of the five node processes and the launcher imports ``f16_plant``; it used to import
+    python-control through ``f16_plant.linearize`` (4.0 -> 1.8 s of import per node process on
+    the 2026-12-23 machine, five of them per flight on two cores). The offline libraries load
+    only where they are used."""
+    import subprocess
+    import sys
+
+    pytest.importorskip("rclpy")
+    code = ("import importlib, sys\n"
+            f"for m in {GRAPH_MODULES!r}:\n"
+            "    importlib.import_module(m)\n"
+            f"print(sorted(k for k in {OFFLINE_ONLY!r} if k in sys.modules))\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr[-2000:]
+    assert out.stdout.strip() == "[]", out.stdout

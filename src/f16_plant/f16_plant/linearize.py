@@ -23,8 +23,8 @@ lateral-directional (beta, p, r, phi [, psi]) with inputs (aileron_rad, rudder_r
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
-import control as ct
 import numpy as np
 
 from f16_plant import status
@@ -40,6 +40,9 @@ from f16_plant.state import (
 from f16_plant.trim import TrimResult
 from f16_plant.units import G0_MPS2
 
+if TYPE_CHECKING:
+    import control as ct
+
 REL_STEP = 1e-5
 _SCALES = {"vt_mps": None, "north_m": 1000.0, "east_m": 1000.0, "alt_m": 1000.0,
            "power_pct": 100.0}
@@ -47,6 +50,15 @@ LONG_STATES = ("vt_mps", "alpha_rad", "q_rps", "theta_rad")
 LAT_STATES = ("beta_rad", "p_rps", "r_rps", "phi_rad")
 LONG_OUTPUTS = ("nz_g", "alpha_rad", "q_rps", "vt_mps", "theta_rad")
 LAT_OUTPUTS = ("ny_g", "beta_rad", "p_rps", "r_rps", "phi_rad")
+
+
+def _ss(*args, **kwargs) -> ct.StateSpace:
+    """``control.ss``, imported on first use: python-control brings scipy.signal and matplotlib
+    (about 2.4 s of import, measured 2026-12-23), which no node of the flight graph needs, and
+    every process that imports ``f16_plant`` imports this module."""
+    import control
+
+    return control.ss(*args, **kwargs)
 
 
 @dataclass(frozen=True)
@@ -64,7 +76,7 @@ class Linearization:
 
     def full(self) -> ct.StateSpace:
         """The full 18-state model with command inputs (actuators and engine lag inside)."""
-        return ct.ss(self.a, self.b, self.c, self.d, states=list(self.state_names),
+        return _ss(self.a, self.b, self.c, self.d, states=list(self.state_names),
                      inputs=list(self.input_names), outputs=list(self.output_names),
                      name="f16_full")
 
@@ -76,7 +88,7 @@ class Linearization:
         b = self.a[np.ix_(si, ui)]
         c = self.c[np.ix_(oi, si)]
         d = self.c[np.ix_(oi, ui)]
-        return ct.ss(a, b, c, d, states=list(states), inputs=list(inputs),
+        return _ss(a, b, c, d, states=list(states), inputs=list(inputs),
                      outputs=list(outputs), name=name)
 
     def longitudinal(self, *, include_altitude: bool = False, include_lef: bool = False) -> ct.StateSpace:
@@ -93,7 +105,7 @@ class Linearization:
         j = self.input_names.index("thrust_n")
         si = [self.state_names.index(s) for s in states]
         oi = [self.output_names.index(o) for o in LONG_OUTPUTS]
-        return ct.ss(sys.A, np.hstack([sys.B, self.b[si, j:j + 1]]), sys.C,
+        return _ss(sys.A, np.hstack([sys.B, self.b[si, j:j + 1]]), sys.C,
                      np.hstack([sys.D, self.d[oi, j:j + 1]]), states=list(states),
                      inputs=["elevator_rad", "thrust_n"], outputs=list(LONG_OUTPUTS),
                      name="f16_long")
