@@ -132,3 +132,14 @@ def test_the_reschedule_flies_the_compiled_discretisation_and_the_fallback_gives
     b = run(sc)
     assert [k for k in a.signals if not np.array_equal(a[k], b[k], equal_nan=True)] == []
     assert len(calls) >= round(sc.duration_s / 0.2) - 2
+
+
+def test_flights_with_and_without_the_estimator_share_one_compiled_loop():
+    """A flight without the AoA estimator passes ``compiled_loop.no_estimator()`` in its place,
+    of the same numba type, so ``loop`` has one specialisation (two before: the second compiled
+    cold, about 50 s, on the first flight without the estimator, measured 2026-12-23)."""
+    step = [{"channel": "nz_cmd_g", "kind": "step", "start_s": 0.2, "amplitude": 0.2}]
+    for estimator in (False, True):
+        r = run(_scenario(f"est_{estimator}", 0.5, step, estimator=estimator), compiled=True)
+        assert len(r["t_s"]) == 50 and not r.aborted
+    assert len(compiled_loop.loop.signatures) == 1, compiled_loop.loop.signatures

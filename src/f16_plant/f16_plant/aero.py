@@ -255,9 +255,11 @@ def coefficients_checked(alpha_deg: float, beta_deg: float, de_deg: float, da_de
     """:func:`coefficients` for Python callers: raises ``EnvelopeError`` on a hard status bit.
 
     Returns ``(array([Cx, Cy, Cz, Cl, Cm, Cn]), flags)``; ``params`` is an ``AircraftParams``.
+    The arguments go to the kernel as floats: each int / float mix would be a specialisation of
+    its own, compiled cold in 15-20 s (six of them in the tests, measured 2026-12-23).
     """
-    *c, flags = coefficients(alpha_deg, beta_deg, de_deg, da_deg, dr_deg, dlef_deg, p_rps,
-                             q_rps, r_rps, vt_mps, params.packed)
+    *c, flags = coefficients(*(float(x) for x in (alpha_deg, beta_deg, de_deg, da_deg, dr_deg, dlef_deg,
+                                                  p_rps, q_rps, r_rps, vt_mps)), params.packed)
     if flags & status.HARD:
         raise status.EnvelopeError(flags, f"alpha={alpha_deg:.3f} deg, beta={beta_deg:.3f} deg, "
                                           f"de={de_deg:.3f} deg")

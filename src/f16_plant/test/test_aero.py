@@ -110,7 +110,7 @@ def test_lef_increments_held_at_45_deg_above_45():
 def test_outside_database_raises(a, b, de, match):
     with pytest.raises(status.EnvelopeError, match=match):
         coefficients_checked(a, b, de, 0, 0, 0, 0, 0, 0, V, P_REF)
-    *_, flags = coefficients(a, b, de, 0, 0, 0, 0, 0, 0, V, P_REF.packed)
+    *_, flags = coefficients(float(a), float(b), float(de), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, V, P_REF.packed)
     assert flags & status.HARD
 
 
@@ -119,3 +119,12 @@ def test_edges_of_the_database_are_valid():
         c, _ = coefficients_checked(a, 30.0, 25.0, 21.5, 30.0, 25.0, 0, 0, 0, V, P_REF)
         assert np.all(np.isfinite(c))
     assert not math.isnan(c[0])
+
+
+def test_python_callers_reach_one_float_specialisation_of_the_kernel():
+    """``coefficients_checked`` hands the kernel floats, whatever the caller passes: each int /
+    float mix was a specialisation of its own, compiled cold in 15-20 s (six of them in this
+    module's tests, measured 2026-12-23)."""
+    coefficients_checked(10, 0, -5, 0, 0, 25, 0, 0, 0, 150, P_REF)
+    scalars = {tuple(str(t) for t in sig[:10]) for sig in coefficients.signatures}
+    assert scalars == {("float64",) * 10}, scalars

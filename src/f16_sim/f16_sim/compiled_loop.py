@@ -428,6 +428,18 @@ def _lon_constants(c: np.ndarray, lon) -> tuple:
     return (np.ascontiguousarray(law.k_plant, dtype=float), np.ascontiguousarray(law.k_shaping, dtype=float))
 
 
+def no_estimator() -> tuple:
+    """The estimator argument of ``loop`` for a flight without the AoA estimator: never read, and of
+    the numba type of a packed one (``compiled_estimator.pack``: nine vectors, the filter's two
+    matrices, a vector, the read-only aero parameters, the output), so that ``loop`` has one
+    specialisation. With 14 writable vectors it had a second, compiled cold on the first flight
+    without the estimator (an ``f16-sweep``, a campaign) in about 50 s (measured 2026-12-23)."""
+    prm = np.zeros(1)
+    prm.setflags(write=False)
+    return (np.zeros(compiled_estimator.N_E), np.zeros(compiled_estimator.N_K), *(np.zeros(1),) * 7,
+            np.zeros((1, 1)), np.zeros((1, 1)), np.zeros(1), prm, np.zeros(6))
+
+
 def fly(sim, fcs, hold, est, pilot: dict, rec: tuple, j: int, n_steps: int, warm_ns: int,
         progress=None) -> int:
     """Fly the rest of a runner flight compiled, from the plant step after the frame ``j`` - 1 the
@@ -496,8 +508,7 @@ def fly(sim, fcs, hold, est, pilot: dict, rec: tuple, j: int, n_steps: int, warm
         e_s, e_k, e_arrays = compiled_estimator.pack(est)
         est_t = (e_s, e_k, *e_arrays, np.zeros(6))
     else:
-        est_t = (np.zeros(compiled_estimator.N_E), np.zeros(compiled_estimator.N_K), *(np.zeros(1),) * 11,
-                 np.zeros(6))
+        est_t = no_estimator()
     flt = _fault_arrays(sens, n_steps - sim.i, sens._k + 1)
     sched = _schedule_arrays(fcs.schedule, lon)
     c[C_TAU] = lon.law.delay_s
