@@ -22,6 +22,23 @@ from f16_sim.runner import run  # noqa: E402
 from f16_sim.scenario import load_scenario  # noqa: E402
 
 
+def _short_default(tmp_path) -> tuple[str, int]:
+    """(file, frames) of sil_default cut to its first 6 s (the 0.5 g and -0.5 g pulses, no vane
+    fault): for the tests whose subject is the graph's isolation or timing, not the scenario;
+    each of them flew the whole 16 s before (about 10 s of wall time more per flight here)."""
+    import yaml
+    from f16_sim.scenario import SCENARIO_DIR
+
+    sc = yaml.safe_load((SCENARIO_DIR / "sil_default.yaml").read_text())
+    sc["name"], sc["duration_s"] = "sil_default_6s", 6.0
+    sc["description"] = "sil_default's first 6 s: the 0.5 g and -0.5 g pulses, no vane fault"
+    sc["inputs"] = [i for i in sc["inputs"] if i["start_s"] + i.get("duration_s", 0.0) <= 6.0]
+    sc["faults"] = []
+    path = tmp_path / "sil_default_6s.yaml"
+    path.write_text(yaml.safe_dump(sc, sort_keys=False))
+    return str(path), 600
+
+
 @pytest.mark.slow
 def test_launcher_flies_the_default_scenario(tmp_path, ros_env, domain_id):
     out = tmp_path / "sil"
@@ -153,9 +170,10 @@ def test_lockstep_never_goes_without_an_input_on_wall_time(tmp_path, domain_id):
     timeout at its 10 ms minimum (one frame's chain plant -> estimator -> controller takes longer
     than that on a loaded machine): a lockstep flight still waits for every input, so the bag is
     the offline runner's bit for bit."""
+    scenario, frames = _short_default(tmp_path)
     busy = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(2)]
     try:
-        launch = SilLaunch("sil_default", tmp_path / "sil", domain_id=domain_id,
+        launch = SilLaunch(scenario, tmp_path / "sil", domain_id=domain_id,
                            params={"controller": {"input_timeout_s": 0.01}})
         res = fly(launch, timeout_s=900, progress=False)
     finally:
@@ -163,8 +181,8 @@ def test_lockstep_never_goes_without_an_input_on_wall_time(tmp_path, domain_id):
             b.kill()
             b.wait()
     assert res["error"] == "", res["error"]
-    s, r = flight_signals(read_bag(launch.bag)), run(load_scenario("sil_default"))
-    assert len(s["t_s"]) == len(r["t_s"]) == 1600
+    s, r = flight_signals(read_bag(launch.bag)), run(load_scenario(scenario))
+    assert len(s["t_s"]) == len(r["t_s"]) == frames
     for k in ("nz_g", "elevator_cmd_rad", "alpha_used_rad"):
         np.testing.assert_allclose(s[k], r[k], rtol=1e-9, atol=0, err_msg=k)
 
@@ -194,18 +212,19 @@ def test_two_namespaced_flights_share_a_domain_without_mixing(tmp_path, domain_i
 
     from f16_nodes.node_util import GLOBAL_TOPICS
 
-    launches = {ns: SilLaunch("sil_default", tmp_path / ns, domain_id=domain_id, namespace=ns)
+    scenario, frames = _short_default(tmp_path)
+    launches = {ns: SilLaunch(scenario, tmp_path / ns, domain_id=domain_id, namespace=ns)
                 for ns in ("f16a", "f16b")}
     res = {}
     def fly_one(ns, lc):
-        res[ns] = fly(lc, progress=False, timeout_s=300)   # about 40 s for both here
+        res[ns] = fly(lc, progress=False, timeout_s=300)
 
     threads = [threading.Thread(target=fly_one, args=item) for item in launches.items()]
     for t in threads:
         t.start()
     for t in threads:
         t.join(timeout=900)
-    r = run(load_scenario("sil_default"))
+    r = run(load_scenario(scenario))
     for ns, lc in launches.items():
         assert res[ns]["error"] == "", (ns, res[ns]["error"])
         from rosbags.highlevel import AnyReader
@@ -216,7 +235,7 @@ def test_two_namespaced_flights_share_a_domain_without_mixing(tmp_path, domain_i
         assert len(own) >= 16 and all(t.startswith(f"/{ns}/") for t in own), topics
         assert f"/{ns}/clock" in topics
         s = flight_signals(read_bag(lc.bag))
-        assert len(s["t_s"]) == 1600
+        assert len(s["t_s"]) == frames
         for k in ("nz_g", "elevator_cmd_rad", "alpha_used_rad"):
             np.testing.assert_allclose(s[k], r[k], rtol=1e-9, atol=0, err_msg=f"{ns} {k}")
 
@@ -230,7 +249,8 @@ def test_a_second_flight_in_a_busy_domain_and_namespace_is_refused(tmp_path, dom
 
     from f16_bringup.launcher import FlightConflictError
 
-    first = SilLaunch("sil_default", tmp_path / "a", domain_id=domain_id)
+    scenario, frames = _short_default(tmp_path)
+    first = SilLaunch(scenario, tmp_path / "a", domain_id=domain_id)
     res = {}
     t = threading.Thread(target=lambda: res.setdefault("a", fly(first, progress=False, timeout_s=300)))
     t.start()
@@ -240,7 +260,7 @@ def test_a_second_flight_in_a_busy_domain_and_namespace_is_refused(tmp_path, dom
                 first.out / "logs" / "plant.log").read_text():
             assert time.monotonic() < deadline
             time.sleep(0.2)
-        second = SilLaunch("sil_default", tmp_path / "b", domain_id=domain_id)
+        second = SilLaunch(scenario, tmp_path / "b", domain_id=domain_id)
         busy = f"domain {domain_id}, namespace '/' already has a flight"
         with pytest.raises(FlightConflictError, match=busy):
             fly(second, progress=False, timeout_s=120)
@@ -248,5 +268,6 @@ def test_a_second_flight_in_a_busy_domain_and_namespace_is_refused(tmp_path, dom
     finally:
         t.join(timeout=600)
     assert res["a"]["error"] == "", res["a"]["error"]
-    s, r = flight_signals(read_bag(first.bag)), run(load_scenario("sil_default"))
+    s, r = flight_signals(read_bag(first.bag)), run(load_scenario(scenario))
+    assert len(s["t_s"]) == frames
     np.testing.assert_allclose(s["nz_g"], r["nz_g"], rtol=1e-9, atol=0)
