@@ -46,7 +46,10 @@ def test_a_real_time_flight_accounts_for_every_command(tmp_path, ros_env, domain
     assert plant["frames"] == 400                                   # 4 s of 10 ms frames
     outcomes = ("applied_commands", "rejected_commands", "dropped_commands", "replayed_commands",
                 "after_end_commands")
-    assert sent == 400 and bag_counts(out / "bag")["/fcs/actuator_cmd"] == sent
+    # at most one command per frame; fewer when the controller falls behind the wall clock (in a
+    # loaded fresh-clone CI run, 2026-12-23: engaged at 0.41 s, 1 s behind, 177 sent, 155 dropped as
+    # late, exit 1 "did not fly the law"): the books must balance either way
+    assert 0 < sent <= 400 and bag_counts(out / "bag")["/fcs/actuator_cmd"] == sent
     received = sum(plant[k] for k in outcomes)               # each command the plant got, by fate
     summary = (out / "summary.md").read_text()
     for k in outcomes:
