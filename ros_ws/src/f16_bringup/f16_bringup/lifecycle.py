@@ -10,8 +10,8 @@ from __future__ import annotations
 
 import time
 
-from lifecycle_msgs.msg import Transition
-from lifecycle_msgs.srv import ChangeState
+from lifecycle_msgs.msg import State, Transition
+from lifecycle_msgs.srv import ChangeState, GetState
 from rclpy.lifecycle import TransitionCallbackReturn
 
 ACTIVATION_ORDER = ("recorder", "scenario", "controller", "estimator", "plant")
@@ -43,19 +43,51 @@ def bring_up(nodes: dict) -> None:
             raise BringupError(name, f"{name} refused to activate")
 
 
+# the state a transition leads to, and how often (wall s) a node whose answer is late is asked for
+# its state: a node can make the transition and lose the answer ("failed to send response
+# (timeout): client will not receive response", rmw_fastrtps, when the service has not yet matched
+# the client's reply reader; seen in a fresh-clone CI run with two busy loops beside the graph,
+# 2026-12-23, which then waited out the 300 s)
+REACHED = {"configure": (State.PRIMARY_STATE_INACTIVE, State.PRIMARY_STATE_ACTIVE),
+           "activate": (State.PRIMARY_STATE_ACTIVE,)}
+ASK_STATE_S = 2.0
+
+
 class LifecycleBringup:
     """The same bring-up over the nodes' ``<namespace>/<node>/change_state`` services, from the
     launcher's monitor node. ``poll()`` advances it without blocking and returns True once the
     plant is active; ``BringupError`` when a node refuses or ``timeout_s`` (wall s) passes without
-    an answer."""
+    an answer. A transition whose answer is ``ASK_STATE_S`` late is also taken as done when the
+    node's ``get_state`` says it is in the state the transition leads to (``REACHED``): its answer
+    was lost. Nothing is sent twice."""
 
     def __init__(self, node, names, timeout_s: float = 300.0):   # a cold start compiles numba kernels
         self.node, self.timeout_s = node, timeout_s
         ns = node.get_namespace().rstrip("/")
         self.clients = {n: node.create_client(ChangeState, f"{ns}/{n}/change_state") for n in names}
+        self.state_clients = {n: node.create_client(GetState, f"{ns}/{n}/get_state") for n in names}
         self.steps = [("configure", n) for n in names] + [("activate", n) for n in ordered(names)]
         self.pending: dict[str, object] = {}
+        self.asked: dict[str, tuple[float, object]] = {}     # key -> (sent at, get_state future)
+        self.sent_at: dict[str, float] = {}
         self.phase_started, self.done = time.monotonic(), False
+
+    def _reached(self, key: str) -> bool:
+        """Whether the node of a pending transition ``key`` said (get_state) it is where the
+        transition leads; asks again every ``ASK_STATE_S`` while it is late."""
+        transition, name = key.split(":")
+        now = time.monotonic()
+        if now - self.sent_at[key] < ASK_STATE_S:
+            return False
+        asked = self.asked.get(key)
+        if asked is not None and asked[1].done():
+            state = asked[1].result().current_state.id
+            if state in REACHED[transition]:
+                return True
+        if (asked is None or asked[1].done() or now - asked[0] > ASK_STATE_S) and \
+                self.state_clients[name].service_is_ready():
+            self.asked[key] = (now, self.state_clients[name].call_async(GetState.Request()))
+        return False
 
     def _send(self, transition: str, name: str):
         t = Transition(id=Transition.TRANSITION_CONFIGURE if transition == "configure"
@@ -74,8 +106,11 @@ class LifecycleBringup:
                 if not fut.result().success:
                     transition, name = key.split(":")
                     raise BringupError(name, f"{name} refused to {transition}")
-                del self.pending[key]
-                self.phase_started = time.monotonic()
+            elif not self._reached(key):
+                continue
+            del self.pending[key]
+            self.asked.pop(key, None)
+            self.phase_started = time.monotonic()
         if self.pending:
             return False
         # every configure goes out at once; the activations one after the other, in order
@@ -86,6 +121,7 @@ class LifecycleBringup:
             if transition == "activate" and any(k.startswith("configure:") for k in self.pending):
                 return False
             self.pending[f"{transition}:{name}"] = self._send(transition, name)
+            self.sent_at[f"{transition}:{name}"] = time.monotonic()
             self.steps.pop(0)
             if transition == "activate":
                 return False
