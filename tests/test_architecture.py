@@ -195,3 +195,41 @@ def test_the_graph_processes_start_without_the_offline_libraries():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
     assert out.returncode == 0, out.stderr[-2000:]
     assert out.stdout.strip() == "[]", out.stdout
+
+
+def console_scripts() -> list[tuple[str, str]]:
+    """(command, module) of every ``console_scripts`` entry point the packages' setup.py declare."""
+    root = SRC.parent
+    out = []
+    for setup in sorted([*SRC.glob("*/setup.py"), *(root / "ros_ws" / "src").glob("*/setup.py")]):
+        out += re.findall(r'"(f16-[a-z0-9-]+) = ([a-z0-9_.]+):main"', setup.read_text())
+    return out
+
+
+def test_every_command_answers_help_without_the_offline_libraries():
+    """``--help`` exits 0 on every command and loads neither python-control, matplotlib,
+    scipy.signal nor Dask (``f16-design`` and ``f16-clear`` loaded python-control through the
+    package ``__init__`` and the design config before parsing: 5.2-5.7 s against 1.7-2.1 s
+    without, on the 2026-12-24 machine). Wall time is not asserted; what is loaded is."""
+    import subprocess
+    import sys
+
+    scripts = console_scripts()
+    assert {"f16-design", "f16-clear", "f16-scenario", "f16-sweep", "f16-sil"} <= {c for c, _ in scripts}
+    code = ("import contextlib, importlib, importlib.util, io, sys\n"
+            f"for cmd, mod in {scripts!r}:\n"
+            "    if mod.startswith('f16_bringup') and importlib.util.find_spec('rclpy') is None:\n"
+            "        continue\n"
+            "    with contextlib.redirect_stdout(io.StringIO()):\n"
+            "        try:\n"
+            "            importlib.import_module(mod).main(['--help'])\n"
+            "            rc = 'no exit'\n"
+            "        except SystemExit as e:\n"
+            "            rc = e.code\n"
+            f"    print(cmd, rc, sorted(k for k in {OFFLINE_ONLY!r} if k in sys.modules))\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr[-2000:]
+    lines = out.stdout.strip().splitlines()
+    assert len(lines) >= len(scripts) - 1, out.stdout
+    for line in lines:
+        assert line.endswith(" 0 []"), line

@@ -7,7 +7,6 @@ Pipeline (``run.run_design``, command ``f16-design``): ``grid`` (trim every node
 ``schedule_build`` (``f16_fcs.schedule`` file, cell-centre checks) -> ``report``.
 """
 
-from f16_design.lqry import LqryResult, lqry
-
 __version__ = "0.1.0"
-__all__ = ["LqryResult", "lqry"]
+# Nothing is imported here: ``f16_design.lqry`` imports python-control (with scipy.signal and
+# matplotlib, about 4 s), which ``f16-design --help`` and ``f16-clear --help`` do not need.

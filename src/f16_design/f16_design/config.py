@@ -13,8 +13,7 @@ from f16_plant.units import LBF
 from f16_design.analysis import AnalysisSettings, SensorSpec
 from f16_design.controller import MEASUREMENTS
 from f16_design.grid import GridPoint
-
-DEFAULT_DESIGN = Path(__file__).resolve().parent / "config" / "design.yaml"
+from f16_design.paths import DEFAULT_DESIGN
 
 
 @dataclass(frozen=True)

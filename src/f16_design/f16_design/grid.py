@@ -14,9 +14,9 @@ from pathlib import Path
 from f16_plant.atmosphere import isa1976
 from tqdm import tqdm
 
+from f16_design.paths import DEFAULT_GRID  # noqa: F401  (re-exported: the grid file)
 from f16_plant import TrimError, TrimResult, nominal, trim
 
-DEFAULT_GRID = Path(__file__).resolve().parent / "config" / "design_grid.yaml"
 _LIST_FIELDS = ("altitude_m", "mach", "xcg", "weight_factor")
 
 

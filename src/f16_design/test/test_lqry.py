@@ -2,9 +2,9 @@
 
 import numpy as np
 import pytest
+from f16_design.lqry import lqry
 from scipy.linalg import solve_continuous_are, solve_continuous_lyapunov
 
-from f16_design import lqry
 from f16_plant import linearize, nominal, trim
 
 

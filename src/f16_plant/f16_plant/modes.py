@@ -12,9 +12,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
-import control as ct
 import numpy as np
+
+if TYPE_CHECKING:                  # python-control only in the annotations: f16-linearize --help stays light
+    import control as ct
 
 
 @dataclass(frozen=True)

@@ -15,7 +15,7 @@ from f16_fcs.schedule import DEFAULT_SCHEDULE, ScheduleError
 from f16_plant.cli.common import add_batch_args, check_count
 from f16_plant.cli.entry import cli_entry
 
-from f16_design.config import DEFAULT_DESIGN, ConfigError
+from f16_design.paths import DEFAULT_DESIGN
 
 
 def parser() -> argparse.ArgumentParser:
@@ -47,7 +47,7 @@ def main(argv: list[str] | None = None) -> int:
 
     from f16_design.clearance import run_clearance
     from f16_design.clearance_report import write_clearance_report
-    from f16_design.config import load_design_config
+    from f16_design.config import ConfigError, load_design_config
     from f16_plant import nominal
 
     try:

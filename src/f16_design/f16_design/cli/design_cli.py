@@ -11,8 +11,7 @@ from pathlib import Path
 from f16_fcs.schedule import DEFAULT_SCHEDULE
 from f16_plant.cli.entry import cli_entry
 
-from f16_design.config import DEFAULT_DESIGN, ConfigError
-from f16_design.grid import DEFAULT_GRID
+from f16_design.paths import DEFAULT_DESIGN, DEFAULT_GRID
 
 
 def parser() -> argparse.ArgumentParser:
@@ -41,6 +40,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
     if args.jobs < 1:
         parser().error("--jobs must be at least 1")
+    from f16_design.config import ConfigError
     from f16_design.run import run_design  # heavy imports after --help
     from f16_design.schedule_build import ScheduleBuildError
 
