@@ -60,7 +60,11 @@ def oscillation_growth(x: np.ndarray, dt_s: float, floor: float = 0.005) -> floa
 
 
 def run_metrics(r: RunResult, rate_limit_rad_s: float) -> dict:
-    """Metrics every scenario reports, plus the step metrics of each Nz-command step."""
+    """Metrics every scenario reports, plus the step metrics of each Nz-command step.
+    ``max_abs_nz_error_g``: the largest |Nz - (Nz at t = 0 + limited command)| (g), the law's
+    tracking error against the command it flew (after the AoA / g limits), measured from the
+    flight's first sample, its trim reading (g(h)/g0) cos(alpha): 0.987 g at 8 200 m. (It was
+    Nz - 1 - pilot command, 0.013 g off there and the limiter's cut counted as error.)"""
     t = r["t_s"]
     if len(t) < 2:
         return {"aborted": r.aborted or "no samples"}
@@ -72,7 +76,7 @@ def run_metrics(r: RunResult, rate_limit_rad_s: float) -> dict:
         "aborted": r.aborted,
         "duration_s": float(t[-1] + dt),
         "nz_min_g": float(np.min(r["nz_g"])), "nz_max_g": float(np.max(r["nz_g"])),
-        "max_abs_nz_minus_1_minus_cmd_g": float(np.max(np.abs(r["nz_g"] - 1.0 - cmd))),
+        "max_abs_nz_error_g": float(np.max(np.abs(r["nz_g"] - r["nz_g"][0] - r["nz_cmd_limited_g"]))),
         "alpha_max_deg": math.degrees(float(np.max(r["alpha_rad"]))),
         "vt_min_mps": float(np.min(r["vt_mps"])), "vt_max_mps": float(np.max(r["vt_mps"])),
         "alt_change_m": float(r["alt_m"][-1] - r["alt_m"][0]),

@@ -112,7 +112,7 @@ def write_report(
     keys = [
         "nz_min_g",
         "nz_max_g",
-        "max_abs_nz_minus_1_minus_cmd_g",
+        "max_abs_nz_error_g",
         "alpha_max_deg",
         "vt_min_mps",
         "elevator_rate_limited_longest_s",
