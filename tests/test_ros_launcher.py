@@ -22,21 +22,22 @@ from f16_sim.runner import run  # noqa: E402
 from f16_sim.scenario import load_scenario  # noqa: E402
 
 
-def _short_default(tmp_path) -> tuple[str, int]:
-    """(file, frames) of sil_default cut to its first 6 s (the 0.5 g and -0.5 g pulses, no vane
-    fault): for the tests whose subject is the graph's isolation or timing, not the scenario;
-    each of them flew the whole 16 s before (about 10 s of wall time more per flight here)."""
+def _short_default(tmp_path, duration_s: float = 6.0) -> tuple[str, int]:
+    """(file, frames) of sil_default cut to its first ``duration_s`` (6 s: the 0.5 g and -0.5 g
+    pulses, no vane fault; 11 s: and the 3 g ramp with the vane stuck at 8.8 s): for the tests
+    whose subject is the graph's isolation, timing or node loss, not the whole scenario; each of
+    them flew the whole 16 s before (about 10 s of wall time more per flight here)."""
     import yaml
     from f16_sim.scenario import SCENARIO_DIR
 
     sc = yaml.safe_load((SCENARIO_DIR / "sil_default.yaml").read_text())
-    sc["name"], sc["duration_s"] = "sil_default_6s", 6.0
-    sc["description"] = "sil_default's first 6 s: the 0.5 g and -0.5 g pulses, no vane fault"
-    sc["inputs"] = [i for i in sc["inputs"] if i["start_s"] + i.get("duration_s", 0.0) <= 6.0]
-    sc["faults"] = []
-    path = tmp_path / "sil_default_6s.yaml"
+    sc["name"], sc["duration_s"] = f"sil_default_{duration_s:g}s", duration_s
+    sc["description"] = f"sil_default's first {duration_s:g} s"
+    sc["inputs"] = [i for i in sc["inputs"] if i["start_s"] + i.get("duration_s", 0.0) <= duration_s]
+    sc["faults"] = [f for f in sc.get("faults", []) if f["start_s"] < duration_s]
+    path = tmp_path / f"sil_default_{duration_s:g}s.yaml"
     path.write_text(yaml.safe_dump(sc, sort_keys=False))
-    return str(path), 600
+    return str(path), round(duration_s * 100)
 
 
 @pytest.mark.slow
@@ -79,10 +80,10 @@ def test_launcher_flies_the_default_scenario(tmp_path, ros_env, domain_id):
         np.testing.assert_allclose(sig[k], r[k], rtol=1e-9, atol=0, err_msg=k)  # lockstep: deterministic
 
 
-def _kill_and_restart(tmp_path, domain_id, node: str):
-    """Fly sil_default, SIGKILL ``node`` at 2.5 s of flight and restart it 3.5 s (wall) later;
+def _kill_and_restart(tmp_path, domain_id, node: str, scenario: str):
+    """Fly ``scenario``, SIGKILL ``node`` at 2.5 s of flight and restart it 3.5 s (wall) later;
     the flight must finish (the plant exits 0). Returns the launch and the kill time (s)."""
-    launch = SilLaunch("sil_default", tmp_path / "sil", domain_id=domain_id)
+    launch = SilLaunch(scenario, tmp_path / "sil", domain_id=domain_id)
     state = {"killed": None}
 
     def hook(lc, mon):
@@ -100,9 +101,9 @@ def _kill_and_restart(tmp_path, domain_id, node: str):
 
 @pytest.mark.slow
 def test_controller_killed_and_restarted_mid_flight(tmp_path, domain_id):
-    """SIGKILL the controller at 2.5 s (steady 1.5 g), restart it 3.5 s (wall) later (the plant
-    logs its wait once per second after 2 s of it). In lockstep the
-    plant waits, so no sim time passes; the new controller engages from the measured elevator and
+    """sil_default's first 6 s: SIGKILL the controller at 2.5 s (steady 1.5 g), restart it 3.5 s
+    (wall) later (the plant logs its wait once per second after 2 s of it). In lockstep the plant
+    waits, so no sim time passes; the new controller engages from the measured elevator and
     the pilot's throttle. The new law starts its command model from zero and fades the pilot's
     held +0.5 g in over 1 s (``f16_fcs.fcs.ENGAGE_FADE_S``). Measured: the elevator-command step
     at the restart depends on the tick the new process engages on, 0.04 deg alone and 0.53-0.54
@@ -110,8 +111,9 @@ def test_controller_killed_and_restarted_mid_flight(tmp_path, domain_id):
     0.28-0.38 g off the uninterrupted flight at most (the re-captured references). Bounds: Nz
     within 0.5 g of the uninterrupted flight over the second after the restart and within 1 g
     over 3 s (the step itself is printed, not bounded: the law's rate limit caps it at 0.6 deg)."""
-    launch, state = _kill_and_restart(tmp_path, domain_id, "controller")
-    s, r = flight_signals(read_bag(launch.bag)), run(load_scenario("sil_default"))
+    scenario, frames = _short_default(tmp_path)            # the law's restart, not the vane fault
+    launch, state = _kill_and_restart(tmp_path, domain_id, "controller", scenario)
+    s, r = flight_signals(read_bag(launch.bag)), run(load_scenario(scenario))
     t = s["t_s"]
     k = int(np.argmax(t >= state["killed"]))
     de = np.degrees(np.abs(np.diff(s["elevator_cmd_rad"][k - 5 : k + 20])))
@@ -124,7 +126,7 @@ def test_controller_killed_and_restarted_mid_flight(tmp_path, domain_id):
     w = (t >= state["killed"]) & (t <= state["killed"] + 3.0)
     assert np.max(np.abs(s["nz_g"][w] - r["nz_g"][w])) < 1.0
     assert np.all((s["nz_g"][k:] > -0.5) & (s["nz_g"][k:] < 5.0))  # flying, no upset
-    assert np.all(np.isfinite(s["nz_g"])) and len(t) == 1600
+    assert np.all(np.isfinite(s["nz_g"])) and len(t) == frames
     # the plant said what it was waiting for, once per second beyond 2 s of waiting (2-5 lines
     # alone for the 3.5 s pause and the restart, 20 beside a busy test worker where the new process
     # took 20 s to start; unthrottled it would be one per 10 ms timer tick): at least two lines, the
@@ -138,17 +140,18 @@ def test_controller_killed_and_restarted_mid_flight(tmp_path, domain_id):
 
 @pytest.mark.slow
 def test_estimator_killed_and_restarted_mid_flight(tmp_path, domain_id):
-    """Issue 13 (node loss): SIGKILL the estimator at 2.5 s, restart it 3.5 s (wall) later. In
-    lockstep the controller waits for the AoA message of every frame, so no sim time passes
-    without it; the new estimator starts its filter from the measurements at its first frame. The
-    vane is good until 8.8 s, so the flight equals the uninterrupted one until then (measured: 0 g
-    of Nz difference); after the vane fails, the restarted filter (6 s old instead of 8.8 s) takes
-    over and meets the AoA requirement (measured 0.0124 deg from the uninterrupted AoA, 0.0014 g
-    of Nz)."""
-    launch, state = _kill_and_restart(tmp_path, domain_id, "estimator")
-    s, r = flight_signals(read_bag(launch.bag)), run(load_scenario("sil_default"))
+    """Issue 13 (node loss), sil_default's first 11 s: SIGKILL the estimator at 2.5 s, restart it
+    3.5 s (wall) later. In lockstep the controller waits for the AoA message of every frame, so no
+    sim time passes without it; the new estimator starts its filter from the measurements at its
+    first frame. The vane is good until 8.8 s, so the flight equals the uninterrupted one until
+    then (measured: 0 g of Nz difference); after the vane fails, the restarted filter (6 s old
+    instead of 8.8 s) takes over and meets the AoA requirement (measured 0.0124 deg from the
+    uninterrupted AoA, 0.0014 g of Nz, over the whole 16 s flight)."""
+    scenario, frames = _short_default(tmp_path, 11.0)      # through the fault and the 3 g ramp
+    launch, state = _kill_and_restart(tmp_path, domain_id, "estimator", scenario)
+    s, r = flight_signals(read_bag(launch.bag)), run(load_scenario(scenario))
     t = s["t_s"]
-    assert len(t) == 1600 and np.all(np.isfinite(s["nz_g"]))
+    assert len(t) == frames and np.all(np.isfinite(s["nz_g"]))
     before = t < 8.8
     print(f"max |dNz| vs uninterrupted: {np.max(np.abs(s['nz_g'][before] - r['nz_g'][before])):.3g} g before "
           f"the vane fault, {np.max(np.abs(s['nz_g'] - r['nz_g'])):.3g} g overall; "
