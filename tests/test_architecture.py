@@ -173,8 +173,10 @@ def test_every_package_declares_what_its_code_imports():
 
 
 # the offline libraries the flight graph does not need: python-control (with scipy.signal and
-# matplotlib, about 2.4 s of import each time a process starts, measured 2026-12-23)
-OFFLINE_ONLY = ("control", "matplotlib", "scipy.signal", "dask")
+# matplotlib, about 2.4 s of import each time a process starts, measured 2026-12-23), and the
+# trim's optimiser until a trim runs (scipy.optimize: 0.6-1.1 s of each node's start-up, median
+# of five imports 2026-12-24: 2.1-2.4 s with it, 1.4-1.8 s without)
+OFFLINE_ONLY = ("control", "matplotlib", "scipy.signal", "dask", "scipy.optimize")
 GRAPH_MODULES = ("f16_nodes.plant_node", "f16_nodes.controller_node", "f16_nodes.estimator_node",
                  "f16_nodes.scenario_node", "f16_bringup.recorder_node", "f16_bringup.launcher")
 

@@ -174,7 +174,9 @@ def test_nan_and_out_of_range_messages_are_rejected(tmp_path, domain_id):
     assert any("rejected sensor values ['vt_mps']" in x for x in logs)
     s = flight_signals(msgs)
     assert np.count_nonzero(s["input_faults"]) == rejected  # flagged in /fcs/status
-    assert np.max(np.abs(s["nz_g"] - 1.0 - s["nz_cmd_g"])) < 0.6
+    # the 0.5 g step itself, Nz minus its trim reading (the first sample; 0.995 g here) minus the
+    # command: 0.496 g at the step, offline; 0.1 g more for the rejected samples' hold
+    assert np.max(np.abs(s["nz_g"] - s["nz_g"][0] - s["nz_cmd_g"])) < 0.6
 
 
 @pytest.mark.slow
@@ -218,7 +220,8 @@ def test_missing_sensor_stream_puts_the_law_in_failsafe_hold(tmp_path, domain_id
     diag = [st for m in msgs["/diagnostics"] for st in m.msg.status if st.name == "f16_fcs: control law"]
     assert any(st.level == 2 and "failsafe" in st.message for st in diag)
     end = t > 3.0
-    assert np.max(np.abs(s["nz_g"][end] - 1.0 - s["nz_cmd_g"][end])) < 0.1
+    # Nz minus its trim reading minus the command after 3 s: 0.046 g offline without the loss
+    assert np.max(np.abs(s["nz_g"][end] - s["nz_g"][0] - s["nz_cmd_g"][end])) < 0.1
 
 
 @pytest.mark.slow

@@ -12,10 +12,18 @@ _limits = None
 
 def limit_math_threads(n: int = 1) -> None:
     """Limit BLAS / OpenMP thread pools already loaded in this process to ``n`` threads
-    (``threadpoolctl``), for the life of the process."""
+    (``threadpoolctl``), for the life of the process, and the pools loaded later too: the
+    variables of ``THREAD_ENV`` are set to ``n`` in this process's environment, which a library
+    reads when it loads (scipy.optimize's OpenBLAS, imported at the first trim, came up with 2
+    threads on a 2-core machine without them)."""
     global _limits
     if _limits is None:
+        import os
+
         from threadpoolctl import threadpool_limits
+
+        for k in THREAD_ENV:
+            os.environ[k] = str(n)
 
         _limits = threadpool_limits(limits=n)
 

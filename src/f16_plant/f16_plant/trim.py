@@ -26,7 +26,6 @@ import math
 from dataclasses import asdict, dataclass, field
 
 import numpy as np
-from scipy.optimize import least_squares
 
 from f16_plant import status
 from f16_plant.actuators import lef_command
@@ -211,6 +210,8 @@ def trim(params: AircraftParams | None = None, *, altitude_m: float, airspeed_mp
         if kind == "pull_up":
             r.append(y[IY["nz_g"]] - nz_g)
         return np.array(r)
+
+    from scipy.optimize import least_squares  # here: 0.6-0.8 s of import every node would pay
 
     best = None
     for alpha0_deg in (4.0, 10.0, 1.0, 20.0):
