@@ -246,8 +246,8 @@ def test_two_namespaced_flights_share_a_domain_without_mixing(tmp_path, domain_i
 @pytest.mark.slow
 def test_a_second_flight_in_a_busy_domain_and_namespace_is_refused(tmp_path, domain_id):
     """Issue 13 (isolation): while one flight runs, a second one in the same domain and
-    namespace is refused before it starts any node (FlightConflictError; f16-sil exits 2); the
-    first flight is not disturbed."""
+    namespace is refused before any of its processes creates a node (FlightConflictError;
+    f16-sil exits 2); the first flight is not disturbed."""
     import threading
 
     from f16_bringup.launcher import FlightConflictError
@@ -267,7 +267,11 @@ def test_a_second_flight_in_a_busy_domain_and_namespace_is_refused(tmp_path, dom
         busy = f"domain {domain_id}, namespace '/' already has a flight"
         with pytest.raises(FlightConflictError, match=busy):
             fly(second, progress=False, timeout_s=120)
-        assert not second.procs                         # nothing was started
+        # its processes imported while it searched the domain, then ended at the gate, status
+        # 0, before creating any node: nothing in their logs, nothing in the domain
+        assert set(second.procs) == set(second.specs)
+        assert all(p.returncode == 0 for p in second.procs.values())
+        assert all(not f.read_text() for f in (second.out / "logs").glob("*.log"))
     finally:
         t.join(timeout=600)
     assert res["a"]["error"] == "", res["a"]["error"]

@@ -104,19 +104,26 @@ class SilLaunch:
             cmd += ["-p", "autostart:=false"]  # node restarted mid-flight activates itself
         return cmd
 
-    def start_node(self, name: str) -> None:
+    def start_node(self, name: str, *, gated: bool = False) -> None:
+        """Start the node's process. ``gated``: it imports its modules, then waits for ``release``
+        before it creates any ROS node (``f16_nodes.node_util.START_GATE_ENV``), so a flight can
+        start its processes while it looks for another flight in the domain."""
+        from f16_nodes.node_util import START_GATE_ENV
+
         (self.out / "logs").mkdir(parents=True, exist_ok=True)
         k = self.restarts.get(name, 0)
         log = open(self.out / "logs" / (f"{name}.log" if not k else f"{name}.{k}.log"), "w")
         self.procs[name] = subprocess.Popen(
             self.command(name),
-            env=self.env,
+            env=dict(self.env, **{START_GATE_ENV: "1"}) if gated else self.env,
+            stdin=subprocess.PIPE if gated else subprocess.DEVNULL,
             stdout=log,
             stderr=subprocess.STDOUT,
             preexec_fn=_die_with_parent,
         )
 
     def start(self) -> None:
+        """Start every node's process, gated (``start_node``): no ROS node exists until ``release``."""
         if self.bag.exists():
             import shutil
 
@@ -125,7 +132,31 @@ class SilLaunch:
 
         self.stale_shm_removed = clean_stale_segments()   # left by killed Fast DDS processes
         for name in self.specs:
-            self.start_node(name)
+            self.start_node(name, gated=True)
+
+    def _open_gates(self, word: bytes) -> None:
+        for p in self.procs.values():
+            if p.stdin is not None and not p.stdin.closed:
+                try:
+                    p.stdin.write(word)
+                    p.stdin.close()
+                except OSError:                   # (BrokenPipeError: the process has ended)
+                    pass
+
+    def release(self) -> None:
+        """Let the gated processes create their nodes."""
+        self._open_gates(b"go\n")
+
+    def abandon(self, timeout_s: float = 15.0) -> None:
+        """End the gated processes before any of them created a node (the flight is refused)."""
+        self._open_gates(b"")
+        end = time.monotonic() + timeout_s
+        for p in self.procs.values():
+            try:
+                p.wait(timeout=max(0.1, end - time.monotonic()))
+            except subprocess.TimeoutExpired:
+                p.kill()
+                p.wait()
 
     def kill(self, name: str, sig: int = signal.SIGKILL) -> None:
         self.procs[name].send_signal(sig)
@@ -245,16 +276,18 @@ def fly(launch: SilLaunch, *, timeout_s: float = 900.0, progress: bool = True, h
     from tqdm import tqdm
 
     mon = FlightMonitor(launch.domain_id, launch.namespace)
+    launch.start()      # the processes import (about 5 s on 2 cores) while the domain is searched
     busy = mon.flight_in_progress()
     if busy:
         mon.close()
+        launch.abandon()                    # before any of them created a node
         raise FlightConflictError(
             f"domain {launch.domain_id}, namespace '{launch.namespace or '/'}' already has a flight "
             f"({busy}); choose another --domain-id or --namespace"
         )
     from f16_bringup.lifecycle import BringupError, LifecycleBringup
 
-    launch.start()
+    launch.release()
     bringup = LifecycleBringup(mon.node, list(launch.specs))
     bar = tqdm(
         total=None,

@@ -455,6 +455,23 @@ def poll_once(executor, node) -> None:
     time.sleep(node.DRAIN_PERIOD_S)
 
 
+# set by f16-sil (``f16_bringup.launcher.SilLaunch.start``): the process imports its modules, then
+# waits for "go" on stdin before it creates its node; anything else (the launcher found another
+# flight in the domain, or ended) ends it with status 0, no node created. The imports of the five
+# processes (about 5 s on 2 cores) then overlap the launcher's 4 s search of the domain.
+START_GATE_ENV = "F16_START_GATE"
+
+
+def wait_for_the_gate() -> bool:
+    """True at once without ``START_GATE_ENV``; else whether the launcher said "go"."""
+    if os.environ.pop(START_GATE_ENV, "") != "1":
+        return True
+    try:
+        return sys.stdin.readline().strip() == "go"
+    except (KeyboardInterrupt, OSError):
+        return False
+
+
 def main(node_cls, args=None) -> int:
     """Run ``node_cls()`` (a ``ManagedNode``: configured and activated here with ``autostart``,
     else by a lifecycle manager) until SIGINT / SIGTERM, ``node.finished`` (a shutdown transition
@@ -471,6 +488,8 @@ def main(node_cls, args=None) -> int:
             "them with comments"
         )
         return 0
+    if not wait_for_the_gate():
+        os._exit(0)
     network_safe_env()
     limit_math_threads()
     if "ROS_DOMAIN_ID" not in os.environ:
