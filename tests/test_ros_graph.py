@@ -175,7 +175,8 @@ def test_nan_and_out_of_range_messages_are_rejected(tmp_path, domain_id):
     s = flight_signals(msgs)
     assert np.count_nonzero(s["input_faults"]) == rejected  # flagged in /fcs/status
     # the 0.5 g step itself, Nz minus its trim reading (the first sample; 0.995 g here) minus the
-    # command: 0.496 g at the step, offline; 0.1 g more for the rejected samples' hold
+    # command: 0.496 g at the step, offline without the bad messages; the bound leaves 0.1 g
+    # over that for the held samples (not measured apart)
     assert np.max(np.abs(s["nz_g"] - s["nz_g"][0] - s["nz_cmd_g"])) < 0.6
 
 

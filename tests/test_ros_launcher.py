@@ -145,8 +145,10 @@ def test_estimator_killed_and_restarted_mid_flight(tmp_path, domain_id):
     sim time passes without it; the new estimator starts its filter from the measurements at its
     first frame. The vane is good until 8.8 s, so the flight equals the uninterrupted one until
     then (measured: 0 g of Nz difference); after the vane fails, the restarted filter (6 s old
-    instead of 8.8 s) takes over and meets the AoA requirement (measured 0.0124 deg from the
-    uninterrupted AoA, 0.0014 g of Nz, over the whole 16 s flight)."""
+    instead of 8.8 s) takes over and meets the AoA requirement over 8.8-11 s, the 3 g ramp
+    (measured 2026-12-24: 0.0026 deg from the uninterrupted AoA, 0.0013 g of Nz; over the whole
+    16 s, with the -3 g step at 12 s, it was 0.0124 deg and 0.0014 g: the in-process graph's
+    test_vane_failure_in_the_graph still flies all 16 s)."""
     scenario, frames = _short_default(tmp_path, 11.0)      # through the fault and the 3 g ramp
     launch, state = _kill_and_restart(tmp_path, domain_id, "estimator", scenario)
     s, r = flight_signals(read_bag(launch.bag)), run(load_scenario(scenario))

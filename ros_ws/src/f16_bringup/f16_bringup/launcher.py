@@ -51,6 +51,17 @@ def check_namespace(ns: str) -> str:
     return "/" + ns.strip("/")
 
 
+def _wait_or_kill(procs: list[subprocess.Popen], timeout_s: float) -> None:
+    """Wait for ``procs`` to end, ``timeout_s`` for all of them together; kill what is left."""
+    end = time.monotonic() + timeout_s
+    for p in procs:
+        try:
+            p.wait(timeout=max(0.1, end - time.monotonic()))
+        except subprocess.TimeoutExpired:
+            p.kill()
+            p.wait()
+
+
 class SilLaunch:
     """The multi-process graph of one flight. ``params`` = {node: {parameter: value}} overrides."""
 
@@ -150,13 +161,7 @@ class SilLaunch:
     def abandon(self, timeout_s: float = 15.0) -> None:
         """End the gated processes before any of them created a node (the flight is refused)."""
         self._open_gates(b"")
-        end = time.monotonic() + timeout_s
-        for p in self.procs.values():
-            try:
-                p.wait(timeout=max(0.1, end - time.monotonic()))
-            except subprocess.TimeoutExpired:
-                p.kill()
-                p.wait()
+        _wait_or_kill(list(self.procs.values()), timeout_s)
 
     def kill(self, name: str, sig: int = signal.SIGKILL) -> None:
         self.procs[name].send_signal(sig)
@@ -175,13 +180,7 @@ class SilLaunch:
             live = [self.procs[n] for n in group if n in self.procs and self.procs[n].poll() is None]
             for p in live:
                 p.send_signal(signal.SIGINT)
-            end = time.monotonic() + timeout_s
-            for p in live:
-                try:
-                    p.wait(timeout=max(0.1, end - time.monotonic()))
-                except subprocess.TimeoutExpired:
-                    p.kill()
-                    p.wait()
+            _wait_or_kill(live, timeout_s)
         return {n: p.returncode for n, p in self.procs.items()}
 
     def log_tail(self, name: str, n: int = 15) -> str:
